@@ -1,0 +1,22 @@
+# Every third-party dependency comes from a Debian 12 package (scripts/install-deps.sh installs them).
+# Each is found here once; a module links only the ones it needs (see lib/*/CMakeLists.txt).
+find_package(fmt 9 CONFIG REQUIRED)
+find_package(CLI11 2.1 CONFIG REQUIRED)
+find_package(tomlplusplus 3 CONFIG REQUIRED)
+find_package(Eigen3 3.4 CONFIG REQUIRED)
+find_package(nlohmann_json 3 CONFIG REQUIRED)
+find_package(SWIPL 9 CONFIG REQUIRED)
+# OMPL's config exports variables, not a target; lib/world wraps them in saphari::ompl.
+find_package(ompl 1.5 CONFIG REQUIRED)
+if(NOT TARGET saphari_ompl_deps)
+  add_library(saphari_ompl_deps INTERFACE)
+  target_include_directories(saphari_ompl_deps SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+  target_link_libraries(saphari_ompl_deps INTERFACE ${OMPL_LIBRARIES})
+  add_library(saphari::ompl ALIAS saphari_ompl_deps)
+endif()
+if(SAPHARI_BUILD_TESTS)
+  find_package(GTest 1.12 CONFIG REQUIRED)
+endif()
+if(SAPHARI_BUILD_BENCH)
+  find_package(benchmark 1.7 CONFIG REQUIRED)
+endif()

@@ -1,0 +1,3 @@
+# Modules in dependency order: each may use only the ones above it.
+add_subdirectory(core)
+add_subdirectory(htn)

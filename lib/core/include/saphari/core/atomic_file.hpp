@@ -1,0 +1,52 @@
+#pragma once
+/// Output files that appear whole or not at all.
+///
+/// AtomicOutput writes into a temporary file beside the target and renames it over the target on commit(),
+/// so a crash, a signal or an error never leaves a partial file. Without commit() the temporary file is
+/// removed. The path "-" (or an empty path) means standard output, written directly.
+///
+///     core::AtomicOutput out(options.output_path);
+///     write_plan(out.stream(), plan);
+///     out.commit();
+
+#include <fstream>
+#include <ostream>
+#include <stdexcept>
+#include <string>
+
+namespace saphari::core {
+
+/// The output could not be created or written (a directory that does not exist, a full disk, ...).
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class AtomicOutput {
+ public:
+  /// Creates the temporary file at once, so that an unwritable target fails before any work is done.
+  /// Throws OutputError.
+  explicit AtomicOutput(std::string path);
+  ~AtomicOutput();
+  AtomicOutput(const AtomicOutput&) = delete;
+  AtomicOutput& operator=(const AtomicOutput&) = delete;
+
+  std::ostream& stream();
+  /// Flushes and renames the temporary file over the target. Throws OutputError.
+  void commit();
+  bool is_stdout() const noexcept { return to_stdout_; }
+  const std::string& path() const noexcept { return path_; }
+
+ private:
+  std::string path_;
+  std::string temporary_path_;
+  std::ofstream file_;
+  bool to_stdout_ = false;
+  bool committed_ = false;
+};
+
+/// Reads a whole input file ("-" reads standard input). Throws InputError when it cannot be opened or
+/// holds a NUL byte (a binary file is never a saphari input).
+std::string read_text_file(const std::string& path);
+
+}  // namespace saphari::core

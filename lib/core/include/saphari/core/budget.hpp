@@ -1,0 +1,54 @@
+#pragma once
+/// Budgets for long-running work: wall time, memory and a stop request (SIGINT/SIGTERM), checked cheaply.
+///
+/// A search calls `budget.exhausted()` in its loop; the clock and the memory are looked at only every
+/// `check_interval` calls, so the check costs a counter increment on the hot path.
+///
+///     core::Budget budget({.timeout_seconds = 20, .memory_bytes = 1 << 30});
+///     while (!budget.exhausted()) expand_one_node();
+///     if (budget.stop_reason() == core::StopReason::Timeout) ...
+
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+
+namespace saphari::core {
+
+enum class StopReason { None, Timeout, Memory, Interrupted };
+
+/// "time limit", "memory limit", "interrupted" (none: "").
+std::string_view describe(StopReason reason);
+
+struct BudgetLimits {
+  double timeout_seconds = 0;    ///< 0: no limit
+  std::size_t memory_bytes = 0;  ///< resident memory; 0: no limit
+};
+
+class Budget {
+ public:
+  explicit Budget(BudgetLimits limits = {});
+  /// True once a limit is reached or a stop was requested; stays true.
+  bool exhausted();
+  StopReason stop_reason() const noexcept { return reason_; }
+  double elapsed_seconds() const;
+
+ private:
+  bool check_now();
+  BudgetLimits limits_;
+  std::chrono::steady_clock::time_point start_;
+  std::uint32_t calls_until_check_ = 0;
+  StopReason reason_ = StopReason::None;
+};
+
+/// Resident memory of this process, and its peak, in bytes (0 where /proc is missing).
+std::size_t current_rss_bytes();
+std::size_t peak_rss_bytes();
+
+/// Asks every Budget of the process to stop at its next check; safe to call from a signal handler.
+void request_stop() noexcept;
+bool stop_requested() noexcept;
+/// Installs SIGINT and SIGTERM handlers that call request_stop().
+void install_stop_signal_handlers();
+
+}  // namespace saphari::core

@@ -1,0 +1,99 @@
+#include "saphari/core/atomic_file.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+#include <iterator>
+#include <sstream>
+#include <vector>
+
+#include "saphari/core/diagnostic.hpp"
+
+namespace saphari::core {
+
+AtomicOutput::AtomicOutput(std::string path) : path_(std::move(path)) {
+  if (path_.empty() || path_ == "-") {
+    to_stdout_ = true;
+    return;
+  }
+  std::filesystem::path target(path_);
+  std::string pattern = (target.has_parent_path() ? target.parent_path().string() + "/" : std::string()) + "." +
+                        target.filename().string() + ".tmp.XXXXXX";
+  std::vector<char> buffer(pattern.begin(), pattern.end());
+  buffer.push_back('\0');
+  int fd = ::mkstemp(buffer.data());
+  if (fd < 0) throw OutputError("cannot write '" + path_ + "': " + std::strerror(errno));
+  // mkstemp creates the file 0600; an output should get the permissions any new file would get.
+  mode_t mask = ::umask(0);
+  ::umask(mask);
+  ::fchmod(fd, 0666 & ~mask);
+  ::close(fd);
+  temporary_path_ = buffer.data();
+  file_.open(temporary_path_, std::ios::binary | std::ios::trunc);
+  if (!file_) {
+    std::remove(temporary_path_.c_str());
+    throw OutputError("cannot write '" + path_ + "'");
+  }
+}
+
+AtomicOutput::~AtomicOutput() {
+  if (!to_stdout_ && !committed_) {
+    file_.close();
+    std::remove(temporary_path_.c_str());
+  }
+}
+
+std::ostream& AtomicOutput::stream() { return to_stdout_ ? std::cout : static_cast<std::ostream&>(file_); }
+
+void AtomicOutput::commit() {
+  if (to_stdout_) {
+    std::cout.flush();
+    if (!std::cout) throw OutputError("cannot write to standard output");
+    committed_ = true;
+    return;
+  }
+  file_.flush();
+  bool written = static_cast<bool>(file_);
+  file_.close();
+  if (!written || file_.fail()) throw OutputError("cannot write '" + path_ + "' (disk full?)");
+  if (std::rename(temporary_path_.c_str(), path_.c_str()) != 0) {
+    throw OutputError("cannot write '" + path_ + "': " + std::strerror(errno));
+  }
+  committed_ = true;
+}
+
+std::string read_text_file(const std::string& path) {
+  std::string text;
+  if (path == "-") {
+    text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
+  } else {
+    std::error_code error;
+    if (std::filesystem::is_directory(path, error)) throw InputError({path, 0, 0}, "is a directory, not a file");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError({path, 0, 0}, std::string("cannot open file: ") + std::strerror(errno));
+    std::ostringstream contents;
+    contents << in.rdbuf();
+    text = std::move(contents).str();
+  }
+  if (std::size_t nul = text.find('\0'); nul != std::string::npos) {
+    std::uint32_t line = 1;
+    std::uint32_t column = 1;
+    for (std::size_t i = 0; i < nul; ++i) {
+      if (text[i] == '\n') {
+        ++line;
+        column = 1;
+      } else {
+        ++column;
+      }
+    }
+    throw InputError({path, line, column}, "binary file: NUL byte where text was expected");
+  }
+  return text;
+}
+
+}  // namespace saphari::core

@@ -1,0 +1,30 @@
+#pragma once
+/// The HDDL reader: domain and problem files of the IPC hierarchical tracks into the lifted model.
+///
+/// Reads what the total-order competition domains use: `:typing` (hierarchies, `either`), constants,
+/// negative preconditions, equality, `forall`/`exists`/`or`/`imply` in preconditions, conditional and universal
+/// effects, method preconditions and `:constraints` (`=`, `not =`, `sortof`), `:ordered-subtasks`,
+/// `:subtasks`/`:tasks` with `:ordering`, the `:htn` section and an optional `:goal`. Keywords are matched
+/// without regard to case; names are kept exactly as written.
+///
+/// Every error throws core::InputError with the file, line and column of the offending token, e.g.
+/// `p01.hddl:12:5: error: unknown object 'truck9'`.
+
+#include <string>
+#include <string_view>
+
+#include "saphari/htn/model.hpp"
+
+namespace saphari::htn {
+
+/// Reads a domain. `file` names it in diagnostics. Throws core::InputError.
+Domain read_domain(std::string_view text, const std::string& file);
+
+/// Reads a problem for `domain`. Throws core::InputError, also when the problem names another domain.
+Problem read_problem(std::string_view text, const std::string& file, const Domain& domain);
+
+/// Reads both files from disk (see core::read_text_file).
+Domain read_domain_file(const std::string& path);
+Problem read_problem_file(const std::string& path, const Domain& domain);
+
+}  // namespace saphari::htn

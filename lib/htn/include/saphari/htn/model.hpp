@@ -1,0 +1,196 @@
+#pragma once
+/// The lifted HTN model: an HDDL domain and problem as declared, with every name resolved to an index.
+///
+/// A Domain holds types, constants, predicates, tasks (primitive and compound), actions and methods; a
+/// Problem holds the objects (the domain's constants first), the initial state, the initial task network and
+/// an optional goal. Names are kept exactly as declared, since the competition's verifier is case sensitive.
+/// Variables are indices into the enclosing schema's variable table (parameters first, then variables bound by
+/// quantifiers), so formulas carry no strings.
+///
+///     htn::Domain domain = htn::read_domain(text, "domain.hddl");
+///     htn::Problem problem = htn::read_problem(problem_text, "p01.hddl", domain);
+///
+/// This module does not ground or search: see htn/grounding.hpp and lib/hatp.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "saphari/core/diagnostic.hpp"
+
+namespace saphari::htn {
+
+using TypeId = std::uint32_t;
+using ObjectId = std::uint32_t;
+using PredicateId = std::uint32_t;
+using TaskId = std::uint32_t;
+using ActionId = std::uint32_t;
+using MethodId = std::uint32_t;
+using VariableIndex = std::uint32_t;
+
+inline constexpr std::uint32_t none = UINT32_MAX;
+
+struct Type {
+  std::string name;
+  std::vector<TypeId> parents;  ///< direct supertypes; `object` has none
+  core::SourceLocation location;
+};
+
+struct Object {
+  std::string name;
+  std::vector<TypeId> types;  ///< declared types (several for `- (either a b)`)
+  core::SourceLocation location;
+};
+
+struct Variable {
+  std::string name;  ///< with its '?'
+  TypeId type = 0;
+};
+
+struct Predicate {
+  std::string name;
+  std::vector<TypeId> parameter_types;
+  core::SourceLocation location;
+};
+
+/// An argument: a variable of the enclosing schema or an object (constant).
+struct Term {
+  enum class Kind : std::uint8_t { Variable, Object };
+  Kind kind = Kind::Object;
+  std::uint32_t index = 0;  ///< VariableIndex or ObjectId
+
+  static Term variable(VariableIndex v) { return {Kind::Variable, v}; }
+  static Term object(ObjectId o) { return {Kind::Object, o}; }
+  bool is_variable() const { return kind == Kind::Variable; }
+  friend bool operator==(const Term&, const Term&) = default;
+};
+
+struct Atom {
+  PredicateId predicate = 0;
+  std::vector<Term> arguments;
+};
+
+/// A precondition or goal formula.
+struct Formula {
+  enum class Kind : std::uint8_t { True, Atom, Equal, Not, And, Or, Imply, Forall, Exists };
+  Kind kind = Kind::True;
+  Atom atom;                         ///< Kind::Atom
+  Term left, right;                  ///< Kind::Equal
+  std::vector<Formula> children;     ///< Not: 1, Imply: 2 (if, then), Forall/Exists: 1 (the body)
+  std::vector<VariableIndex> bound;  ///< Forall/Exists: the quantified variables
+  core::SourceLocation location;
+};
+
+/// One literal of a normalised effect: `forall (bound) (when condition (not)? atom)`.
+struct Effect {
+  std::vector<VariableIndex> bound;  ///< universally quantified variables, empty for a plain literal
+  Formula condition;                 ///< Kind::True for an unconditional effect
+  Atom atom;
+  bool negative = false;
+};
+
+/// A task name with typed parameters. Every action is also a primitive task of the same name.
+struct Task {
+  std::string name;
+  std::vector<TypeId> parameter_types;
+  bool primitive = false;
+  ActionId action = none;  ///< when primitive
+  core::SourceLocation location;
+};
+
+struct Action {
+  std::string name;
+  TaskId task = 0;
+  std::vector<Variable> variables;  ///< parameters first, then quantified variables
+  std::uint32_t parameter_count = 0;
+  Formula precondition;
+  std::vector<Effect> effects;
+  core::SourceLocation location;
+};
+
+struct Subtask {
+  std::string label;  ///< the id written in the method (`task0`), empty when none was given
+  TaskId task = 0;
+  std::vector<Term> arguments;
+  core::SourceLocation location;
+};
+
+/// A task network: subtasks with ordering constraints, as in a method body or the problem's :htn.
+struct TaskNetwork {
+  std::vector<Variable> variables;  ///< the network's parameters, then quantified variables
+  std::uint32_t parameter_count = 0;
+  std::vector<Subtask> subtasks;                                   ///< in the order written
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> orderings;  ///< (before, after) subtask indices
+  Formula constraints;  ///< `:constraints`, folded into the method's precondition for methods
+  /// A topological order of the subtasks; when `totally_ordered` it is the only one.
+  std::vector<std::uint32_t> order;
+  bool totally_ordered = true;
+};
+
+struct Method {
+  std::string name;
+  TaskId task = 0;
+  std::vector<Term> task_arguments;
+  Formula precondition;  ///< `:precondition` and `:constraints` together
+  TaskNetwork network;   ///< its variables are the method's variables
+  core::SourceLocation location;
+};
+
+struct Domain {
+  std::string name;
+  std::string file;
+  std::vector<std::string> requirements;
+  std::vector<Type> types;        ///< types[0] is `object`
+  std::vector<Object> constants;  ///< the first objects of every problem
+  std::vector<Predicate> predicates;
+  std::vector<Task> tasks;
+  std::vector<Action> actions;
+  std::vector<Method> methods;
+  core::SourceLocation location;
+
+  std::optional<TypeId> find_type(std::string_view wanted) const;
+  std::optional<PredicateId> find_predicate(std::string_view wanted) const;
+  std::optional<TaskId> find_task(std::string_view wanted) const;
+  std::optional<MethodId> find_method(std::string_view wanted) const;
+  /// Whether `type` is `ancestor` or one of its (transitive) subtypes.
+  bool is_subtype(TypeId type, TypeId ancestor) const;
+
+  // Name indexes, filled by the reader.
+  std::unordered_map<std::string, TypeId> type_index;
+  std::unordered_map<std::string, PredicateId> predicate_index;
+  std::unordered_map<std::string, TaskId> task_index;
+  std::unordered_map<std::string, MethodId> method_index;
+};
+
+struct GroundAtom {
+  PredicateId predicate = 0;
+  std::vector<ObjectId> arguments;
+  friend bool operator==(const GroundAtom&, const GroundAtom&) = default;
+};
+
+struct Problem {
+  std::string name;
+  std::string file;
+  std::string domain_name;
+  std::vector<Object> objects;  ///< the domain's constants first, then the problem's objects
+  std::vector<GroundAtom> init;
+  std::optional<TaskNetwork> initial_network;  ///< absent when the problem has no :htn
+  Formula goal;                                ///< Kind::True when there is no :goal
+  std::vector<Variable> goal_variables;        ///< variables bound by quantifiers in the goal
+  core::SourceLocation location;
+
+  std::optional<ObjectId> find_object(std::string_view wanted) const;
+  std::unordered_map<std::string, ObjectId> object_index;
+};
+
+/// Whether object o is of type t (one of its declared types is t or a subtype of t).
+bool has_type(const Domain& domain, const Problem& problem, ObjectId o, TypeId t);
+
+/// The objects of type t, in id order.
+std::vector<ObjectId> objects_of_type(const Domain& domain, const Problem& problem, TypeId t);
+
+}  // namespace saphari::htn

@@ -1,0 +1,952 @@
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <functional>
+#include <set>
+
+#include "saphari/core/atomic_file.hpp"
+#include "saphari/htn/hddl.hpp"
+#include "sexpr.hpp"
+
+namespace saphari::htn {
+namespace {
+
+using detail::SExpr;
+
+std::string lowercase(std::string_view text) {
+  std::string result(text);
+  std::transform(result.begin(), result.end(), result.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return result;
+}
+
+bool is_keyword(const SExpr& e, std::string_view keyword) { return e.is_atom() && lowercase(e.text) == keyword; }
+
+// Levenshtein distance, for "did you mean" hints on misspelt names.
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+template <typename Map>
+std::string suggestion(const Map& names, std::string_view wanted) {
+  std::string best;
+  std::size_t best_distance = std::max<std::size_t>(2, wanted.size() / 3) + 1;
+  for (const auto& [name, id] : names) {
+    std::size_t distance = edit_distance(lowercase(name), lowercase(wanted));
+    if (distance < best_distance || (distance == best_distance && !best.empty() && name < best)) {
+      best_distance = distance;
+      best = name;
+    }
+  }
+  return best.empty() ? std::string() : fmt::format(" (did you mean '{}'?)", best);
+}
+
+// The state shared by the domain and problem readers: the file name for diagnostics and helpers to check
+// the shape of expressions.
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  core::SourceLocation where(const SExpr& e) const { return {file_, e.line, e.column}; }
+
+  [[noreturn]] void fail(const SExpr& e, const std::string& message) const {
+    throw core::InputError(where(e), message);
+  }
+
+  const SExpr& expect_list(const SExpr& e, std::string_view what) const {
+    if (!e.is_list) fail(e, fmt::format("expected {}, found '{}'", what, e.text));
+    return e;
+  }
+
+  std::string_view expect_name(const SExpr& e, std::string_view what) const {
+    if (e.is_list) fail(e, fmt::format("expected {}, found a list", what));
+    if (e.text.empty() || e.text[0] == '?' || e.text[0] == ':') {
+      fail(e, fmt::format("expected {}, found '{}'", what, e.text));
+    }
+    return e.text;
+  }
+
+  // The position just after the last element of a list, for "missing ..." errors.
+  const SExpr& last_or_self(const SExpr& list) const { return list.items.empty() ? list : list.items.back(); }
+
+  const std::string& file() const { return file_; }
+
+ protected:
+  std::string file_;
+};
+
+// Parses `a b - t c - (either t1 t2) d` into (name-expression, types) pairs; untyped names get `object`.
+struct TypedName {
+  const SExpr* name;
+  std::vector<TypeId> types;
+};
+
+class DomainReader : public Reader {
+ public:
+  DomainReader(std::string file, Domain& domain) : Reader(std::move(file)), domain_(domain) {}
+
+  void read(const std::vector<SExpr>& top) {
+    if (top.size() > 1) fail(top[1], "unexpected text after the domain definition");
+    const SExpr& define = top[0];
+    if (!define.is_list || define.items.empty() || !is_keyword(define.items[0], "define")) {
+      fail(define, "expected '(define (domain NAME) ...)'");
+    }
+    domain_.file = file_;
+    domain_.location = where(define);
+    if (define.items.size() < 2 || !define.items[1].is_list || define.items[1].items.size() != 2 ||
+        !is_keyword(define.items[1].items[0], "domain")) {
+      fail(define.items.size() < 2 ? define : define.items[1], "expected '(domain NAME)' after 'define'");
+    }
+    domain_.name = std::string(expect_name(define.items[1].items[1], "a domain name"));
+    add_type("object", where(define));
+
+    // Declarations first, so that a section may use names declared further down.
+    std::vector<const SExpr*> tasks, actions, methods, types;
+    for (std::size_t i = 2; i < define.items.size(); ++i) {
+      const SExpr& section = define.items[i];
+      if (!section.is_list || section.items.empty() || !section.items[0].is_atom()) {
+        fail(section, "expected a section such as '(:predicates ...)'");
+      }
+      std::string keyword = lowercase(section.items[0].text);
+      if (keyword == ":requirements") {
+        read_requirements(section);
+      } else if (keyword == ":types") {
+        types.push_back(&section);
+      } else if (keyword == ":constants" || keyword == ":predicates" || keyword == ":task" || keyword == ":action" ||
+                 keyword == ":method") {
+        if (keyword == ":constants") constants_.push_back(&section);
+        if (keyword == ":predicates") predicates_.push_back(&section);
+        if (keyword == ":task") tasks.push_back(&section);
+        if (keyword == ":action") actions.push_back(&section);
+        if (keyword == ":method") methods.push_back(&section);
+      } else {
+        fail(section.items[0], fmt::format("unknown domain section '{}'", section.items[0].text));
+      }
+    }
+    for (const SExpr* section : types) read_types(*section);
+    check_type_cycles();
+    for (const SExpr* section : constants_) read_constants(*section);
+    for (const SExpr* section : predicates_) read_predicates(*section);
+    for (const SExpr* section : tasks) declare_task(*section);
+    for (const SExpr* section : actions) declare_action(*section);
+    for (std::size_t i = 0; i < actions.size(); ++i) read_action_body(*actions[i], static_cast<ActionId>(i));
+    for (const SExpr* section : methods) read_method(*section);
+  }
+
+  // ---- shared with the problem reader -------------------------------------------------------------
+
+  TypeId resolve_type(const SExpr& e) {
+    if (e.is_list) {
+      if (e.items.size() < 2 || !is_keyword(e.items[0], "either")) fail(e, "expected a type or '(either TYPE ...)'");
+      return either_type(e);
+    }
+    auto found = domain_.find_type(e.text);
+    if (!found) fail(e, fmt::format("unknown type '{}'{}", e.text, suggestion(domain_.type_index, e.text)));
+    return *found;
+  }
+
+  std::vector<TypedName> typed_list(const SExpr& list, bool variables) {
+    std::vector<TypedName> result;
+    std::size_t untyped_from = 0;
+    for (std::size_t i = 0; i < list.items.size(); ++i) {
+      const SExpr& item = list.items[i];
+      if (item.is_atom() && item.text == "-") {
+        if (i + 1 >= list.items.size()) fail(item, "expected a type after '-'");
+        if (untyped_from == result.size()) fail(item, "'-' must follow at least one name");
+        const SExpr& type_expr = list.items[i + 1];
+        std::vector<TypeId> types;
+        if (!variables && type_expr.is_list && type_expr.items.size() >= 2 &&
+            is_keyword(type_expr.items[0], "either")) {
+          // An object of `(either a b)` is simply of both types.
+          for (std::size_t k = 1; k < type_expr.items.size(); ++k) types.push_back(resolve_type(type_expr.items[k]));
+        } else {
+          types.push_back(resolve_type(type_expr));
+        }
+        for (std::size_t k = untyped_from; k < result.size(); ++k) result[k].types = types;
+        untyped_from = result.size();
+        ++i;
+        continue;
+      }
+      if (item.is_list) fail(item, variables ? "expected a variable such as '?x'" : "expected a name");
+      if (variables && item.text[0] != '?')
+        fail(item, fmt::format("expected a variable such as '?x', found '{}'", item.text));
+      if (!variables) expect_name(item, "a name");
+      result.push_back({&item, {}});
+    }
+    for (std::size_t k = untyped_from; k < result.size(); ++k) result[k].types = {0};
+    return result;
+  }
+
+  Domain& domain() { return domain_; }
+  // Set while reading a problem: the domain must then stay as it is (see ProblemReader).
+  bool frozen_ = false;
+
+ private:
+  void read_requirements(const SExpr& section) {
+    static const std::set<std::string> known = {":strips",
+                                                ":typing",
+                                                ":negative-preconditions",
+                                                ":disjunctive-preconditions",
+                                                ":equality",
+                                                ":existential-preconditions",
+                                                ":universal-preconditions",
+                                                ":quantified-preconditions",
+                                                ":conditional-effects",
+                                                ":adl",
+                                                ":hierarchy",
+                                                ":method-preconditions",
+                                                ":htn-method-prec",
+                                                ":action-costs",
+                                                ":total-order",
+                                                ":htn"};
+    for (std::size_t i = 1; i < section.items.size(); ++i) {
+      const SExpr& item = section.items[i];
+      if (item.is_list || !known.contains(lowercase(item.text))) {
+        fail(item, fmt::format("unknown requirement '{}'", item.is_list ? "(...)" : std::string(item.text)));
+      }
+      domain_.requirements.push_back(lowercase(item.text));
+    }
+  }
+
+  TypeId add_type(std::string_view name, core::SourceLocation location) {
+    if (auto found = domain_.find_type(name)) return *found;
+    auto id = static_cast<TypeId>(domain_.types.size());
+    domain_.types.push_back({std::string(name), {}, std::move(location)});
+    domain_.type_index.emplace(std::string(name), id);
+    return id;
+  }
+
+  // `(either a b)` becomes a type of its own whose members are the members of a and b: it is made a
+  // supertype of each.
+  TypeId either_type(const SExpr& e) {
+    std::vector<TypeId> members;
+    std::string name = "(either";
+    for (std::size_t i = 1; i < e.items.size(); ++i) {
+      TypeId member = resolve_type(e.items[i]);
+      members.push_back(member);
+      name += " " + domain_.types[member].name;
+    }
+    name += ")";
+    bool is_new = !domain_.find_type(name);
+    if (is_new && frozen_)
+      fail(e, fmt::format("type '{}' is not used in the domain, so a problem cannot use it", name));
+    TypeId id = add_type(name, where(e));
+    if (is_new) {
+      domain_.types[id].parents.push_back(0);
+      for (TypeId member : members) domain_.types[member].parents.push_back(id);
+    }
+    return id;
+  }
+
+  void read_types(const SExpr& section) {
+    // A type named only as a parent is declared by that use, as planners commonly accept.
+    std::vector<std::pair<const SExpr*, const SExpr*>> declarations;  // (name, parent or null)
+    std::size_t pending = 0;
+    for (std::size_t i = 1; i < section.items.size(); ++i) {
+      const SExpr& item = section.items[i];
+      if (item.is_atom() && item.text == "-") {
+        if (i + 1 >= section.items.size()) fail(item, "expected a type after '-'");
+        if (pending == declarations.size()) fail(item, "'-' must follow at least one type name");
+        for (std::size_t k = pending; k < declarations.size(); ++k) declarations[k].second = &section.items[i + 1];
+        pending = declarations.size();
+        ++i;
+        continue;
+      }
+      expect_name(item, "a type name");
+      declarations.push_back({&item, nullptr});
+    }
+    for (auto& [name, parent] : declarations) add_type(name->text, where(*name));
+    for (auto& [name, parent] : declarations) {
+      TypeId child = *domain_.find_type(name->text);
+      if (parent == nullptr) {
+        if (child != 0 && domain_.types[child].parents.empty()) domain_.types[child].parents.push_back(0);
+        continue;
+      }
+      std::vector<TypeId> parents;
+      if (parent->is_list) {
+        if (parent->items.size() < 2 || !is_keyword(parent->items[0], "either")) {
+          fail(*parent, "expected a type or '(either TYPE ...)'");
+        }
+        for (std::size_t k = 1; k < parent->items.size(); ++k) {
+          parents.push_back(add_type(expect_name(parent->items[k], "a type name"), where(parent->items[k])));
+        }
+      } else {
+        parents.push_back(add_type(expect_name(*parent, "a type name"), where(*parent)));
+      }
+      for (TypeId p : parents) {
+        if (p == child) fail(*name, fmt::format("type '{}' is declared as its own subtype", name->text));
+        auto& list = domain_.types[child].parents;
+        list.erase(std::remove(list.begin(), list.end(), TypeId{0}), list.end());
+        if (std::find(list.begin(), list.end(), p) == list.end()) list.push_back(p);
+      }
+    }
+    for (TypeId t = 1; t < domain_.types.size(); ++t) {
+      if (domain_.types[t].parents.empty()) domain_.types[t].parents.push_back(0);
+    }
+  }
+
+  void check_type_cycles() {
+    // Depth-first search with colours; a back edge is a cycle in the hierarchy.
+    std::vector<int> colour(domain_.types.size(), 0);
+    std::function<void(TypeId)> visit = [&](TypeId t) {
+      colour[t] = 1;
+      for (TypeId p : domain_.types[t].parents) {
+        if (colour[p] == 1) {
+          throw core::InputError(domain_.types[t].location,
+                                 fmt::format("type '{}' is its own ancestor", domain_.types[t].name));
+        }
+        if (colour[p] == 0) visit(p);
+      }
+      colour[t] = 2;
+    };
+    for (TypeId t = 0; t < domain_.types.size(); ++t) {
+      if (colour[t] == 0) visit(t);
+    }
+  }
+
+  void read_constants(const SExpr& section) {
+    SExpr rest = section;
+    rest.items.erase(rest.items.begin());
+    for (TypedName& typed : typed_list(rest, false)) {
+      std::string name(typed.name->text);
+      if (constant_index_.contains(name)) fail(*typed.name, fmt::format("constant '{}' is declared twice", name));
+      constant_index_.emplace(name, static_cast<ObjectId>(domain_.constants.size()));
+      domain_.constants.push_back({name, typed.types, where(*typed.name)});
+    }
+  }
+
+  void read_predicates(const SExpr& section) {
+    for (std::size_t i = 1; i < section.items.size(); ++i) {
+      const SExpr& declaration = expect_list(section.items[i], "a predicate declaration '(name ?x - type ...)'");
+      if (declaration.items.empty()) fail(declaration, "empty predicate declaration");
+      std::string name(expect_name(declaration.items[0], "a predicate name"));
+      if (domain_.find_predicate(name))
+        fail(declaration.items[0], fmt::format("predicate '{}' is declared twice", name));
+      SExpr parameters = declaration;
+      parameters.items.erase(parameters.items.begin());
+      Predicate predicate{name, {}, where(declaration.items[0])};
+      for (TypedName& typed : typed_list(parameters, true)) predicate.parameter_types.push_back(typed.types[0]);
+      domain_.predicate_index.emplace(name, static_cast<PredicateId>(domain_.predicates.size()));
+      domain_.predicates.push_back(std::move(predicate));
+    }
+  }
+
+  // Reads `:key value` pairs of a task, action or method; `allowed` lists the keys it may have.
+  std::unordered_map<std::string, const SExpr*> keyed_fields(const SExpr& section, std::size_t first,
+                                                             const std::set<std::string>& allowed,
+                                                             std::string_view what) {
+    std::unordered_map<std::string, const SExpr*> fields;
+    for (std::size_t i = first; i < section.items.size(); i += 2) {
+      const SExpr& key = section.items[i];
+      if (!key.is_atom() || key.text.empty() || key.text[0] != ':') {
+        fail(key, fmt::format("expected a keyword such as ':parameters' in {}", what));
+      }
+      std::string keyword = lowercase(key.text);
+      if (!allowed.contains(keyword)) fail(key, fmt::format("unknown keyword '{}' in {}", key.text, what));
+      if (fields.contains(keyword)) fail(key, fmt::format("'{}' given twice in {}", key.text, what));
+      if (i + 1 >= section.items.size()) fail(key, fmt::format("expected a value after '{}'", key.text));
+      fields.emplace(keyword, &section.items[i + 1]);
+    }
+    return fields;
+  }
+
+  std::vector<Variable> parameters_of(const SExpr* parameters) {
+    std::vector<Variable> variables;
+    if (parameters == nullptr) return variables;
+    expect_list(*parameters, "a parameter list '(?x - type ...)'");
+    std::set<std::string_view> seen;
+    for (TypedName& typed : typed_list(*parameters, true)) {
+      if (!seen.insert(typed.name->text).second) {
+        fail(*typed.name, fmt::format("parameter '{}' is declared twice", typed.name->text));
+      }
+      variables.push_back({std::string(typed.name->text), typed.types[0]});
+    }
+    return variables;
+  }
+
+  TaskId add_task(const SExpr& name_expr, std::vector<TypeId> parameter_types, bool primitive, ActionId action) {
+    std::string name(expect_name(name_expr, "a task name"));
+    if (auto existing = domain_.find_task(name)) {
+      throw core::InputError(
+          core::Diagnostic{where(name_expr),
+                           fmt::format("{} '{}' is declared twice", primitive ? "action" : "task", name),
+                           {{domain_.tasks[*existing].location, "first declared here"}}});
+    }
+    auto id = static_cast<TaskId>(domain_.tasks.size());
+    domain_.tasks.push_back({name, std::move(parameter_types), primitive, action, where(name_expr)});
+    domain_.task_index.emplace(name, id);
+    return id;
+  }
+
+  void declare_task(const SExpr& section) {
+    if (section.items.size() < 2) fail(section, "expected a task name after ':task'");
+    auto fields = keyed_fields(section, 2, {":parameters"}, "a task declaration");
+    std::vector<TypeId> types;
+    for (const Variable& v : parameters_of(fields.contains(":parameters") ? fields[":parameters"] : nullptr)) {
+      types.push_back(v.type);
+    }
+    add_task(section.items[1], std::move(types), false, none);
+  }
+
+  void declare_action(const SExpr& section) {
+    if (section.items.size() < 2) fail(section, "expected an action name after ':action'");
+    auto fields = keyed_fields(section, 2, {":parameters", ":precondition", ":effect"}, "an action");
+    Action action;
+    action.name = std::string(expect_name(section.items[1], "an action name"));
+    action.location = where(section.items[1]);
+    action.variables = parameters_of(fields.contains(":parameters") ? fields[":parameters"] : nullptr);
+    action.parameter_count = static_cast<std::uint32_t>(action.variables.size());
+    std::vector<TypeId> types;
+    for (const Variable& v : action.variables) types.push_back(v.type);
+    auto id = static_cast<ActionId>(domain_.actions.size());
+    action.task = add_task(section.items[1], std::move(types), true, id);
+    domain_.actions.push_back(std::move(action));
+  }
+
+  // ---- formulas ------------------------------------------------------------------------------------
+
+  // Variable scopes while reading a schema: names visible now, innermost last.
+  struct Scope {
+    std::vector<Variable>* variables;
+    std::vector<std::pair<std::string, VariableIndex>> visible;
+  };
+
+  std::optional<VariableIndex> lookup(const Scope& scope, std::string_view name) const {
+    for (auto it = scope.visible.rbegin(); it != scope.visible.rend(); ++it) {
+      if (it->first == name) return it->second;
+    }
+    return std::nullopt;
+  }
+
+ public:
+  Term term(const Scope& scope, const SExpr& e) const {
+    if (e.is_list) fail(e, "expected a variable or a constant, found a list");
+    if (e.text[0] == '?') {
+      auto v = lookup(scope, e.text);
+      if (!v) fail(e, fmt::format("unknown variable '{}'", e.text));
+      return Term::variable(*v);
+    }
+    auto found = constant_index_.find(std::string(e.text));
+    if (found == constant_index_.end()) {
+      if (problem_objects_ != nullptr) {
+        auto object = problem_objects_->find(std::string(e.text));
+        if (object != problem_objects_->end()) return Term::object(object->second);
+      }
+      fail(e, fmt::format("unknown constant '{}'{}", e.text, suggestion(constant_index_, e.text)));
+    }
+    return Term::object(found->second);
+  }
+
+  Atom atom(const Scope& scope, const SExpr& e) const {
+    std::string_view name = expect_name(e.items[0], "a predicate name");
+    auto predicate = domain_.find_predicate(name);
+    if (!predicate)
+      fail(e.items[0], fmt::format("unknown predicate '{}'{}", name, suggestion(domain_.predicate_index, name)));
+    const Predicate& declared = domain_.predicates[*predicate];
+    if (e.items.size() - 1 != declared.parameter_types.size()) {
+      throw core::InputError(core::Diagnostic{
+          where(e.items[0]),
+          fmt::format("predicate '{}' takes {} argument{}, given {}", name, declared.parameter_types.size(),
+                      declared.parameter_types.size() == 1 ? "" : "s", e.items.size() - 1),
+          {{declared.location, "declared here"}}});
+    }
+    Atom result{*predicate, {}};
+    for (std::size_t i = 1; i < e.items.size(); ++i) result.arguments.push_back(term(scope, e.items[i]));
+    return result;
+  }
+
+  std::vector<VariableIndex> bind(Scope& scope, const SExpr& list) {
+    expect_list(list, "a variable list '(?x - type ...)'");
+    std::vector<VariableIndex> bound;
+    for (TypedName& typed : typed_list(list, true)) {
+      auto index = static_cast<VariableIndex>(scope.variables->size());
+      scope.variables->push_back({std::string(typed.name->text), typed.types[0]});
+      scope.visible.emplace_back(std::string(typed.name->text), index);
+      bound.push_back(index);
+    }
+    return bound;
+  }
+
+  Formula formula(Scope& scope, const SExpr& e, std::size_t depth = 0) {
+    Formula f;
+    f.location = where(e);
+    if (depth > detail::max_nesting) fail(e, "formula nested too deeply");
+    expect_list(e, "a formula in parentheses");
+    if (e.items.empty()) return f;  // `()` is true
+    if (e.items[0].is_list) fail(e.items[0], "expected a predicate or a connective such as 'and'");
+    std::string head = lowercase(e.items[0].text);
+    auto arity = [&](std::size_t n) {
+      if (e.items.size() != n + 1)
+        fail(e, fmt::format("'{}' takes {} argument{}", e.items[0].text, n, n == 1 ? "" : "s"));
+    };
+    if (head == "and" || head == "or") {
+      f.kind = head == "and" ? Formula::Kind::And : Formula::Kind::Or;
+      for (std::size_t i = 1; i < e.items.size(); ++i) f.children.push_back(formula(scope, e.items[i], depth + 1));
+    } else if (head == "not") {
+      arity(1);
+      f.kind = Formula::Kind::Not;
+      f.children.push_back(formula(scope, e.items[1], depth + 1));
+    } else if (head == "imply") {
+      arity(2);
+      f.kind = Formula::Kind::Imply;
+      f.children.push_back(formula(scope, e.items[1], depth + 1));
+      f.children.push_back(formula(scope, e.items[2], depth + 1));
+    } else if (head == "forall" || head == "exists") {
+      arity(2);
+      f.kind = head == "forall" ? Formula::Kind::Forall : Formula::Kind::Exists;
+      std::size_t visible = scope.visible.size();
+      f.bound = bind(scope, e.items[1]);
+      f.children.push_back(formula(scope, e.items[2], depth + 1));
+      scope.visible.resize(visible);
+    } else if (head == "=") {
+      arity(2);
+      f.kind = Formula::Kind::Equal;
+      f.left = term(scope, e.items[1]);
+      f.right = term(scope, e.items[2]);
+    } else if (head == "sortof") {
+      // `(sortof ?x - T)`: ?x must be of type T; the reader narrows the variable's type.
+      if (e.items.size() != 4 || !e.items[1].is_atom() || e.items[1].text[0] != '?' || !is_keyword(e.items[2], "-")) {
+        fail(e, "expected '(sortof ?x - TYPE)'");
+      }
+      Term t = term(scope, e.items[1]);
+      TypeId type = resolve_type(e.items[3]);
+      Variable& v = (*scope.variables)[t.index];
+      if (domain_.is_subtype(type, v.type))
+        v.type = type;
+      else if (!domain_.is_subtype(v.type, type))
+        v.type = type;
+    } else {
+      f.kind = Formula::Kind::Atom;
+      f.atom = atom(scope, e);
+    }
+    return f;
+  }
+
+  void effects(Scope& scope, const SExpr& e, std::vector<VariableIndex> bound, const Formula& condition,
+               std::vector<Effect>& out, std::size_t depth = 0) {
+    if (depth > detail::max_nesting) fail(e, "effect nested too deeply");
+    expect_list(e, "an effect in parentheses");
+    if (e.items.empty()) return;
+    if (e.items[0].is_list) fail(e.items[0], "expected a predicate or 'and', 'not', 'forall', 'when'");
+    std::string head = lowercase(e.items[0].text);
+    if (head == "and") {
+      for (std::size_t i = 1; i < e.items.size(); ++i) effects(scope, e.items[i], bound, condition, out, depth + 1);
+    } else if (head == "not") {
+      if (e.items.size() != 2) fail(e, "'not' takes 1 argument");
+      const SExpr& inner = expect_list(e.items[1], "an atom after 'not'");
+      if (inner.items.empty()) fail(inner, "expected an atom after 'not'");
+      out.push_back({bound, condition, atom(scope, inner), true});
+    } else if (head == "forall") {
+      if (e.items.size() != 3) fail(e, "'forall' takes 2 arguments");
+      std::size_t visible = scope.visible.size();
+      for (VariableIndex v : bind(scope, e.items[1])) bound.push_back(v);
+      effects(scope, e.items[2], bound, condition, out, depth + 1);
+      scope.visible.resize(visible);
+    } else if (head == "when") {
+      if (e.items.size() != 3) fail(e, "'when' takes 2 arguments");
+      Formula inner = formula(scope, e.items[1]);
+      if (condition.kind != Formula::Kind::True) {
+        Formula both;
+        both.kind = Formula::Kind::And;
+        both.location = inner.location;
+        both.children = {condition, std::move(inner)};
+        inner = std::move(both);
+      }
+      effects(scope, e.items[2], bound, inner, out, depth + 1);
+    } else if (head == "increase" || head == "decrease" || head == "assign") {
+      fail(e.items[0], fmt::format("numeric effect '{}' is not supported", e.items[0].text));
+    } else {
+      out.push_back({bound, condition, atom(scope, e), false});
+    }
+  }
+
+  Scope scope_for(std::vector<Variable>& variables) {
+    Scope scope{&variables, {}};
+    for (VariableIndex i = 0; i < variables.size(); ++i) scope.visible.emplace_back(variables[i].name, i);
+    return scope;
+  }
+
+ private:
+  void read_action_body(const SExpr& section, ActionId id) {
+    auto fields = keyed_fields(section, 2, {":parameters", ":precondition", ":effect"}, "an action");
+    Action& action = domain_.actions[id];
+    Scope scope = scope_for(action.variables);
+    if (fields.contains(":precondition")) action.precondition = formula(scope, *fields[":precondition"]);
+    if (fields.contains(":effect")) effects(scope, *fields[":effect"], {}, Formula{}, action.effects);
+  }
+
+ public:
+  // Reads `(task args)` as a subtask or a method's task.
+  Subtask subtask(const Scope& scope, const SExpr& e, std::string label) const {
+    expect_list(e, "a task '(name args...)'");
+    if (e.items.empty()) fail(e, "expected a task '(name args...)'");
+    std::string_view name = expect_name(e.items[0], "a task name");
+    auto task = domain_.find_task(name);
+    if (!task) fail(e.items[0], fmt::format("unknown task '{}'{}", name, suggestion(domain_.task_index, name)));
+    const Task& declared = domain_.tasks[*task];
+    if (e.items.size() - 1 != declared.parameter_types.size()) {
+      throw core::InputError(
+          core::Diagnostic{where(e.items[0]),
+                           fmt::format("task '{}' takes {} argument{}, given {}", name, declared.parameter_types.size(),
+                                       declared.parameter_types.size() == 1 ? "" : "s", e.items.size() - 1),
+                           {{declared.location, "declared here"}}});
+    }
+    Subtask result{std::move(label), *task, {}, where(e)};
+    for (std::size_t i = 1; i < e.items.size(); ++i) result.arguments.push_back(term(scope, e.items[i]));
+    return result;
+  }
+
+  // Reads the subtask and ordering fields of a method or of the problem's :htn into network.
+  void task_network(Scope& scope, const std::unordered_map<std::string, const SExpr*>& fields, TaskNetwork& network,
+                    const SExpr& owner) {
+    const SExpr* subtasks = nullptr;
+    bool ordered = false;
+    for (const char* key : {":subtasks", ":tasks", ":ordered-subtasks", ":ordered-tasks"}) {
+      auto found = fields.find(key);
+      if (found == fields.end()) continue;
+      if (subtasks != nullptr) fail(*found->second, "a task network has one list of subtasks");
+      subtasks = found->second;
+      ordered = std::string_view(key).starts_with(":ordered");
+    }
+    std::unordered_map<std::string, std::uint32_t> labels;
+    if (subtasks != nullptr) {
+      expect_list(*subtasks, "a list of subtasks");
+      std::vector<const SExpr*> entries;
+      if (!subtasks->items.empty() && is_keyword(subtasks->items[0], "and")) {
+        for (std::size_t i = 1; i < subtasks->items.size(); ++i) entries.push_back(&subtasks->items[i]);
+      } else if (!subtasks->items.empty()) {
+        entries.push_back(subtasks);
+      }
+      for (const SExpr* entry : entries) {
+        expect_list(*entry, "a subtask '(id (task args))' or '(task args)'");
+        bool labelled = entry->items.size() == 2 && entry->items[0].is_atom() && entry->items[1].is_list;
+        std::string label = labelled ? std::string(entry->items[0].text) : std::string();
+        if (labelled && !labels.emplace(label, static_cast<std::uint32_t>(network.subtasks.size())).second) {
+          fail(entry->items[0], fmt::format("subtask id '{}' is used twice", label));
+        }
+        network.subtasks.push_back(subtask(scope, labelled ? entry->items[1] : *entry, label));
+      }
+    }
+    auto n = static_cast<std::uint32_t>(network.subtasks.size());
+    if (ordered) {
+      for (std::uint32_t i = 0; i + 1 < n; ++i) network.orderings.emplace_back(i, i + 1);
+    }
+    if (auto found = fields.find(":ordering"); found != fields.end()) {
+      if (ordered) fail(*found->second, "':ordering' cannot be combined with ordered subtasks");
+      read_orderings(*found->second, labels, network);
+    }
+    if (auto found = fields.find(":constraints"); found != fields.end()) {
+      network.constraints = formula(scope, *found->second);
+    }
+    order_network(network, owner);
+  }
+
+ private:
+  void read_orderings(const SExpr& e, const std::unordered_map<std::string, std::uint32_t>& labels,
+                      TaskNetwork& network) {
+    expect_list(e, "ordering constraints '(and (< id1 id2) ...)'");
+    std::vector<const SExpr*> entries;
+    if (!e.items.empty() && is_keyword(e.items[0], "and")) {
+      for (std::size_t i = 1; i < e.items.size(); ++i) entries.push_back(&e.items[i]);
+    } else if (!e.items.empty()) {
+      entries.push_back(&e);
+    }
+    auto label = [&](const SExpr& id) {
+      if (id.is_list) fail(id, "expected a subtask id");
+      auto found = labels.find(std::string(id.text));
+      if (found == labels.end()) fail(id, fmt::format("unknown subtask id '{}'", id.text));
+      return found->second;
+    };
+    for (const SExpr* entry : entries) {
+      expect_list(*entry, "an ordering constraint '(< id1 id2)'");
+      if (entry->items.size() != 3 || !entry->items[0].is_atom() ||
+          (entry->items[0].text != "<" && entry->items[0].text != ">")) {
+        fail(*entry, "expected an ordering constraint '(< id1 id2)'");
+      }
+      std::uint32_t a = label(entry->items[1]);
+      std::uint32_t b = label(entry->items[2]);
+      if (entry->items[0].text == ">") std::swap(a, b);
+      if (a == b) fail(*entry, "a subtask cannot be ordered before itself");
+      network.orderings.emplace_back(a, b);
+    }
+  }
+
+  // Kahn's algorithm, taking the lowest ready index first so that the order is deterministic.
+  void order_network(TaskNetwork& network, const SExpr& owner) {
+    auto n = static_cast<std::uint32_t>(network.subtasks.size());
+    std::vector<std::uint32_t> incoming(n, 0);
+    std::vector<std::vector<std::uint32_t>> successors(n);
+    for (auto [a, b] : network.orderings) {
+      successors[a].push_back(b);
+      ++incoming[b];
+    }
+    std::set<std::uint32_t> ready;
+    for (std::uint32_t i = 0; i < n; ++i) {
+      if (incoming[i] == 0) ready.insert(i);
+    }
+    network.order.clear();
+    network.totally_ordered = true;
+    while (!ready.empty()) {
+      if (ready.size() > 1) network.totally_ordered = false;
+      std::uint32_t next = *ready.begin();
+      ready.erase(ready.begin());
+      network.order.push_back(next);
+      for (std::uint32_t s : successors[next]) {
+        if (--incoming[s] == 0) ready.insert(s);
+      }
+    }
+    if (network.order.size() != n) fail(owner, "the ordering constraints form a cycle");
+  }
+
+  void read_method(const SExpr& section) {
+    if (section.items.size() < 2) fail(section, "expected a method name after ':method'");
+    auto fields = keyed_fields(section, 2,
+                               {":parameters", ":task", ":precondition", ":subtasks", ":tasks", ":ordered-subtasks",
+                                ":ordered-tasks", ":ordering", ":constraints"},
+                               "a method");
+    Method method;
+    method.name = std::string(expect_name(section.items[1], "a method name"));
+    method.location = where(section.items[1]);
+    if (domain_.find_method(method.name))
+      fail(section.items[1], fmt::format("method '{}' is declared twice", method.name));
+    method.network.variables = parameters_of(fields.contains(":parameters") ? fields[":parameters"] : nullptr);
+    method.network.parameter_count = static_cast<std::uint32_t>(method.network.variables.size());
+    Scope scope = scope_for(method.network.variables);
+    if (!fields.contains(":task")) fail(section.items[1], fmt::format("method '{}' has no ':task'", method.name));
+    const SExpr& task_expr = *fields[":task"];
+    if (task_expr.is_list && !task_expr.items.empty() && task_expr.items[0].is_atom()) {
+      auto task = domain_.find_task(task_expr.items[0].text);
+      if (!task) {
+        fail(task_expr.items[0],
+             fmt::format("method '{}' is for unknown task '{}'{}", method.name, task_expr.items[0].text,
+                         suggestion(domain_.task_index, task_expr.items[0].text)));
+      }
+      if (domain_.tasks[*task].primitive) {
+        fail(task_expr.items[0],
+             fmt::format("method '{}' decomposes '{}', which is an action", method.name, task_expr.items[0].text));
+      }
+    }
+    Subtask task = subtask(scope, task_expr, "");
+    method.task = task.task;
+    method.task_arguments = std::move(task.arguments);
+    if (fields.contains(":precondition")) method.precondition = formula(scope, *fields[":precondition"]);
+    task_network(scope, fields, method.network, section.items[1]);
+    if (method.network.constraints.kind != Formula::Kind::True) {
+      if (method.precondition.kind == Formula::Kind::True) {
+        method.precondition = method.network.constraints;
+      } else {
+        Formula both;
+        both.kind = Formula::Kind::And;
+        both.location = method.precondition.location;
+        both.children = {method.precondition, method.network.constraints};
+        method.precondition = std::move(both);
+      }
+      method.network.constraints = Formula{};
+    }
+    domain_.method_index.emplace(method.name, static_cast<MethodId>(domain_.methods.size()));
+    domain_.methods.push_back(std::move(method));
+  }
+
+  Domain& domain_;
+  std::vector<const SExpr*> constants_, predicates_;
+  std::unordered_map<std::string, ObjectId> constant_index_;
+
+ public:
+  // Set while reading a problem, so that terms may name the problem's objects.
+  const std::unordered_map<std::string, ObjectId>* problem_objects_ = nullptr;
+  void index_constants() {
+    for (ObjectId i = 0; i < domain_.constants.size(); ++i) constant_index_.emplace(domain_.constants[i].name, i);
+  }
+};
+
+class ProblemReader : public Reader {
+ public:
+  // The term reader is the domain reader, frozen: with frozen_ set it never changes the domain (a new
+  // `either` type is refused instead), which is what makes the const_cast safe.
+  ProblemReader(std::string file, const Domain& domain, Problem& problem)
+      : Reader(file), domain_(domain), problem_(problem), terms_(std::move(file), const_cast<Domain&>(domain)) {
+    terms_.index_constants();
+    terms_.frozen_ = true;
+  }
+
+  void read(const std::vector<SExpr>& top) {
+    if (top.size() > 1) fail(top[1], "unexpected text after the problem definition");
+    const SExpr& define = top[0];
+    if (!define.is_list || define.items.empty() || !is_keyword(define.items[0], "define")) {
+      fail(define, "expected '(define (problem NAME) ...)'");
+    }
+    problem_.file = file_;
+    problem_.location = where(define);
+    if (define.items.size() < 2 || !define.items[1].is_list || define.items[1].items.size() != 2 ||
+        !is_keyword(define.items[1].items[0], "problem")) {
+      fail(define.items.size() < 2 ? define : define.items[1],
+           is_keyword(define.items.size() >= 2 && define.items[1].is_list && !define.items[1].items.empty()
+                          ? define.items[1].items[0]
+                          : define,
+                      "domain")
+               ? "this is a domain file; expected '(problem NAME)' after 'define'"
+               : "expected '(problem NAME)' after 'define'");
+    }
+    problem_.name = std::string(expect_name(define.items[1].items[1], "a problem name"));
+    for (const Object& constant : domain_.constants) {
+      problem_.object_index.emplace(constant.name, static_cast<ObjectId>(problem_.objects.size()));
+      problem_.objects.push_back(constant);
+    }
+    const SExpr* htn = nullptr;
+    const SExpr* init = nullptr;
+    const SExpr* goal = nullptr;
+    bool has_domain = false;
+    for (std::size_t i = 2; i < define.items.size(); ++i) {
+      const SExpr& section = define.items[i];
+      if (!section.is_list || section.items.empty() || !section.items[0].is_atom()) {
+        fail(section, "expected a section such as '(:objects ...)'");
+      }
+      std::string keyword = lowercase(section.items[0].text);
+      if (keyword == ":domain") {
+        if (section.items.size() != 2) fail(section, "expected '(:domain NAME)'");
+        problem_.domain_name = std::string(expect_name(section.items[1], "a domain name"));
+        if (lowercase(problem_.domain_name) != lowercase(domain_.name)) {
+          throw core::InputError(
+              core::Diagnostic{where(section.items[1]),
+                               fmt::format("problem '{}' is for domain '{}', but the domain read is '{}'",
+                                           problem_.name, problem_.domain_name, domain_.name),
+                               {{domain_.location, fmt::format("domain '{}' defined here", domain_.name)}}});
+        }
+        has_domain = true;
+      } else if (keyword == ":requirements") {
+        continue;
+      } else if (keyword == ":objects") {
+        read_objects(section);
+      } else if (keyword == ":htn") {
+        if (htn != nullptr) fail(section, "the problem has two ':htn' sections");
+        htn = &section;
+      } else if (keyword == ":init") {
+        if (init != nullptr) fail(section, "the problem has two ':init' sections");
+        init = &section;
+      } else if (keyword == ":goal") {
+        if (goal != nullptr) fail(section, "the problem has two ':goal' sections");
+        goal = &section;
+      } else {
+        fail(section.items[0], fmt::format("unknown problem section '{}'", section.items[0].text));
+      }
+    }
+    if (!has_domain) fail(define.items[1], "the problem does not name its domain: expected '(:domain NAME)'");
+    terms_.problem_objects_ = &problem_.object_index;
+    if (init != nullptr) read_init(*init);
+    if (htn != nullptr) read_htn(*htn);
+    if (goal != nullptr) {
+      if (goal->items.size() != 2) fail(*goal, "expected '(:goal FORMULA)'");
+      std::vector<Variable> variables;
+      auto scope = terms_.scope_for(variables);
+      problem_.goal = terms_.formula(scope, goal->items[1]);
+      problem_.goal_variables = std::move(variables);
+    }
+    if (htn == nullptr && goal == nullptr) fail(define, "the problem has neither an ':htn' nor a ':goal'");
+  }
+
+ private:
+  void read_objects(const SExpr& section) {
+    SExpr rest = section;
+    rest.items.erase(rest.items.begin());
+    for (TypedName& typed : terms_.typed_list(rest, false)) {
+      std::string name(typed.name->text);
+      if (auto existing = problem_.object_index.find(name); existing != problem_.object_index.end()) {
+        const Object& first = problem_.objects[existing->second];
+        // Declaring a domain constant again as an object of the same type is common and harmless.
+        if (existing->second < domain_.constants.size()) {
+          for (TypeId t : typed.types) {
+            if (std::find(first.types.begin(), first.types.end(), t) == first.types.end()) {
+              problem_.objects[existing->second].types.push_back(t);
+            }
+          }
+          continue;
+        }
+        throw core::InputError(core::Diagnostic{where(*typed.name),
+                                                fmt::format("object '{}' is declared twice", name),
+                                                {{first.location, "first declared here"}}});
+      }
+      problem_.object_index.emplace(name, static_cast<ObjectId>(problem_.objects.size()));
+      problem_.objects.push_back({name, typed.types, where(*typed.name)});
+    }
+  }
+
+  void read_init(const SExpr& section) {
+    std::vector<Variable> none_variables;
+    auto scope = terms_.scope_for(none_variables);
+    for (std::size_t i = 1; i < section.items.size(); ++i) {
+      const SExpr& fact = expect_list(section.items[i], "a fact '(predicate objects...)'");
+      if (fact.items.empty()) fail(fact, "expected a fact '(predicate objects...)'");
+      if (is_keyword(fact.items[0], "=")) fail(fact.items[0], "numeric fluents in ':init' are not supported");
+      Atom a = terms_.atom(scope, fact);
+      GroundAtom ground{a.predicate, {}};
+      for (const Term& t : a.arguments) ground.arguments.push_back(t.index);
+      problem_.init.push_back(std::move(ground));
+    }
+  }
+
+  void read_htn(const SExpr& section) {
+    std::unordered_map<std::string, const SExpr*> fields;
+    for (std::size_t i = 1; i < section.items.size(); i += 2) {
+      const SExpr& key = section.items[i];
+      static const std::set<std::string> allowed = {":parameters",    ":subtasks", ":tasks",      ":ordered-subtasks",
+                                                    ":ordered-tasks", ":ordering", ":constraints"};
+      if (!key.is_atom() || !allowed.contains(lowercase(key.text))) {
+        fail(key, fmt::format("unknown keyword '{}' in ':htn'", key.is_atom() ? std::string(key.text) : "(...)"));
+      }
+      if (i + 1 >= section.items.size()) fail(key, fmt::format("expected a value after '{}'", key.text));
+      fields.emplace(lowercase(key.text), &section.items[i + 1]);
+    }
+    TaskNetwork network;
+    if (auto found = fields.find(":parameters"); found != fields.end()) {
+      for (TypedName& typed : terms_.typed_list(terms_.expect_list(*found->second, "a parameter list"), true)) {
+        network.variables.push_back({std::string(typed.name->text), typed.types[0]});
+      }
+    }
+    network.parameter_count = static_cast<std::uint32_t>(network.variables.size());
+    auto scope = terms_.scope_for(network.variables);
+    terms_.task_network(scope, fields, network, section);
+    problem_.initial_network = std::move(network);
+  }
+
+  const Domain& domain_;
+  Problem& problem_;
+  DomainReader terms_;
+};
+
+}  // namespace
+
+Domain read_domain(std::string_view text, const std::string& file) {
+  std::vector<SExpr> top = detail::parse_sexprs(text, file);
+  Domain domain;
+  DomainReader reader(file, domain);
+  reader.read(top);
+  return domain;
+}
+
+Problem read_problem(std::string_view text, const std::string& file, const Domain& domain) {
+  std::vector<SExpr> top = detail::parse_sexprs(text, file);
+  Problem problem;
+  ProblemReader reader(file, domain, problem);
+  reader.read(top);
+  return problem;
+}
+
+Domain read_domain_file(const std::string& path) { return read_domain(core::read_text_file(path), path); }
+
+Problem read_problem_file(const std::string& path, const Domain& domain) {
+  return read_problem(core::read_text_file(path), path, domain);
+}
+
+}  // namespace saphari::htn
