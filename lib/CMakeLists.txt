@@ -1,3 +1,6 @@
 # Modules in dependency order: each may use only the ones above it.
-add_subdirectory(core)
-add_subdirectory(htn)
+foreach(module core htn plan hatp)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()

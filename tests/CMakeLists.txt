@@ -1,1 +1,23 @@
+include(GoogleTest)
 
+# Where tests find the project's own inputs, and the benchmark data that lives beside the repository
+# (../shared/benchmarks). Tests that need the latter skip with a message when it is absent.
+set(SAPHARI_SHARED_BENCHMARKS "${CMAKE_SOURCE_DIR}/../shared/benchmarks" CACHE PATH "IPC HDDL and POMDP benchmark data")
+
+# saphari_unit_test(MODULE SOURCES ... DEPENDS ...): one GoogleTest executable per module.
+function(saphari_unit_test module)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
+  set(target ${module}_test)
+  add_executable(${target} ${ARG_SOURCES})
+  target_link_libraries(${target} PRIVATE ${ARG_DEPENDS} saphari_test_support GTest::gtest_main saphari_build_flags)
+  gtest_discover_tests(${target} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_library(saphari_test_support INTERFACE)
+target_include_directories(saphari_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_compile_definitions(saphari_test_support INTERFACE
+  SAPHARI_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  SAPHARI_SHARED_BENCHMARKS="${SAPHARI_SHARED_BENCHMARKS}"
+  SAPHARI_BINARY_DIR="${CMAKE_BINARY_DIR}")
+
+add_subdirectory(unit)

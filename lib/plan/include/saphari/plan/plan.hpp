@@ -1,0 +1,48 @@
+#pragma once
+/// The plan model: what hatp-plan writes and wm-run, the validator and trace-replay read.
+///
+/// A Plan is the primitive actions in execution order, each with an id, and the decomposition that produced
+/// them: the ids of the initial task network's tasks (`root`) and, for every abstract task, the method used
+/// and the ids of its subtasks. This is the content of the competition's plan format (`==>` ... `<==`), so
+/// that an IPC verifier can check what we write. Names are strings, kept exactly as declared in the domain,
+/// so that a plan can be read without the planner's data structures.
+///
+///     plan::Plan plan = plan::read_plan(text, "p01.plan");
+///     plan::ValidationReport report = plan::validate(domain, problem, plan);
+///
+/// The writers, the reader and the validator are in writer.hpp, reader.hpp and validator.hpp.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace saphari::plan {
+
+using StepId = std::uint32_t;
+
+/// One primitive action of the plan.
+struct Action {
+  StepId id = 0;
+  std::string name;
+  std::vector<std::string> arguments;
+};
+
+/// One abstract task of the decomposition and how it was refined.
+struct Decomposition {
+  StepId id = 0;
+  std::string task;
+  std::vector<std::string> arguments;
+  std::string method;
+  std::vector<StepId> subtasks;  ///< ids of actions or of other decompositions, in execution order
+};
+
+struct Plan {
+  std::string domain;           ///< the domain's name
+  std::string problem;          ///< the problem's name
+  std::vector<Action> actions;  ///< in execution order
+  std::vector<StepId> root;     ///< the initial task network's tasks, in execution order
+  std::vector<Decomposition> decompositions;
+  std::uint64_t seed = 0;  ///< written in the header
+};
+
+}  // namespace saphari::plan

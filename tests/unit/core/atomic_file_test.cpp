@@ -1,0 +1,102 @@
+#include "saphari/core/atomic_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "saphari/core/diagnostic.hpp"
+
+namespace saphari::core {
+namespace {
+
+namespace fs = std::filesystem;
+
+class AtomicOutputTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    directory_ = fs::temp_directory_path() /
+                 ("saphari-atomic-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "-" +
+                  ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(directory_);
+    fs::create_directories(directory_);
+  }
+  void TearDown() override { fs::remove_all(directory_); }
+  std::string contents(const fs::path& path) {
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+  }
+  std::size_t files_in_directory() {
+    return static_cast<std::size_t>(std::distance(fs::directory_iterator(directory_), fs::directory_iterator()));
+  }
+  fs::path directory_;
+};
+
+TEST_F(AtomicOutputTest, CommitReplacesTheTargetWhole) {
+  fs::path target = directory_ / "out.plan";
+  std::ofstream(target) << "old";
+  {
+    AtomicOutput out(target.string());
+    out.stream() << "new contents\n";
+    EXPECT_EQ(contents(target), "old") << "the target must not change before commit";
+    out.commit();
+  }
+  EXPECT_EQ(contents(target), "new contents\n");
+  EXPECT_EQ(files_in_directory(), 1u);
+}
+
+TEST_F(AtomicOutputTest, WithoutCommitLeavesNoFileBehind) {
+  fs::path target = directory_ / "out.plan";
+  {
+    AtomicOutput out(target.string());
+    out.stream() << "partial";
+  }
+  EXPECT_FALSE(fs::exists(target));
+  EXPECT_EQ(files_in_directory(), 0u);
+}
+
+TEST_F(AtomicOutputTest, WithoutCommitKeepsTheOldTarget) {
+  fs::path target = directory_ / "out.plan";
+  std::ofstream(target) << "old";
+  {
+    AtomicOutput out(target.string());
+    out.stream() << "partial";
+  }
+  EXPECT_EQ(contents(target), "old");
+}
+
+TEST_F(AtomicOutputTest, MissingDirectoryFailsBeforeAnyWork) {
+  EXPECT_THROW(AtomicOutput((directory_ / "no" / "such" / "out.plan").string()), OutputError);
+}
+
+TEST(ReadTextFile, RejectsABinaryFileWithThePositionOfTheNulByte) {
+  fs::path path = fs::temp_directory_path() / "saphari-binary-input.hddl";
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << "(define\n  (x";
+    out.put('\0');
+  }
+  try {
+    read_text_file(path.string());
+    FAIL() << "a binary file must be rejected";
+  } catch (const InputError& error) {
+    EXPECT_EQ(format(error.diagnostic()), path.string() + ":2:5: error: binary file: NUL byte where text was expected");
+  }
+  fs::remove(path);
+}
+
+TEST(ReadTextFile, ReportsAMissingFile) {
+  try {
+    read_text_file("/nonexistent/saphari.hddl");
+    FAIL();
+  } catch (const InputError& error) {
+    EXPECT_EQ(format(error.diagnostic()),
+              "/nonexistent/saphari.hddl: error: cannot open file: No such file or directory");
+  }
+}
+
+}  // namespace
+}  // namespace saphari::core
