@@ -1,0 +1,660 @@
+// The HDDL reader on the project's own domains (domains/, problems/), on small inline texts for the features
+// those do not use, and on every IPC benchmark pair in ../shared/benchmarks/hddl.
+//
+// Formulas and effects are compared as text written back by the printers below, in HDDL syntax, so that a test
+// reads like the file it checks.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "saphari/core/diagnostic.hpp"
+#include "saphari/htn/hddl.hpp"
+#include "test_paths.hpp"
+
+namespace saphari::htn {
+namespace {
+
+namespace fs = std::filesystem;
+
+// ---- helpers ------------------------------------------------------------------------------------------------
+
+Domain project_domain(const std::string& name) {
+  return read_domain_file(test::source_path("domains/" + name + "/domain.hddl"));
+}
+
+Problem project_problem(const std::string& name, const std::string& problem, const Domain& domain) {
+  return read_problem_file(test::source_path("problems/" + name + "/" + problem + ".hddl"), domain);
+}
+
+// The value of a lookup that must succeed; a failed lookup ends the test with a readable message.
+template <typename T>
+T found(std::optional<T> value, const std::string& what) {
+  if (!value) throw std::runtime_error("not found: " + what);
+  return *value;
+}
+
+const Action& action(const Domain& domain, const std::string& name) {
+  const Task& task = domain.tasks[found(domain.find_task(name), "action " + name)];
+  if (!task.primitive) throw std::runtime_error(name + " is not an action");
+  return domain.actions[task.action];
+}
+
+const Method& method(const Domain& domain, const std::string& name) {
+  return domain.methods[found(domain.find_method(name), "method " + name)];
+}
+
+TypeId type(const Domain& domain, const std::string& name) { return found(domain.find_type(name), "type " + name); }
+
+std::vector<std::string> type_names(const Domain& domain, const std::vector<TypeId>& types) {
+  std::vector<std::string> names;
+  for (TypeId t : types) names.push_back(domain.types[t].name);
+  return names;
+}
+
+// Writes formulas back in HDDL syntax. Object terms are named from `objects`: the domain's constants in a
+// domain, the problem's objects in a problem.
+class Printer {
+ public:
+  Printer(const Domain& domain, const std::vector<Variable>& variables, const std::vector<Object>& objects)
+      : domain_(domain), variables_(variables), objects_(objects) {}
+
+  std::string term(const Term& t) const {
+    return t.is_variable() ? variables_.at(t.index).name : objects_.at(t.index).name;
+  }
+
+  std::string atom(const Atom& a) const {
+    std::string text = "(" + domain_.predicates.at(a.predicate).name;
+    for (const Term& t : a.arguments) text += " " + term(t);
+    return text + ")";
+  }
+
+  std::string bound(const std::vector<VariableIndex>& variables) const {
+    std::string text = "(";
+    for (std::size_t i = 0; i < variables.size(); ++i) {
+      const Variable& v = variables_.at(variables[i]);
+      text += (i == 0 ? "" : " ") + v.name + " - " + domain_.types.at(v.type).name;
+    }
+    return text + ")";
+  }
+
+  std::string formula(const Formula& f) const {
+    switch (f.kind) {
+      case Formula::Kind::True: return "()";
+      case Formula::Kind::Atom: return atom(f.atom);
+      case Formula::Kind::Equal: return "(= " + term(f.left) + " " + term(f.right) + ")";
+      case Formula::Kind::Not: return "(not " + formula(f.children.at(0)) + ")";
+      case Formula::Kind::And: return connective("and", f);
+      case Formula::Kind::Or: return connective("or", f);
+      case Formula::Kind::Imply: return connective("imply", f);
+      case Formula::Kind::Forall: return "(forall " + bound(f.bound) + " " + formula(f.children.at(0)) + ")";
+      case Formula::Kind::Exists: return "(exists " + bound(f.bound) + " " + formula(f.children.at(0)) + ")";
+    }
+    return "?";
+  }
+
+  std::string effect(const Effect& e) const {
+    std::string text = e.negative ? "(not " + atom(e.atom) + ")" : atom(e.atom);
+    if (e.condition.kind != Formula::Kind::True) text = "(when " + formula(e.condition) + " " + text + ")";
+    if (!e.bound.empty()) text = "(forall " + bound(e.bound) + " " + text + ")";
+    return text;
+  }
+
+  std::vector<std::string> effects(const std::vector<Effect>& list) const {
+    std::vector<std::string> texts;
+    for (const Effect& e : list) texts.push_back(effect(e));
+    return texts;
+  }
+
+  std::string subtask(const Subtask& s) const {
+    std::string text = "(" + domain_.tasks.at(s.task).name;
+    for (const Term& t : s.arguments) text += " " + term(t);
+    text += ")";
+    return s.label.empty() ? text : "(" + s.label + " " + text + ")";
+  }
+
+  std::vector<std::string> subtasks(const TaskNetwork& network) const {
+    std::vector<std::string> texts;
+    for (const Subtask& s : network.subtasks) texts.push_back(subtask(s));
+    return texts;
+  }
+
+ private:
+  std::string connective(const std::string& name, const Formula& f) const {
+    std::string text = "(" + name;
+    for (const Formula& child : f.children) text += " " + formula(child);
+    return text + ")";
+  }
+
+  const Domain& domain_;
+  const std::vector<Variable>& variables_;
+  const std::vector<Object>& objects_;
+};
+
+Printer printer(const Domain& domain, const Action& a) { return {domain, a.variables, domain.constants}; }
+Printer printer(const Domain& domain, const Method& m) { return {domain, m.network.variables, domain.constants}; }
+
+using Orderings = std::vector<std::pair<std::uint32_t, std::uint32_t>>;
+
+// A small domain for the features the project's domains do not use: partial order, :constraints, sortof.
+constexpr const char* features_domain = R"((define (domain features)
+  (:requirements :typing :hierarchy :method-preconditions :negative-preconditions :equality
+                 :universal-preconditions :conditional-effects)
+  (:types crate - box
+          box place)
+  (:constants home - place)
+  (:predicates (at ?b - box ?p - place) (open ?b - box) (sealed ?b - box))
+  (:task stack :parameters (?x ?y - box))
+  (:task move-all :parameters ())
+  (:method stack-any-order
+    :parameters (?x ?y - box ?z - box)
+    :task (stack ?x ?y)
+    :subtasks (and (a (seal ?x)) (b (seal ?y)) (c (seal ?z)))
+    :ordering (and (< c a)))
+  (:method stack-reversed
+    :parameters (?x ?y - box)
+    :task (stack ?x ?y)
+    :precondition (open ?x)
+    :subtasks (and (first (seal ?x)) (second (seal ?y)))
+    :ordering (> first second)
+    :constraints (not (= ?x ?y)))
+  (:method stack-crates
+    :parameters (?x ?y - box)
+    :task (stack ?x ?y)
+    :ordered-subtasks (and (seal ?x) (seal ?y))
+    :constraints (and (sortof ?x - crate) (sortof ?y - object)))
+  (:method move-all-home
+    :parameters ()
+    :task (move-all)
+    :ordered-subtasks (gather))
+  (:action seal
+    :parameters (?b - box)
+    :precondition (not (sealed ?b))
+    :effect (sealed ?b))
+  (:action gather
+    :parameters ()
+    :effect (forall (?b - box ?p - place)
+              (when (at ?b ?p)
+                (and (not (at ?b ?p)) (at ?b home)
+                     (when (open ?b) (sealed ?b)))))))
+)";
+
+// ---- project domains and problems ---------------------------------------------------------------------------
+
+TEST(HddlReader, ReadsEveryProjectProblemWithItsDomain) {
+  std::size_t problems = 0;
+  for (const char* name : {"airbus", "transport-mini"}) {
+    Domain domain = project_domain(name);
+    EXPECT_EQ(domain.name, name);
+    std::vector<fs::path> files;
+    for (const auto& entry : fs::directory_iterator(test::source_path(std::string("problems/") + name))) {
+      if (entry.path().extension() == ".hddl") files.push_back(entry.path());
+    }
+    std::sort(files.begin(), files.end());
+    for (const fs::path& file : files) {
+      SCOPED_TRACE(file.string());
+      Problem problem = read_problem_file(file.string(), domain);
+      EXPECT_EQ(problem.domain_name, name);
+      EXPECT_TRUE(problem.initial_network.has_value());
+      EXPECT_NE(problem.goal.kind, Formula::Kind::True);
+      ++problems;
+    }
+  }
+  EXPECT_EQ(problems, 6u);
+}
+
+TEST(HddlReader, KeepsNamesExactlyAsDeclared) {
+  Domain domain = project_domain("transport-mini");
+  Problem problem = project_problem("transport-mini", "p03", domain);
+  ObjectId toulouse = found(problem.find_object("Toulouse"), "Toulouse");
+  EXPECT_EQ(problem.objects[toulouse].name, "Toulouse");
+  EXPECT_FALSE(problem.find_object("toulouse"));
+  EXPECT_FALSE(problem.find_object("TOULOUSE"));
+  EXPECT_EQ(problem.name, "transport-mini-p03");
+  EXPECT_TRUE(domain.find_task("get-to"));
+  EXPECT_TRUE(domain.find_method("deliver-by-truck"));
+  EXPECT_EQ(method(domain, "deliver-by-truck").network.variables[0].name, "?p");
+}
+
+TEST(HddlReader, MatchesKeywordsWithoutRegardToCase) {
+  Domain domain = read_domain(R"((DEFINE (DOMAIN Mixed-Case)
+      (:Requirements :TYPING :Hierarchy)
+      (:TYPES Place)
+      (:PREDICATES (At ?p - Place))
+      (:ACTION Go :PARAMETERS (?p - Place) :EFFECT (AND (At ?p) (NOT (At ?p))))))",
+                              "mixed.hddl");
+  EXPECT_EQ(domain.name, "Mixed-Case");
+  EXPECT_EQ(domain.requirements, (std::vector<std::string>{":typing", ":hierarchy"}));
+  EXPECT_TRUE(domain.find_type("Place"));
+  EXPECT_FALSE(domain.find_type("place"));
+  EXPECT_EQ(printer(domain, action(domain, "Go")).effects(action(domain, "Go").effects),
+            (std::vector<std::string>{"(At ?p)", "(not (At ?p))"}));
+}
+
+TEST(HddlReader, ReadsRequirementsInLowerCase) {
+  Domain domain = project_domain("airbus");
+  EXPECT_EQ(domain.requirements,
+            (std::vector<std::string>{":hierarchy", ":typing", ":negative-preconditions", ":equality",
+                                      ":universal-preconditions", ":existential-preconditions", ":conditional-effects",
+                                      ":method-preconditions"}));
+}
+
+TEST(HddlReader, BuildsTheTypeHierarchy) {
+  Domain domain = project_domain("airbus");
+  ASSERT_FALSE(domain.types.empty());
+  EXPECT_EQ(domain.types[0].name, "object");
+  EXPECT_TRUE(domain.types[0].parents.empty());
+  EXPECT_EQ(type_names(domain, domain.types[type(domain, "robot")].parents), std::vector<std::string>{"agent"});
+  EXPECT_EQ(type_names(domain, domain.types[type(domain, "agent")].parents), std::vector<std::string>{"locatable"});
+  EXPECT_EQ(type_names(domain, domain.types[type(domain, "locatable")].parents), std::vector<std::string>{"object"});
+  EXPECT_EQ(type_names(domain, domain.types[type(domain, "location")].parents), std::vector<std::string>{"object"});
+  EXPECT_TRUE(domain.is_subtype(type(domain, "human"), type(domain, "locatable")));
+  EXPECT_TRUE(domain.is_subtype(type(domain, "bracket"), type(domain, "item")));
+  EXPECT_TRUE(domain.is_subtype(type(domain, "slot"), type(domain, "object")));
+  EXPECT_FALSE(domain.is_subtype(type(domain, "robot"), type(domain, "human")));
+  EXPECT_FALSE(domain.is_subtype(type(domain, "agent"), type(domain, "robot")));
+  EXPECT_FALSE(domain.is_subtype(type(domain, "location"), type(domain, "locatable")));
+
+  Problem problem = project_problem("airbus", "p3", domain);
+  std::vector<std::string> agents;
+  for (ObjectId o : objects_of_type(domain, problem, type(domain, "agent"))) agents.push_back(problem.objects[o].name);
+  EXPECT_EQ(agents, (std::vector<std::string>{"robot1", "human1"}));
+  EXPECT_TRUE(has_type(domain, problem, found(problem.find_object("bracket3"), "bracket3"), type(domain, "item")));
+  EXPECT_FALSE(has_type(domain, problem, found(problem.find_object("shelf"), "shelf"), type(domain, "item")));
+}
+
+TEST(HddlReader, ReadsEitherTypesAsUnions) {
+  Domain domain = project_domain("transport-mini");
+  const Predicate& at = domain.predicates[found(domain.find_predicate("at"), "at")];
+  ASSERT_EQ(at.parameter_types.size(), 2u);
+  TypeId either = at.parameter_types[0];
+  EXPECT_EQ(domain.types[either].name, "(either vehicle parcel)");
+  EXPECT_TRUE(domain.is_subtype(type(domain, "vehicle"), either));
+  EXPECT_TRUE(domain.is_subtype(type(domain, "truck"), either));
+  EXPECT_TRUE(domain.is_subtype(type(domain, "parcel"), either));
+  EXPECT_FALSE(domain.is_subtype(type(domain, "location"), either));
+  EXPECT_FALSE(domain.is_subtype(either, type(domain, "vehicle")));
+
+  Problem problem = project_problem("transport-mini", "p02", domain);
+  std::vector<std::string> members;
+  for (ObjectId o : objects_of_type(domain, problem, either)) members.push_back(problem.objects[o].name);
+  EXPECT_EQ(members, (std::vector<std::string>{"truck1", "parcel1", "parcel2"}));
+
+  // An object declared `- (either a b)` is of both types.
+  Domain features = read_domain(features_domain, "features.hddl");
+  Problem both = read_problem(R"((define (problem p) (:domain features)
+      (:objects thing - (either box place))
+      (:htn :ordered-subtasks (move-all))))",
+                              "p.hddl", features);
+  const Object& thing = both.objects[found(both.find_object("thing"), "thing")];
+  EXPECT_EQ(type_names(features, thing.types), (std::vector<std::string>{"box", "place"}));
+}
+
+TEST(HddlReader, MakesEveryActionAPrimitiveTaskOfTheSameName) {
+  Domain domain = project_domain("airbus");
+  EXPECT_EQ(domain.actions.size(), 9u);
+  EXPECT_EQ(domain.tasks.size(), 19u);
+  for (ActionId a = 0; a < domain.actions.size(); ++a) {
+    const Action& act = domain.actions[a];
+    const Task& task = domain.tasks[act.task];
+    EXPECT_TRUE(task.primitive) << act.name;
+    EXPECT_EQ(task.name, act.name);
+    EXPECT_EQ(task.action, a);
+    ASSERT_EQ(task.parameter_types.size(), act.parameter_count) << act.name;
+    for (std::uint32_t i = 0; i < act.parameter_count; ++i) {
+      EXPECT_EQ(task.parameter_types[i], act.variables[i].type) << act.name;
+    }
+    // The HATP extensions read the actor from the first parameter.
+    ASSERT_GE(act.parameter_count, 1u);
+    EXPECT_TRUE(domain.is_subtype(act.variables[0].type, type(domain, "agent"))) << act.name;
+  }
+  const Task& get = domain.tasks[found(domain.find_task("get"), "get")];
+  EXPECT_FALSE(get.primitive);
+  EXPECT_EQ(get.action, none);
+  EXPECT_EQ(type_names(domain, get.parameter_types), (std::vector<std::string>{"agent", "item"}));
+}
+
+TEST(HddlReader, PutsDomainConstantsFirstAmongProblemObjects) {
+  Domain airbus = project_domain("airbus");
+  ASSERT_EQ(airbus.constants.size(), 1u);
+  EXPECT_EQ(airbus.constants[0].name, "table");
+  Problem p1 = project_problem("airbus", "p1", airbus);
+  ASSERT_EQ(p1.objects.size(), 7u);
+  EXPECT_EQ(p1.objects[0].name, "table");
+  EXPECT_EQ(p1.objects[1].name, "robot1");
+  EXPECT_EQ(found(p1.find_object("table"), "table"), 0u);
+
+  Domain transport = project_domain("transport-mini");
+  Problem p01 = project_problem("transport-mini", "p01", transport);
+  std::vector<std::string> first;
+  for (std::size_t i = 0; i < 5; ++i) first.push_back(p01.objects.at(i).name);
+  EXPECT_EQ(first, (std::vector<std::string>{"cap0", "cap1", "cap2", "cap3", "depot"}));
+
+  // A constant declared again among the objects stays one object.
+  Domain features = read_domain(features_domain, "features.hddl");
+  Problem again = read_problem(R"((define (problem p) (:domain features)
+      (:objects crate1 - crate home - place)
+      (:htn :ordered-subtasks (move-all))))",
+                               "p.hddl", features);
+  EXPECT_EQ(again.objects.size(), 2u);
+  EXPECT_EQ(found(again.find_object("home"), "home"), 0u);
+}
+
+TEST(HddlReader, ResolvesConstantsInDomainFormulas) {
+  Domain domain = read_domain(features_domain, "features.hddl");
+  const Action& gather = action(domain, "gather");
+  std::vector<std::string> effects = printer(domain, gather).effects(gather.effects);
+  ASSERT_EQ(effects.size(), 3u);
+  EXPECT_EQ(effects[1], "(forall (?b - box ?p - place) (when (at ?b ?p) (at ?b home)))");
+  EXPECT_EQ(gather.effects[1].atom.arguments[1], Term::object(0));
+}
+
+TEST(HddlReader, ReadsActionParametersPreconditionsAndEffects) {
+  Domain domain = project_domain("airbus");
+  const Action& move = action(domain, "move");
+  EXPECT_EQ(move.parameter_count, 3u);
+  ASSERT_EQ(move.variables.size(), 3u);
+  EXPECT_EQ(move.variables[1].name, "?from");
+  EXPECT_EQ(domain.types[move.variables[1].type].name, "location");
+  Printer print = printer(domain, move);
+  EXPECT_EQ(print.formula(move.precondition), "(and (at ?a ?from) (reachable ?a ?to) (not (= ?from ?to)))");
+  EXPECT_EQ(print.effects(move.effects), (std::vector<std::string>{"(not (at ?a ?from))", "(at ?a ?to)"}));
+}
+
+TEST(HddlReader, ReadsQuantifiedPreconditions) {
+  Domain domain = project_domain("airbus");
+  const Action& give = action(domain, "give");
+  EXPECT_EQ(printer(domain, give).formula(give.precondition),
+            "(and (holding ?a ?i) (hand-empty ?to) (not (= ?a ?to)) "
+            "(exists (?l - location) (and (at ?a ?l) (at ?to ?l))))");
+  // The quantified variable follows the parameters in the action's variable table.
+  EXPECT_EQ(give.parameter_count, 3u);
+  ASSERT_EQ(give.variables.size(), 4u);
+  EXPECT_EQ(give.variables[3].name, "?l");
+
+  const Action& attach = action(domain, "attach");
+  EXPECT_EQ(printer(domain, attach).formula(attach.precondition),
+            "(and (at ?a ?l) (at ?s ?l) (holding ?a ?b) (glued ?s) "
+            "(forall (?other - bracket) (not (installed ?other ?s))))");
+
+  Domain transport = project_domain("transport-mini");
+  const Action& park = action(transport, "park");
+  EXPECT_EQ(printer(transport, park).formula(park.precondition),
+            "(and (at ?v ?l) (depot ?l) (forall (?p - parcel) (not (in ?p ?v))))");
+}
+
+TEST(HddlReader, NormalisesUniversalAndConditionalEffects) {
+  Domain airbus = project_domain("airbus");
+  const Action& look = action(airbus, "look");
+  EXPECT_EQ(printer(airbus, look).effects(look.effects),
+            (std::vector<std::string>{"(searched ?l)", "(forall (?i - item) (when (at ?i ?l) (located ?i)))"}));
+  ASSERT_EQ(look.effects.size(), 2u);
+  EXPECT_EQ(look.effects[1].bound, std::vector<VariableIndex>{2});
+  EXPECT_TRUE(look.effects[0].bound.empty());
+  EXPECT_EQ(look.effects[0].condition.kind, Formula::Kind::True);
+
+  Domain transport = project_domain("transport-mini");
+  const Action& drop = action(transport, "drop");
+  std::vector<std::string> effects = printer(transport, drop).effects(drop.effects);
+  ASSERT_EQ(effects.size(), 5u);
+  EXPECT_EQ(effects.back(), "(when (destination ?p ?l) (delivered ?p))");
+
+  // Nested and/forall/when become one literal each, with the quantified variables and the conditions joined.
+  Domain features = read_domain(features_domain, "features.hddl");
+  const Action& gather = action(features, "gather");
+  EXPECT_EQ(printer(features, gather).effects(gather.effects),
+            (std::vector<std::string>{
+                "(forall (?b - box ?p - place) (when (at ?b ?p) (not (at ?b ?p))))",
+                "(forall (?b - box ?p - place) (when (at ?b ?p) (at ?b home)))",
+                "(forall (?b - box ?p - place) (when (and (at ?b ?p) (open ?b)) (sealed ?b)))",
+            }));
+}
+
+TEST(HddlReader, ReadsMethodTasksAndParameters) {
+  Domain domain = project_domain("airbus");
+  const Method& receive = method(domain, "get-receive");
+  EXPECT_EQ(domain.tasks[receive.task].name, "get");
+  EXPECT_EQ(receive.task_arguments, (std::vector<Term>{Term::variable(0), Term::variable(1)}));
+  EXPECT_EQ(receive.network.parameter_count, 3u);
+  ASSERT_EQ(receive.network.variables.size(), 3u);
+  EXPECT_EQ(receive.network.variables[2].name, "?other");
+  Printer print = printer(domain, receive);
+  EXPECT_EQ(print.formula(receive.precondition), "(and (not (= ?a ?other)) (not (holding ?a ?obj)))");
+  EXPECT_EQ(print.subtasks(receive.network), (std::vector<std::string>{"(fetch ?other ?obj)", "(bring ?obj ?a)"}));
+  // A method without :precondition has the true one.
+  EXPECT_EQ(method(domain, "get-self").precondition.kind, Formula::Kind::True);
+}
+
+TEST(HddlReader, ReadsOrderedSubtasksAsAChain) {
+  Domain domain = project_domain("airbus");
+  const Method& steps = method(domain, "install-bracket-steps");
+  EXPECT_EQ(printer(domain, steps).subtasks(steps.network),
+            (std::vector<std::string>{"(clean-slot ?s)", "(glue-slot ?s)", "(fix-bracket ?b ?s)"}));
+  EXPECT_EQ(steps.network.orderings, (Orderings{{0, 1}, {1, 2}}));
+  EXPECT_EQ(steps.network.order, (std::vector<std::uint32_t>{0, 1, 2}));
+  EXPECT_TRUE(steps.network.totally_ordered);
+
+  // `()` is an empty network, and a lone subtask needs no `and`.
+  const Method& done = method(domain, "install-bracket-done");
+  EXPECT_TRUE(done.network.subtasks.empty());
+  EXPECT_TRUE(done.network.order.empty());
+  EXPECT_TRUE(done.network.totally_ordered);
+  const Method& self = method(domain, "get-self");
+  EXPECT_EQ(printer(domain, self).subtasks(self.network), std::vector<std::string>{"(fetch ?a ?obj)"});
+}
+
+TEST(HddlReader, ReadsSubtasksWithOrderingConstraints) {
+  Domain domain = project_domain("transport-mini");
+  const Method& deliver = method(domain, "deliver-by-truck");
+  EXPECT_EQ(printer(domain, deliver).subtasks(deliver.network),
+            (std::vector<std::string>{"(drive-there (get-to ?v ?from))", "(pick (load ?v ?from ?p))",
+                                      "(drive-back (get-to ?v ?to))", "(drop-off (unload ?v ?to ?p))"}));
+  EXPECT_EQ(deliver.network.orderings, (Orderings{{0, 1}, {1, 2}, {2, 3}}));
+  EXPECT_EQ(deliver.network.order, (std::vector<std::uint32_t>{0, 1, 2, 3}));
+  EXPECT_TRUE(deliver.network.totally_ordered);
+}
+
+TEST(HddlReader, RecognisesPartiallyOrderedNetworks) {
+  Domain domain = read_domain(features_domain, "features.hddl");
+  const Method& any = method(domain, "stack-any-order");
+  EXPECT_EQ(any.network.orderings, (Orderings{{2, 0}}));
+  // A topological order that takes the lowest ready subtask first.
+  EXPECT_EQ(any.network.order, (std::vector<std::uint32_t>{1, 2, 0}));
+  EXPECT_FALSE(any.network.totally_ordered);
+
+  // `(> first second)` puts second before first.
+  const Method& reversed = method(domain, "stack-reversed");
+  EXPECT_EQ(reversed.network.orderings, (Orderings{{1, 0}}));
+  EXPECT_EQ(reversed.network.order, (std::vector<std::uint32_t>{1, 0}));
+  EXPECT_TRUE(reversed.network.totally_ordered);
+}
+
+TEST(HddlReader, FoldsConstraintsIntoTheMethodPrecondition) {
+  Domain domain = read_domain(features_domain, "features.hddl");
+  const Method& reversed = method(domain, "stack-reversed");
+  EXPECT_EQ(printer(domain, reversed).formula(reversed.precondition), "(and (open ?x) (not (= ?x ?y)))");
+  EXPECT_EQ(reversed.network.constraints.kind, Formula::Kind::True);
+
+  // Without a :precondition the constraints are the precondition; `sortof` itself is true.
+  const Method& crates = method(domain, "stack-crates");
+  EXPECT_EQ(printer(domain, crates).formula(crates.precondition), "(and () ())");
+  EXPECT_EQ(crates.network.constraints.kind, Formula::Kind::True);
+}
+
+TEST(HddlReader, NarrowsVariableTypesWithSortof) {
+  Domain domain = read_domain(features_domain, "features.hddl");
+  const Method& crates = method(domain, "stack-crates");
+  // `(sortof ?x - crate)` narrows ?x from box to crate; `(sortof ?y - object)` would widen ?y and is ignored.
+  EXPECT_EQ(domain.types[crates.network.variables[0].type].name, "crate");
+  EXPECT_EQ(domain.types[crates.network.variables[1].type].name, "box");
+}
+
+TEST(HddlReader, ReadsTheInitialStateAndTaskNetwork) {
+  Domain domain = project_domain("airbus");
+  Problem problem = project_problem("airbus", "p2", domain);
+  EXPECT_EQ(problem.init.size(), 17u);
+  GroundAtom robot_at_table{
+      found(domain.find_predicate("at"), "at"),
+      {found(problem.find_object("robot1"), "robot1"), found(problem.find_object("table"), "table")}};
+  EXPECT_NE(std::find(problem.init.begin(), problem.init.end(), robot_at_table), problem.init.end());
+
+  ASSERT_TRUE(problem.initial_network.has_value());
+  const TaskNetwork& network = *problem.initial_network;
+  EXPECT_EQ(network.parameter_count, 0u);
+  EXPECT_EQ(Printer(domain, network.variables, problem.objects).subtasks(network),
+            (std::vector<std::string>{"(task0 (install-bracket bracket1 slot1))",
+                                      "(task1 (install-bracket bracket2 slot2))"}));
+  EXPECT_EQ(network.orderings, (Orderings{{0, 1}}));
+  EXPECT_TRUE(network.totally_ordered);
+
+  Domain transport = project_domain("transport-mini");
+  Problem p02 = project_problem("transport-mini", "p02", transport);
+  ASSERT_TRUE(p02.initial_network.has_value());
+  EXPECT_EQ(Printer(transport, p02.initial_network->variables, p02.objects).subtasks(*p02.initial_network),
+            (std::vector<std::string>{"(first (deliver parcel1 station))", "(second (deliver parcel2 depot))",
+                                      "(home (return-to-depot truck1))"}));
+  EXPECT_EQ(p02.initial_network->order, (std::vector<std::uint32_t>{0, 1, 2}));
+  EXPECT_TRUE(p02.initial_network->totally_ordered);
+}
+
+TEST(HddlReader, ReadsTheGoal) {
+  Domain domain = project_domain("airbus");
+  Problem p1 = project_problem("airbus", "p1", domain);
+  EXPECT_EQ(Printer(domain, p1.goal_variables, p1.objects).formula(p1.goal), "(installed bracket1 slot1)");
+  Problem p3 = project_problem("airbus", "p3", domain);
+  EXPECT_EQ(Printer(domain, p3.goal_variables, p3.objects).formula(p3.goal),
+            "(and (installed bracket1 slot1) (installed bracket2 slot2) (installed bracket3 slot3))");
+
+  Domain features = read_domain(features_domain, "features.hddl");
+  Problem quantified = read_problem(R"((define (problem p) (:domain features)
+      (:objects crate1 - crate)
+      (:goal (exists (?b - box) (sealed ?b)))))",
+                                    "p.hddl", features);
+  EXPECT_FALSE(quantified.initial_network.has_value());
+  ASSERT_EQ(quantified.goal_variables.size(), 1u);
+  EXPECT_EQ(Printer(features, quantified.goal_variables, quantified.objects).formula(quantified.goal),
+            "(exists (?b - box) (sealed ?b))");
+
+  Problem without = read_problem(R"((define (problem p) (:domain features) (:htn :ordered-subtasks (move-all))))",
+                                 "p.hddl", features);
+  EXPECT_EQ(without.goal.kind, Formula::Kind::True);
+}
+
+TEST(HddlReader, RecordsWhereEachDeclarationIs) {
+  Domain domain = read_domain(features_domain, "features.hddl");
+  const Predicate& open = domain.predicates[found(domain.find_predicate("open"), "open")];
+  EXPECT_EQ(open.location.file, "features.hddl");
+  EXPECT_EQ(open.location.line, 7u);
+  EXPECT_EQ(open.location.column, 42u);
+  const Method& any = method(domain, "stack-any-order");
+  EXPECT_EQ(any.location.line, 10u);
+  EXPECT_EQ(any.location.column, 12u);
+  ASSERT_EQ(any.network.subtasks.size(), 3u);
+  EXPECT_EQ(any.network.subtasks[1].location.line, 13u);
+  EXPECT_EQ(any.network.subtasks[1].location.column, 37u);
+  EXPECT_EQ(action(domain, "gather").location.line, 35u);
+}
+
+// ---- the IPC benchmarks -------------------------------------------------------------------------------------
+
+struct BenchmarkPair {
+  fs::path domain;
+  std::vector<fs::path> problems;
+};
+
+// Pairs every domain with its problems: `X-domain.hddl` with `X.hddl` (Entertainment, feature-tests), otherwise
+// the `domain.hddl` of the folder or of a folder above it with every other file (Woodworking keeps some problems
+// in a subfolder). `plans/` holds reference plans, not HDDL.
+std::vector<BenchmarkPair> benchmark_pairs(const fs::path& root) {
+  std::map<fs::path, BenchmarkPair> pairs;
+  std::vector<fs::path> files;
+  for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator(); ++it) {
+    if (it->is_directory() && it->path().filename() == "plans") {
+      it.disable_recursion_pending();
+    } else if (it->is_regular_file() && it->path().extension() == ".hddl") {
+      files.push_back(it->path());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  auto ends_with = [](const std::string& text, const std::string& suffix) {
+    return text.size() >= suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  for (const fs::path& file : files) {
+    std::string name = file.filename().string();
+    if (name == "domain.hddl" || ends_with(name, "-domain.hddl")) pairs[file].domain = file;
+  }
+  for (const fs::path& file : files) {
+    std::string name = file.filename().string();
+    if (name == "domain.hddl" || ends_with(name, "-domain.hddl")) continue;
+    fs::path own = file.parent_path() / (file.stem().string() + "-domain.hddl");
+    if (pairs.contains(own)) {
+      pairs[own].problems.push_back(file);
+      continue;
+    }
+    for (fs::path folder = file.parent_path();; folder = folder.parent_path()) {
+      if (pairs.contains(folder / "domain.hddl")) {
+        pairs[folder / "domain.hddl"].problems.push_back(file);
+        break;
+      }
+      if (folder == root || !folder.has_parent_path()) {
+        ADD_FAILURE() << "no domain for " << file;
+        break;
+      }
+    }
+  }
+  std::vector<BenchmarkPair> result;
+  for (auto& [path, pair] : pairs) result.push_back(std::move(pair));
+  return result;
+}
+
+TEST(HddlReader, ReadsEveryBenchmarkDomainWithItsProblems) {
+  SAPHARI_REQUIRE_BENCHMARKS();
+  std::string root = test::benchmark_path("hddl");
+  ASSERT_FALSE(root.empty());
+  std::map<std::string, std::size_t> problems_per_folder;
+  std::size_t domains = 0;
+  for (const BenchmarkPair& pair : benchmark_pairs(root)) {
+    std::optional<Domain> domain;
+    try {
+      domain = read_domain_file(pair.domain.string());
+    } catch (const core::InputError& error) {
+      ADD_FAILURE() << core::format(error.diagnostic());
+      continue;
+    }
+    ++domains;
+    // These are the total-order competition domains: every network must come out totally ordered.
+    for (const Method& m : domain->methods) EXPECT_TRUE(m.network.totally_ordered) << pair.domain << ": " << m.name;
+    for (const fs::path& file : pair.problems) {
+      try {
+        Problem problem = read_problem_file(file.string(), *domain);
+        ASSERT_TRUE(problem.initial_network.has_value()) << file;
+        EXPECT_TRUE(problem.initial_network->totally_ordered) << file;
+        ++problems_per_folder[fs::relative(file, root).begin()->string()];
+      } catch (const core::InputError& error) {
+        ADD_FAILURE() << core::format(error.diagnostic());
+      }
+    }
+  }
+  EXPECT_EQ(domains, 9u + 12u + 10u);  // one per folder, but one per problem in Entertainment, ten feature tests
+  EXPECT_EQ(problems_per_folder, (std::map<std::string, std::size_t>{{"Barman-BDI", 20},
+                                                                     {"Blocksworld-GTOHP", 30},
+                                                                     {"Childsnack", 30},
+                                                                     {"Depots", 30},
+                                                                     {"Entertainment", 12},
+                                                                     {"Logistics-Learned-ECAI-16", 80},
+                                                                     {"Rover-GTOHP", 30},
+                                                                     {"Satellite-GTOHP", 20},
+                                                                     {"Transport", 40},
+                                                                     {"Woodworking", 40},
+                                                                     {"feature-tests", 9}}));
+}
+
+}  // namespace
+}  // namespace saphari::htn
