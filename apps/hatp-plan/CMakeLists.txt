@@ -1,0 +1,1 @@
+saphari_app(hatp-plan SOURCES main.cpp DEPENDS saphari::hatp CLI11::CLI11)

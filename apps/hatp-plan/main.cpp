@@ -1,0 +1,56 @@
+// hatp-plan: the human-aware HTN planner. Parses flags and calls hatp::run_command (see man/hatp-plan.1).
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "saphari/core/budget.hpp"
+#include "saphari/core/exit_code.hpp"
+#include "saphari/core/file_header.hpp"
+#include "saphari/hatp/command.hpp"
+
+int main(int argc, char** argv) {
+  using namespace saphari;
+  hatp::CommandOptions options;
+  CLI::App app{"hatp-plan: plans HDDL problems by hierarchical task decomposition (see man hatp-plan)"};
+  app.set_version_flag("--version", std::string("hatp-plan ") + std::string(core::saphari_version()));
+  app.add_option("domain", options.domain_path, "HDDL domain file")->required();
+  app.add_option("problem", options.problem_path, "HDDL problem file")->required();
+  app.add_option("-o,--output", options.output_path, "plan file to write ('-': standard output)");
+  std::string format = "native";
+  app.add_option("--format", format, "plan format")->check(CLI::IsMember({"native", "json", "ipc"}));
+  app.add_option("--validate", options.validate_path,
+                 "check this plan against the domain and problem instead of planning");
+  std::string search = "portfolio";
+  app.add_option("--search", search, "search: both interleaved, or one alone")
+      ->check(CLI::IsMember({"portfolio", "depth-first", "best-first"}));
+  app.add_option("--timeout", options.planner.timeout_seconds, "stop after this many seconds (0: no limit)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--max-nodes", options.planner.max_nodes, "stop after expanding this many nodes (0: no limit)");
+  double memory_mib = 0;
+  app.add_option("--memory", memory_mib, "stop when resident memory exceeds this many MiB (0: no limit)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--seed", options.planner.seed, "seed, recorded in the plan's header");
+  bool quiet = false;
+  bool verbose = false;
+  app.add_flag("-q,--quiet", quiet, "print errors only");
+  app.add_flag("-v,--verbose", verbose, "print grounding and search statistics");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    int status = app.exit(error);
+    return status == 0 ? 0 : core::to_int(core::ExitCode::BadUsage);
+  }
+  options.format = *plan::parse_plan_format(format);
+  options.planner.strategy = search == "depth-first"  ? hatp::SearchStrategy::DepthFirst
+                             : search == "best-first" ? hatp::SearchStrategy::BestFirst
+                                                      : hatp::SearchStrategy::Portfolio;
+  options.planner.memory_bytes = static_cast<std::size_t>(memory_mib * 1024 * 1024);
+  options.verbosity = quiet ? -1 : verbose ? 1 : 0;
+  core::install_stop_signal_handlers();
+  try {
+    return core::to_int(hatp::run_command(options, std::cerr));
+  } catch (const std::exception& error) {
+    std::cerr << "hatp-plan: internal error: " << error.what() << '\n';
+    return core::to_int(core::ExitCode::InternalError);
+  }
+}

@@ -1,0 +1,30 @@
+#pragma once
+/// The hatp-plan command: read the domain and problem, plan (or validate a given plan), write the plan file.
+///
+/// apps/hatp-plan only parses flags into CommandOptions and calls run_command(), which owns everything a user
+/// sees: the plan written atomically, diagnostics and the search report on stderr, and the exit status of
+/// DESIGN §1 (0 plan written, 10 no plan exists, 20 a limit stopped the search, 30 bad input or an invalid
+/// plan given to --validate, 31 an output that cannot be written).
+
+#include <ostream>
+#include <string>
+
+#include "saphari/core/exit_code.hpp"
+#include "saphari/hatp/planner.hpp"
+#include "saphari/plan/writer.hpp"
+
+namespace saphari::hatp {
+
+struct CommandOptions {
+  std::string domain_path;
+  std::string problem_path;
+  std::string output_path = "-";  ///< "-": standard output
+  std::string validate_path;      ///< when set, validate this plan instead of planning
+  plan::PlanFormat format = plan::PlanFormat::Native;
+  PlannerOptions planner;
+  int verbosity = 0;  ///< -1 quiet (errors only), 0 normal, 1 verbose (search statistics)
+};
+
+core::ExitCode run_command(const CommandOptions& options, std::ostream& err);
+
+}  // namespace saphari::hatp

@@ -1,0 +1,80 @@
+#pragma once
+/// HATP, the planner: SHOP-style ordered refinement of the initial task network into actions.
+///
+/// The problem is grounded (htn/grounding.hpp), then searched in the space of progression nodes (state, list
+/// of tasks still to do): the first task of the list is either an action, applied when its precondition
+/// holds, or a compound task, replaced by the subtasks of one of its applicable methods. Two searches share
+/// that space and run interleaved in one process, since neither dominates on the benchmarks:
+///  - depth first, methods in the domain's order, with loop detection (a compound task met again in the same
+///    state below itself is pruned) and memoisation of every (state, task list) node already explored;
+///  - greedy best first on the number of actions the remaining tasks need at least (from the task
+///    decomposition graph), with duplicate detection; complete where the space is finite.
+/// The first plan found by either is returned.
+///
+///     hatp::PlannerOptions options;
+///     options.timeout_seconds = 20;
+///     hatp::PlanningResult result = hatp::plan(domain, problem, options);
+///     if (result.status == hatp::PlanningStatus::Solved) plan::write_plan(out, *result.plan, format);
+///
+/// The plan is checked by nothing here: plan::validate is the independent check.
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "saphari/core/budget.hpp"
+#include "saphari/htn/model.hpp"
+#include "saphari/plan/plan.hpp"
+
+namespace saphari::hatp {
+
+enum class SearchStrategy {
+  Portfolio,   ///< depth first and best first interleaved (the default)
+  DepthFirst,  ///< SHOP's order only
+  BestFirst,   ///< greedy best first only
+};
+
+struct PlannerOptions {
+  double timeout_seconds = 0;    ///< 0: none
+  std::uint64_t max_nodes = 0;   ///< expanded search nodes; 0: none
+  std::size_t memory_bytes = 0;  ///< resident memory; 0: none
+  std::uint64_t seed = 0;        ///< recorded in the plan; the search itself is deterministic
+  SearchStrategy strategy = SearchStrategy::Portfolio;
+};
+
+enum class PlanningStatus {
+  Solved,        ///< a plan was found
+  Unsolvable,    ///< proven: reachability, or the whole search space explored
+  LimitReached,  ///< time, nodes, memory or an interrupt stopped the search
+};
+
+struct SearchStatistics {
+  std::uint64_t expanded = 0;    ///< nodes whose first task was refined or applied
+  std::uint64_t generated = 0;   ///< successor nodes created
+  std::uint64_t duplicates = 0;  ///< nodes pruned because they had been seen before
+  std::uint64_t loops = 0;       ///< refinements pruned by loop detection
+  std::uint64_t max_depth = 0;   ///< the longest refinement path explored
+  double grounding_seconds = 0;
+  double search_seconds = 0;
+  std::size_t ground_facts = 0;
+  std::size_t ground_actions = 0;
+  std::size_t ground_methods = 0;
+  std::size_t ground_tasks = 0;
+  std::size_t peak_memory_bytes = 0;
+  std::string solved_by;  ///< "depth-first" or "best-first"
+};
+
+struct PlanningResult {
+  PlanningStatus status = PlanningStatus::Unsolvable;
+  std::optional<plan::Plan> plan;
+  core::StopReason stop_reason = core::StopReason::None;  ///< when LimitReached and a budget stopped it
+  bool node_limit = false;                                ///< when LimitReached by max_nodes
+  std::string explanation;                                ///< why there is no plan, in a sentence for the user
+  SearchStatistics statistics;
+};
+
+/// Plans for `problem`. Throws core::InputError for a problem the planner cannot take (no :htn).
+PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, const PlannerOptions& options);
+
+}  // namespace saphari::hatp

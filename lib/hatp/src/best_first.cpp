@@ -1,0 +1,107 @@
+#include "best_first.hpp"
+
+#include <algorithm>
+
+namespace saphari::hatp::detail {
+
+std::uint32_t StateStore::intern(const State& state, std::uint64_t hash) {
+  auto range = index_.equal_range(hash);
+  for (auto it = range.first; it != range.second; ++it) {
+    if (std::equal(state.begin(), state.end(), arena_.begin() + std::ptrdiff_t(it->second * words_))) return it->second;
+  }
+  auto id = static_cast<std::uint32_t>(hashes_.size());
+  arena_.insert(arena_.end(), state.begin(), state.end());
+  hashes_.push_back(hash);
+  index_.emplace(hash, id);
+  return id;
+}
+
+void StateStore::load(std::uint32_t id, State& into) const {
+  into.assign(arena_.begin() + std::ptrdiff_t(id * words_), arena_.begin() + std::ptrdiff_t((id + 1) * words_));
+}
+
+BestFirstSearch::BestFirstSearch(const SearchModel& model, SearchStatistics& statistics)
+    : model_(model), statistics_(statistics), states_(model.state_words) {
+  std::uint64_t hash = 0;
+  State state = initial_state(model, hash);
+  std::uint32_t list = lists_.push(model_, model_.ground.root, no_cell, no_cell);
+  Node root;
+  root.state = states_.intern(state, hash);
+  root.list = list;
+  nodes_.push_back(root);
+  visited_.insert(hash, lists_.hash(list));
+  open_.push({lists_.min_actions(list), order_++, 0});
+}
+
+void BestFirstSearch::add_child(std::uint32_t parent, Decision decision, const State& state, std::uint64_t hash,
+                                std::uint32_t list) {
+  ++statistics_.generated;
+  if (!visited_.insert(hash, lists_.hash(list))) {
+    ++statistics_.duplicates;
+    return;
+  }
+  Node child;
+  child.parent = parent;
+  child.decision = decision;
+  child.state = states_.intern(state, hash);
+  child.list = list;
+  child.depth = nodes_[parent].depth + 1;
+  if (child.depth > statistics_.max_depth) statistics_.max_depth = child.depth;
+  auto id = static_cast<std::uint32_t>(nodes_.size());
+  nodes_.push_back(child);
+  open_.push({lists_.min_actions(list), order_++, id});
+}
+
+StepResult BestFirstSearch::run(std::uint64_t node_budget) {
+  const htn::GroundModel& ground = model_.ground;
+  for (std::uint64_t spent = 0; spent < node_budget; ++spent) {
+    if (open_.empty()) return StepResult::Exhausted;
+    std::uint32_t id = open_.top().node;
+    open_.pop();
+    Node node = nodes_[id];
+    states_.load(node.state, scratch_);
+    if (node.list == no_cell) {
+      if (satisfied(model_, ground.goal, scratch_)) {
+        solution_ = id;
+        return StepResult::Solved;
+      }
+      continue;
+    }
+    ++statistics_.expanded;
+    const Cell cell = lists_[node.list];
+    const htn::GroundTask& task = ground.tasks[cell.task];
+    std::uint64_t hash = states_.hash(node.state);
+    if (task.primitive) {
+      const htn::GroundAction& action = ground.actions[task.action];
+      if (!satisfied(model_, action.precondition, scratch_)) continue;
+      apply(model_, action, scratch_, hash, changed_);
+      add_child(id, {false, task.action}, scratch_, hash, cell.next);
+      continue;
+    }
+    for (std::uint32_t m : task.methods) {
+      if (!satisfied(model_, model_.method_condition[m], scratch_)) continue;
+      const htn::GroundMethod& method = ground.methods[m];
+      std::uint32_t list = cell.next;
+      for (std::size_t i = method.subtasks.size(); i-- > 0;)
+        list = lists_.push(model_, method.subtasks[i], list, no_cell);
+      add_child(id, {true, m}, scratch_, hash, list);
+    }
+  }
+  return StepResult::Continue;
+}
+
+std::vector<Decision> BestFirstSearch::solution() const {
+  std::vector<Decision> decisions;
+  for (std::uint32_t n = solution_; n != htn::none && nodes_[n].parent != htn::none; n = nodes_[n].parent) {
+    decisions.push_back(nodes_[n].decision);
+  }
+  std::reverse(decisions.begin(), decisions.end());
+  return decisions;
+}
+
+std::size_t BestFirstSearch::memory_bytes() const {
+  return states_.memory_bytes() + lists_.memory_bytes() + nodes_.capacity() * sizeof(Node) +
+         open_.size() * sizeof(Entry) + visited_.memory_bytes();
+}
+
+}  // namespace saphari::hatp::detail

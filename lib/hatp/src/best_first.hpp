@@ -1,0 +1,65 @@
+#pragma once
+// Greedy best-first progression search, resumable so that the portfolio can interleave it.
+
+#include <queue>
+#include <unordered_map>
+
+#include "search_space.hpp"
+
+namespace saphari::hatp::detail {
+
+/// States interned in one arena: a state shared by many nodes (only their task lists differ) is stored once.
+class StateStore {
+ public:
+  explicit StateStore(std::size_t words) : words_(words) {}
+  std::uint32_t intern(const State& state, std::uint64_t hash);
+  void load(std::uint32_t id, State& into) const;
+  std::uint64_t hash(std::uint32_t id) const { return hashes_[id]; }
+  std::size_t memory_bytes() const { return arena_.capacity() * 8 + hashes_.capacity() * 8 + index_.size() * 32; }
+
+ private:
+  std::size_t words_;
+  std::vector<std::uint64_t> arena_;
+  std::vector<std::uint64_t> hashes_;
+  std::unordered_multimap<std::uint64_t, std::uint32_t> index_;
+};
+
+class BestFirstSearch {
+ public:
+  BestFirstSearch(const SearchModel& model, SearchStatistics& statistics);
+  StepResult run(std::uint64_t node_budget);
+  std::vector<Decision> solution() const;
+  std::size_t memory_bytes() const;
+
+ private:
+  struct Node {
+    std::uint32_t parent = htn::none;
+    Decision decision;
+    std::uint32_t state = 0;
+    std::uint32_t list = no_cell;
+    std::uint32_t depth = 0;
+  };
+  struct Entry {
+    std::uint32_t h;
+    std::uint32_t order;
+    std::uint32_t node;
+    // The queue's top is the lowest h, and among equals the newest node (depth first on plateaus).
+    bool operator<(const Entry& other) const { return h != other.h ? h > other.h : order < other.order; }
+  };
+
+  void add_child(std::uint32_t parent, Decision decision, const State& state, std::uint64_t hash, std::uint32_t list);
+
+  const SearchModel& model_;
+  SearchStatistics& statistics_;
+  StateStore states_;
+  TaskLists lists_;
+  std::vector<Node> nodes_;
+  std::priority_queue<Entry> open_;
+  VisitedSet visited_;
+  std::uint32_t order_ = 0;
+  std::uint32_t solution_ = htn::none;
+  State scratch_;
+  std::vector<FactId> changed_;
+};
+
+}  // namespace saphari::hatp::detail

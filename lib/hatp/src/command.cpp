@@ -1,0 +1,90 @@
+#include "saphari/hatp/command.hpp"
+
+#include <fmt/format.h>
+
+#include "saphari/core/atomic_file.hpp"
+#include "saphari/core/diagnostic.hpp"
+#include "saphari/htn/hddl.hpp"
+#include "saphari/plan/reader.hpp"
+#include "saphari/plan/validator.hpp"
+
+namespace saphari::hatp {
+namespace {
+
+void report_statistics(std::ostream& err, const SearchStatistics& s) {
+  err << fmt::format(
+      "hatp-plan: grounding {:.3f} s: {} facts, {} actions, {} methods, {} tasks\n"
+      "hatp-plan: search {:.3f} s: {} expanded, {} generated, {} duplicates, {} loops pruned, depth {}\n"
+      "hatp-plan: peak memory {:.1f} MiB\n",
+      s.grounding_seconds, s.ground_facts, s.ground_actions, s.ground_methods, s.ground_tasks, s.search_seconds,
+      s.expanded, s.generated, s.duplicates, s.loops, s.max_depth, double(s.peak_memory_bytes) / (1024.0 * 1024.0));
+}
+
+core::ExitCode validate_command(const CommandOptions& options, const htn::Domain& domain, const htn::Problem& problem,
+                                std::ostream& err) {
+  plan::Plan plan = plan::read_plan_file(options.validate_path);
+  plan::ValidationReport report = plan::validate(domain, problem, plan);
+  for (const core::Diagnostic& diagnostic : report.diagnostics) core::report(err, diagnostic);
+  if (!report.valid()) {
+    if (options.verbosity >= 0) {
+      err << fmt::format("hatp-plan: {}: the plan is not valid ({} error{})\n", options.validate_path,
+                         report.error_count, report.error_count == 1 ? "" : "s");
+    }
+    return core::ExitCode::BadInput;
+  }
+  if (options.verbosity >= 0) {
+    err << fmt::format("hatp-plan: {}: valid plan of {} actions\n", options.validate_path, plan.actions.size());
+  }
+  return core::ExitCode::Success;
+}
+
+}  // namespace
+
+core::ExitCode run_command(const CommandOptions& options, std::ostream& err) {
+  try {
+    htn::Domain domain = htn::read_domain_file(options.domain_path);
+    htn::Problem problem = htn::read_problem_file(options.problem_path, domain);
+    if (!options.validate_path.empty()) return validate_command(options, domain, problem, err);
+
+    // Opened before planning, so that an output that cannot be written fails at once, not after the search.
+    core::AtomicOutput output(options.output_path);
+    PlanningResult result = plan(domain, problem, options.planner);
+    if (options.verbosity > 0) report_statistics(err, result.statistics);
+    const SearchStatistics& s = result.statistics;
+    switch (result.status) {
+      case PlanningStatus::Solved:
+        plan::write_plan(output.stream(), *result.plan, options.format);
+        output.commit();
+        if (options.verbosity > 0) {
+          err << fmt::format("hatp-plan: plan of {} actions found by {} search\n", result.plan->actions.size(),
+                             s.solved_by);
+        }
+        return core::ExitCode::Success;
+      case PlanningStatus::Unsolvable:
+        if (options.verbosity >= 0)
+          err << fmt::format("hatp-plan: {}: no plan: {}\n", options.problem_path, result.explanation);
+        return core::ExitCode::NoResult;
+      case PlanningStatus::LimitReached:
+        if (options.verbosity >= 0) {
+          err << fmt::format(
+              "hatp-plan: {}: {} after {:.2f} s; explored {} nodes ({} duplicates, {} loops pruned, depth {}); "
+              "no plan written\n",
+              options.problem_path, result.explanation, s.grounding_seconds + s.search_seconds, s.expanded,
+              s.duplicates, s.loops, s.max_depth);
+        }
+        return core::ExitCode::LimitReached;
+    }
+    return core::ExitCode::InternalError;
+  } catch (const core::InputError& error) {
+    core::report(err, error.diagnostic());
+    return core::ExitCode::BadInput;
+  } catch (const core::OutputError& error) {
+    err << "hatp-plan: error: " << error.what() << '\n';
+    return core::ExitCode::BadUsage;
+  } catch (const std::bad_alloc&) {
+    err << "hatp-plan: error: out of memory (try --memory to stop the search before this happens)\n";
+    return core::ExitCode::LimitReached;
+  }
+}
+
+}  // namespace saphari::hatp

@@ -1,0 +1,209 @@
+#include "search_space.hpp"
+
+#include <algorithm>
+#include <limits>
+
+#include "saphari/core/rng.hpp"
+
+namespace saphari::hatp::detail {
+namespace {
+
+std::uint64_t mix(std::uint64_t a, std::uint64_t b) {
+  return core::splitmix64(a ^ core::splitmix64(b + 0x632be59bd9b4e019ULL));
+}
+
+void merge_sorted(std::vector<FactId>& into, const std::vector<FactId>& from) {
+  std::vector<FactId> merged;
+  std::set_union(into.begin(), into.end(), from.begin(), from.end(), std::back_inserter(merged));
+  into = std::move(merged);
+}
+
+}  // namespace
+
+SearchModel::SearchModel(const htn::GroundModel& model) : ground(model) {
+  state_words = (model.facts.size() + 63) / 64;
+  zobrist.resize(model.facts.size());
+  for (FactId f = 0; f < model.facts.size(); ++f) zobrist[f] = core::splitmix64(0x5a9ba41ULL + f);
+
+  method_condition.reserve(model.methods.size());
+  for (const htn::GroundMethod& method : model.methods) {
+    htn::GroundCondition condition = method.precondition;
+    if (!method.subtasks.empty() && model.tasks[method.subtasks[0]].primitive) {
+      const htn::GroundCondition& first = model.actions[model.tasks[method.subtasks[0]].action].precondition;
+      merge_sorted(condition.positive, first.positive);
+      merge_sorted(condition.negative, first.negative);
+      if (condition.residual == htn::none) condition.residual = first.residual;
+    }
+    method_condition.push_back(std::move(condition));
+  }
+
+  // Bellman-Ford style fixpoint: the graph is small and usually shallow.
+  constexpr std::uint32_t infinite = std::numeric_limits<std::uint32_t>::max() / 4;
+  min_actions.assign(model.tasks.size(), infinite);
+  for (GroundTaskId t = 0; t < model.tasks.size(); ++t) {
+    if (model.tasks[t].primitive) min_actions[t] = 1;
+  }
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (const htn::GroundMethod& method : model.methods) {
+      std::uint64_t sum = 0;
+      for (GroundTaskId s : method.subtasks) sum += min_actions[s];
+      if (sum < min_actions[method.task]) {
+        min_actions[method.task] = static_cast<std::uint32_t>(sum);
+        changed = true;
+      }
+    }
+  }
+}
+
+bool satisfied(const SearchModel& model, const htn::GroundCondition& condition, const State& state) {
+  return htn::satisfied(model.ground, condition, [&](FactId f) { return holds(state, f); });
+}
+
+State initial_state(const SearchModel& model, std::uint64_t& hash) {
+  State state(model.state_words, 0);
+  hash = 0;
+  for (FactId f : model.ground.initial_state) {
+    state[f >> 6] |= std::uint64_t{1} << (f & 63);
+    hash ^= model.zobrist[f];
+  }
+  return state;
+}
+
+void apply(const SearchModel& model, const htn::GroundAction& action, State& state, std::uint64_t& hash,
+           std::vector<FactId>& changed) {
+  changed.clear();
+  // Conditions first, all in the state before the action.
+  std::vector<const htn::ConditionalEffect*> firing;
+  for (const htn::ConditionalEffect& effect : action.conditional) {
+    if (satisfied(model, effect.condition, state)) firing.push_back(&effect);
+  }
+  auto set = [&](FactId f, bool value) {
+    if (holds(state, f) == value) return;
+    state[f >> 6] ^= std::uint64_t{1} << (f & 63);
+    hash ^= model.zobrist[f];
+    changed.push_back(f);
+  };
+  for (FactId f : action.del) set(f, false);
+  for (const auto* effect : firing) {
+    if (!effect->add) set(effect->fact, false);
+  }
+  for (FactId f : action.add) set(f, true);
+  for (const auto* effect : firing) {
+    if (effect->add) set(effect->fact, true);
+  }
+}
+
+std::uint32_t TaskLists::push(const SearchModel& model, GroundTaskId task, std::uint32_t next, std::uint32_t record) {
+  Cell cell;
+  cell.task = task;
+  cell.next = next;
+  cell.record = record;
+  cell.min_actions = model.min_actions[task] + min_actions(next);
+  cell.hash = mix(task, hash(next));
+  cells_.push_back(cell);
+  return static_cast<std::uint32_t>(cells_.size() - 1);
+}
+
+VisitedSet::VisitedSet() : slots_(1 << 16) {}
+
+bool VisitedSet::insert(std::uint64_t state_hash, std::uint64_t list_hash) {
+  // (0, 0) marks an empty slot; a real key that happens to be (0, 0) is moved aside.
+  std::uint64_t a = state_hash;
+  std::uint64_t b = list_hash == 0 && a == 0 ? 1 : list_hash;
+  if ((size_ + 1) * 10 > slots_.size() * 7) grow();
+  std::size_t mask = slots_.size() - 1;
+  for (std::size_t i = mix(a, b) & mask;; i = (i + 1) & mask) {
+    Slot& slot = slots_[i];
+    if (slot.a == 0 && slot.b == 0) {
+      slot = {a, b};
+      ++size_;
+      return true;
+    }
+    if (slot.a == a && slot.b == b) return false;
+  }
+}
+
+void VisitedSet::grow() {
+  std::vector<Slot> old = std::move(slots_);
+  slots_.assign(old.size() * 2, Slot{});
+  std::size_t mask = slots_.size() - 1;
+  for (const Slot& slot : old) {
+    if (slot.a == 0 && slot.b == 0) continue;
+    std::size_t i = mix(slot.a, slot.b) & mask;
+    while (slots_[i].a != 0 || slots_[i].b != 0) i = (i + 1) & mask;
+    slots_[i] = slot;
+  }
+}
+
+plan::Plan extract_plan(const SearchModel& model, const std::vector<Decision>& decisions) {
+  const htn::GroundModel& ground = model.ground;
+  const htn::Domain& domain = *ground.domain;
+  const htn::Problem& problem = *ground.problem;
+  auto names = [&](const std::vector<htn::ObjectId>& objects) {
+    std::vector<std::string> result;
+    for (htn::ObjectId o : objects) result.push_back(problem.objects[o].name);
+    return result;
+  };
+  plan::Plan result;
+  result.domain = domain.name;
+  result.problem = problem.name;
+
+  // Provisional ids in order of creation; actions are renumbered 0..n-1 in execution order at the end and
+  // decompositions after them, as the competition's plans are numbered.
+  struct Pending {
+    std::uint32_t provisional;
+    GroundTaskId task;
+  };
+  std::uint32_t next_provisional = 0;
+  std::vector<Pending> stack{{next_provisional++, ground.root}};
+  std::vector<std::uint32_t> action_order;    // provisional ids of actions, in execution order
+  std::vector<std::uint32_t> compound_order;  // provisional ids of decompositions, in creation order
+  std::vector<plan::Decomposition> decompositions;
+  std::vector<std::uint32_t> root_children;
+  for (const Decision& decision : decisions) {
+    Pending top = stack.back();
+    stack.pop_back();
+    if (!decision.is_method) {
+      const htn::GroundAction& action = ground.actions[decision.id];
+      action_order.push_back(top.provisional);
+      plan::Action step;
+      step.id = top.provisional;
+      step.name = domain.actions[action.lifted].name;
+      step.arguments = names(action.arguments);
+      result.actions.push_back(std::move(step));
+      continue;
+    }
+    const htn::GroundMethod& method = ground.methods[decision.id];
+    std::vector<std::uint32_t> children;
+    for (std::size_t i = 0; i < method.subtasks.size(); ++i) children.push_back(next_provisional++);
+    for (std::size_t i = method.subtasks.size(); i-- > 0;) stack.push_back({children[i], method.subtasks[i]});
+    if (method.lifted == htn::none) {
+      root_children = children;
+      continue;
+    }
+    const htn::GroundTask& task = ground.tasks[top.task];
+    compound_order.push_back(top.provisional);
+    plan::Decomposition decomposition;
+    decomposition.id = top.provisional;
+    decomposition.task = domain.tasks[task.lifted].name;
+    decomposition.arguments = names(task.arguments);
+    decomposition.method = domain.methods[method.lifted].name;
+    decomposition.subtasks.assign(children.begin(), children.end());
+    decompositions.push_back(std::move(decomposition));
+  }
+  std::vector<std::uint32_t> final_id(next_provisional, 0);
+  std::uint32_t id = 0;
+  for (std::uint32_t p : action_order) final_id[p] = id++;
+  for (std::uint32_t p : compound_order) final_id[p] = id++;
+  for (plan::Action& action : result.actions) action.id = final_id[action.id];
+  for (plan::Decomposition& d : decompositions) {
+    d.id = final_id[d.id];
+    for (plan::StepId& s : d.subtasks) s = final_id[s];
+  }
+  for (std::uint32_t p : root_children) result.root.push_back(final_id[p]);
+  result.decompositions = std::move(decompositions);
+  return result;
+}
+
+}  // namespace saphari::hatp::detail

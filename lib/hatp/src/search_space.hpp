@@ -1,0 +1,102 @@
+#pragma once
+// The progression search space shared by the searches: compiled conditions, states as bitsets with Zobrist
+// hashes, task lists as cons cells with shared tails, loop-detection records and a visited set.
+
+#include <cstdint>
+#include <vector>
+
+#include "saphari/hatp/planner.hpp"
+#include "saphari/htn/grounding.hpp"
+
+namespace saphari::hatp::detail {
+
+using htn::FactId;
+using htn::GroundTaskId;
+
+inline constexpr std::uint32_t no_cell = UINT32_MAX;
+
+/// A refinement step: the action applied, or the method that replaced the first task.
+struct Decision {
+  bool is_method = false;
+  std::uint32_t id = 0;
+};
+
+/// The ground model compiled for successor generation.
+class SearchModel {
+ public:
+  explicit SearchModel(const htn::GroundModel& model);
+
+  const htn::GroundModel& ground;
+  std::size_t state_words = 0;
+  std::vector<std::uint64_t> zobrist;  ///< per fact
+  /// A method's precondition together with that of its first subtask when it is an action: nothing happens
+  /// between choosing the method and applying that action, so a method whose first action cannot be applied
+  /// is a dead choice, pruned at once (HyperTensioN's precondition lifting, on ground methods).
+  std::vector<htn::GroundCondition> method_condition;
+  /// The fewest actions any refinement of the task needs (from the task decomposition graph, ignoring state).
+  std::vector<std::uint32_t> min_actions;
+};
+
+using State = std::vector<std::uint64_t>;
+
+inline bool holds(const State& state, FactId fact) { return (state[fact >> 6] >> (fact & 63)) & 1U; }
+
+bool satisfied(const SearchModel& model, const htn::GroundCondition& condition, const State& state);
+
+/// The initial state and its hash.
+State initial_state(const SearchModel& model, std::uint64_t& hash);
+
+/// Applies an action to `state` in place, updating `hash`. Conditions of conditional effects are evaluated
+/// in the state before the action; deletes happen before adds. `changed` receives the facts that flipped.
+void apply(const SearchModel& model, const htn::GroundAction& action, State& state, std::uint64_t& hash,
+           std::vector<FactId>& changed);
+
+/// Task lists: a list is the index of its first cell; cells share tails, so pushing a method's subtasks in
+/// front of a list costs one cell per subtask.
+struct Cell {
+  GroundTaskId task = 0;
+  std::uint32_t next = no_cell;
+  std::uint32_t record = no_cell;  ///< the loop-detection record of the refinement that put it here
+  std::uint32_t min_actions = 0;   ///< of the whole list from this cell on
+  std::uint64_t hash = 0;          ///< of the whole list's contents, not of the cells
+};
+
+class TaskLists {
+ public:
+  std::uint32_t push(const SearchModel& model, GroundTaskId task, std::uint32_t next, std::uint32_t record);
+  const Cell& operator[](std::uint32_t cell) const { return cells_[cell]; }
+  std::uint64_t hash(std::uint32_t list) const { return list == no_cell ? 0x51ed270b27a4b4e1ULL : cells_[list].hash; }
+  std::uint32_t min_actions(std::uint32_t list) const { return list == no_cell ? 0 : cells_[list].min_actions; }
+  std::uint32_t size() const { return static_cast<std::uint32_t>(cells_.size()); }
+  void truncate(std::uint32_t size) { cells_.resize(size); }
+  std::size_t memory_bytes() const { return cells_.capacity() * sizeof(Cell); }
+
+ private:
+  std::vector<Cell> cells_;
+};
+
+/// A set of 128-bit keys (state hash, task-list hash), open addressing with linear probing.
+class VisitedSet {
+ public:
+  VisitedSet();
+  /// False when the key was already there.
+  bool insert(std::uint64_t state_hash, std::uint64_t list_hash);
+  std::size_t size() const { return size_; }
+  std::size_t memory_bytes() const { return slots_.capacity() * sizeof(Slot); }
+
+ private:
+  struct Slot {
+    std::uint64_t a = 0;
+    std::uint64_t b = 0;
+  };
+  void grow();
+  std::vector<Slot> slots_;
+  std::size_t size_ = 0;
+};
+
+enum class StepResult { Continue, Solved, Exhausted };
+
+/// Turns the decisions from the root into the plan file's model (actions, root, decompositions).
+plan::Plan extract_plan(const SearchModel& model, const std::vector<Decision>& decisions);
+
+}  // namespace saphari::hatp::detail

@@ -1,0 +1,156 @@
+#pragma once
+/// Grounding: the lifted model instantiated over the problem's objects, with reachability pruning.
+///
+/// First bottom-up, as a Datalog fixpoint over the delete relaxation: a ground action exists when the positive
+/// atoms of its precondition are reachable facts. Then top-down: methods are grounded only for the task
+/// instances that the initial task network demands (their task's arguments bound, the other variables bound
+/// by reachable precondition atoms and ground actions, the rest ranging over their type), and the compound
+/// subtasks of each new method demand their own. Grounding every method bottom-up for every reachable task
+/// instance instead produced up to 30 times more methods on the IPC benchmarks, nearly all unreachable.
+/// Last, it drops methods with a subtask that cannot be refined, keeps what the root reaches, evaluates
+/// static predicates and equality away, and numbers what is left densely:
+///
+///     htn::GroundModel model = htn::ground(domain, problem);
+///     // model.tasks[model.root].methods: ways to refine the initial task network
+///
+/// Facts are the fluent atoms only (static predicates are decided at grounding time). The problem's initial
+/// task network becomes the single method of an artificial root task, so the search starts from one task.
+/// Partially ordered method bodies are linearised in their topological order (see TaskNetwork::order),
+/// which keeps every plan found valid.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "saphari/htn/model.hpp"
+
+namespace saphari::htn {
+
+using FactId = std::uint32_t;
+using GroundTaskId = std::uint32_t;
+using GroundActionId = std::uint32_t;
+using GroundMethodId = std::uint32_t;
+
+/// A ground formula that is not a plain conjunction of literals (from or, exists, forall, imply).
+struct GroundFormula {
+  enum class Kind : std::uint8_t { True, False, Fact, Not, And, Or };
+  Kind kind = Kind::True;
+  FactId fact = 0;                      ///< Kind::Fact
+  std::vector<std::uint32_t> children;  ///< indices into GroundModel::formulas
+};
+
+/// A condition: the conjunction of the literals and, when `residual` is set, of that formula too.
+struct GroundCondition {
+  std::vector<FactId> positive;
+  std::vector<FactId> negative;
+  std::uint32_t residual = none;  ///< index into GroundModel::formulas, or none
+};
+
+struct ConditionalEffect {
+  GroundCondition condition;
+  FactId fact = 0;
+  bool add = true;
+};
+
+struct GroundAction {
+  ActionId lifted = 0;
+  std::vector<ObjectId> arguments;  ///< the action's parameters
+  GroundTaskId task = 0;
+  GroundCondition precondition;
+  std::vector<FactId> add;
+  std::vector<FactId> del;
+  std::vector<ConditionalEffect> conditional;
+};
+
+struct GroundMethod {
+  MethodId lifted = 0;              ///< htn::none for the root's method
+  std::vector<ObjectId> arguments;  ///< the method's parameters
+  GroundTaskId task = 0;
+  GroundCondition precondition;
+  std::vector<GroundTaskId> subtasks;  ///< in execution order
+};
+
+struct GroundTask {
+  TaskId lifted = 0;  ///< htn::none for the artificial root
+  std::vector<ObjectId> arguments;
+  bool primitive = false;
+  GroundActionId action = none;         ///< when primitive
+  std::vector<GroundMethodId> methods;  ///< when compound
+};
+
+struct GroundingStatistics {
+  std::size_t reachable_facts = 0;  ///< fluent facts of the relaxed reachability fixpoint
+  std::size_t actions_before_pruning = 0;
+  std::size_t methods_before_pruning = 0;
+  double seconds = 0;
+};
+
+struct GroundModel {
+  const Domain* domain = nullptr;
+  const Problem* problem = nullptr;
+  std::vector<GroundAtom> facts;  ///< fact id -> atom
+  std::vector<FactId> initial_state;
+  std::vector<GroundAction> actions;
+  std::vector<GroundMethod> methods;
+  std::vector<GroundTask> tasks;
+  std::vector<GroundFormula> formulas;
+  GroundTaskId root = 0;  ///< the artificial task whose methods are the initial task networks
+  GroundCondition goal;
+  bool goal_unsatisfiable = false;  ///< the goal is false whatever the state (e.g. an unreachable fact)
+  GroundingStatistics statistics;
+
+  /// `name arg1 arg2` of a ground task, as the plan files print it.
+  std::string task_name(GroundTaskId task) const;
+  std::string fact_name(FactId fact) const;
+};
+
+/// Grounds `problem`. The result's tasks[root].methods is empty when reachability proves that the initial
+/// task network cannot be refined into actions. Throws core::InputError for a problem without an :htn.
+GroundModel ground(const Domain& domain, const Problem& problem);
+
+/// Whether condition holds in a state given as a membership test (used by the searches and tests).
+template <typename Holds>
+bool satisfied(const GroundModel& model, const GroundCondition& condition, Holds&& holds);
+
+}  // namespace saphari::htn
+
+// ---- implementation of the template ------------------------------------------------------------------
+
+namespace saphari::htn {
+
+namespace detail {
+template <typename Holds>
+bool evaluate_formula(const GroundModel& model, std::uint32_t index, Holds& holds) {
+  const GroundFormula& f = model.formulas[index];
+  switch (f.kind) {
+    case GroundFormula::Kind::True: return true;
+    case GroundFormula::Kind::False: return false;
+    case GroundFormula::Kind::Fact: return holds(f.fact);
+    case GroundFormula::Kind::Not: return !evaluate_formula(model, f.children[0], holds);
+    case GroundFormula::Kind::And:
+      for (std::uint32_t c : f.children) {
+        if (!evaluate_formula(model, c, holds)) return false;
+      }
+      return true;
+    case GroundFormula::Kind::Or:
+      for (std::uint32_t c : f.children) {
+        if (evaluate_formula(model, c, holds)) return true;
+      }
+      return false;
+  }
+  return false;
+}
+}  // namespace detail
+
+template <typename Holds>
+bool satisfied(const GroundModel& model, const GroundCondition& condition, Holds&& holds) {
+  for (FactId f : condition.positive) {
+    if (!holds(f)) return false;
+  }
+  for (FactId f : condition.negative) {
+    if (holds(f)) return false;
+  }
+  return condition.residual == none || detail::evaluate_formula(model, condition.residual, holds);
+}
+
+}  // namespace saphari::htn

@@ -1,0 +1,942 @@
+#include "saphari/htn/grounding.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <deque>
+#include <functional>
+#include <unordered_map>
+#include <unordered_set>
+
+namespace saphari::htn {
+namespace {
+
+// ---- tuples: facts and ground tasks alike ------------------------------------------------------------
+
+struct TupleHash {
+  std::size_t operator()(const std::vector<std::uint32_t>& tuple) const noexcept {
+    std::uint64_t hash = 0x9e3779b97f4a7c15ULL;
+    for (std::uint32_t value : tuple) hash = (hash ^ value) * 0x100000001b3ULL + (hash >> 29);
+    return static_cast<std::size_t>(hash);
+  }
+};
+
+// A relation of fixed arity: its tuples in order of arrival and, per argument position, which tuples hold
+// which object there. Relations are the predicates (facts) followed by the tasks (ground task instances).
+struct Relation {
+  std::uint32_t arity = 0;
+  std::vector<ObjectId> data;  // tuple i is data[i * arity, (i + 1) * arity)
+  std::uint32_t size = 0;
+  std::vector<std::unordered_map<ObjectId, std::vector<std::uint32_t>>> by_position;
+
+  const ObjectId* tuple(std::uint32_t i) const { return data.data() + std::size_t(i) * arity; }
+};
+
+class TupleStore {
+ public:
+  explicit TupleStore(const std::vector<std::uint32_t>& arities) {
+    relations_.resize(arities.size());
+    for (std::size_t r = 0; r < arities.size(); ++r) {
+      relations_[r].arity = arities[r];
+      relations_[r].by_position.resize(arities[r]);
+    }
+  }
+
+  // Adds a tuple; returns its index and whether it is new.
+  std::pair<std::uint32_t, bool> insert(std::uint32_t relation, const std::vector<ObjectId>& arguments) {
+    key_.assign(1, relation);
+    key_.insert(key_.end(), arguments.begin(), arguments.end());
+    auto [found, inserted] = index_.try_emplace(key_, relations_[relation].size);
+    if (!inserted) return {found->second, false};
+    Relation& r = relations_[relation];
+    std::uint32_t i = r.size++;
+    r.data.insert(r.data.end(), arguments.begin(), arguments.end());
+    for (std::uint32_t p = 0; p < r.arity; ++p) r.by_position[p][arguments[p]].push_back(i);
+    return {i, true};
+  }
+
+  std::optional<std::uint32_t> find(std::uint32_t relation, const std::vector<ObjectId>& arguments) const {
+    key_.assign(1, relation);
+    key_.insert(key_.end(), arguments.begin(), arguments.end());
+    auto found = index_.find(key_);
+    if (found == index_.end()) return std::nullopt;
+    return found->second;
+  }
+
+  const Relation& relation(std::uint32_t r) const { return relations_[r]; }
+
+ private:
+  std::vector<Relation> relations_;
+  std::unordered_map<std::vector<std::uint32_t>, std::uint32_t, TupleHash> index_;
+  mutable std::vector<std::uint32_t> key_;
+};
+
+// ---- schemas: actions, methods and the initial task network, seen as join queries -------------------
+
+struct JoinLiteral {
+  std::uint32_t relation = 0;
+  std::vector<Term> arguments;
+};
+
+struct Filter {
+  enum class Kind { Equal, NotEqual, NotStatic } kind = Kind::Equal;
+  Term left, right;            // Equal, NotEqual
+  std::uint32_t relation = 0;  // NotStatic
+  std::vector<Term> arguments;
+};
+
+enum class SchemaKind { Action, Method, Root };
+
+struct Schema {
+  SchemaKind kind = SchemaKind::Action;
+  std::uint32_t id = 0;  // ActionId or MethodId
+  const std::vector<Variable>* variables = nullptr;
+  std::uint32_t parameter_count = 0;
+  std::vector<JoinLiteral> literals;
+  std::vector<Filter> filters;
+  std::vector<std::vector<std::uint32_t>> orders;  // per trigger literal: the order of the others
+  std::vector<std::uint32_t> full_order;           // all literals, when nothing triggers
+};
+
+struct Instance {
+  std::uint32_t schema = 0;
+  std::vector<ObjectId> arguments;
+};
+
+class Grounder {
+ public:
+  Grounder(const Domain& domain, const Problem& problem)
+      : domain_(domain),
+        problem_(problem),
+        predicate_count_(static_cast<std::uint32_t>(domain.predicates.size())),
+        store_(arities()) {}
+
+  GroundModel run() {
+    auto start = std::chrono::steady_clock::now();
+    if (!problem_.initial_network) {
+      throw core::InputError(problem_.location,
+                             "the problem has no ':htn' section: hatp-plan needs an initial task network");
+    }
+    find_static_predicates();
+    compute_type_members();
+    build_schemas();
+    reach();
+    GroundModel model = build_model();
+    model.statistics.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return model;
+  }
+
+ private:
+  std::vector<std::uint32_t> arities() const {
+    std::vector<std::uint32_t> result;
+    for (const Predicate& p : domain_.predicates)
+      result.push_back(static_cast<std::uint32_t>(p.parameter_types.size()));
+    for (const Task& t : domain_.tasks) result.push_back(static_cast<std::uint32_t>(t.parameter_types.size()));
+    return result;
+  }
+
+  std::uint32_t task_relation(TaskId task) const { return predicate_count_ + task; }
+
+  void find_static_predicates() {
+    fluent_.assign(domain_.predicates.size(), false);
+    for (const Action& action : domain_.actions) {
+      for (const Effect& effect : action.effects) fluent_[effect.atom.predicate] = true;
+    }
+    for (const GroundAtom& atom : problem_.init) {
+      if (!fluent_[atom.predicate]) static_facts_.insert(key(atom.predicate, atom.arguments));
+    }
+  }
+
+  static std::vector<std::uint32_t> key(PredicateId p, const std::vector<ObjectId>& arguments) {
+    std::vector<std::uint32_t> k{p};
+    k.insert(k.end(), arguments.begin(), arguments.end());
+    return k;
+  }
+
+  void compute_type_members() {
+    type_members_.assign(domain_.types.size(), std::vector<char>(problem_.objects.size(), 0));
+    objects_of_type_.assign(domain_.types.size(), {});
+    for (TypeId t = 0; t < domain_.types.size(); ++t) {
+      for (ObjectId o = 0; o < problem_.objects.size(); ++o) {
+        if (has_type(domain_, problem_, o, t)) {
+          type_members_[t][o] = 1;
+          objects_of_type_[t].push_back(o);
+        }
+      }
+    }
+  }
+
+  // Splits the top-level conjunction of a precondition into join literals and filters; the rest is left
+  // to the exact evaluation after the fixpoint (an over-approximation of reachability, never an under one).
+  void split_precondition(const Formula& f, std::uint32_t parameter_count, Schema& schema) {
+    auto only_parameters = [&](const std::vector<Term>& terms) {
+      return std::all_of(terms.begin(), terms.end(),
+                         [&](const Term& t) { return !t.is_variable() || t.index < parameter_count; });
+    };
+    switch (f.kind) {
+      case Formula::Kind::And:
+        for (const Formula& child : f.children) split_precondition(child, parameter_count, schema);
+        break;
+      case Formula::Kind::Atom:
+        if (only_parameters(f.atom.arguments)) schema.literals.push_back({f.atom.predicate, f.atom.arguments});
+        break;
+      case Formula::Kind::Equal:
+        if (only_parameters({f.left, f.right})) schema.filters.push_back({Filter::Kind::Equal, f.left, f.right, 0, {}});
+        break;
+      case Formula::Kind::Not: {
+        const Formula& inner = f.children[0];
+        if (inner.kind == Formula::Kind::Equal && only_parameters({inner.left, inner.right})) {
+          schema.filters.push_back({Filter::Kind::NotEqual, inner.left, inner.right, 0, {}});
+        } else if (inner.kind == Formula::Kind::Atom && !fluent_[inner.atom.predicate] &&
+                   only_parameters(inner.atom.arguments)) {
+          schema.filters.push_back({Filter::Kind::NotStatic, {}, {}, inner.atom.predicate, inner.atom.arguments});
+        }
+        break;
+      }
+      default: break;
+    }
+  }
+
+  // Join order for the literals other than `trigger`: each next literal is the one with most variables
+  // already bound, static ones first among equals (they are complete from the start and usually small).
+  std::vector<std::uint32_t> join_order(const Schema& schema, std::uint32_t trigger) const {
+    std::vector<char> bound(schema.parameter_count, 0);
+    std::vector<char> used(schema.literals.size(), 0);
+    auto bind_all = [&](const JoinLiteral& literal) {
+      for (const Term& t : literal.arguments) {
+        if (t.is_variable()) bound[t.index] = 1;
+      }
+    };
+    if (trigger != none) {
+      used[trigger] = 1;
+      bind_all(schema.literals[trigger]);
+    }
+    std::vector<std::uint32_t> order;
+    std::size_t remaining = schema.literals.size() - (trigger != none ? 1 : 0);
+    for (std::size_t step = 0; step < remaining; ++step) {
+      std::uint32_t best = none;
+      int best_score = -1;
+      for (std::uint32_t i = 0; i < schema.literals.size(); ++i) {
+        if (used[i]) continue;
+        const JoinLiteral& literal = schema.literals[i];
+        int bound_count = 0;
+        int variables = 0;
+        for (const Term& t : literal.arguments) {
+          if (!t.is_variable() || bound[t.index]) {
+            ++bound_count;
+          } else {
+            ++variables;
+          }
+        }
+        bool is_static = literal.relation < predicate_count_ && !fluent_[literal.relation];
+        int score = bound_count * 4 + (is_static ? 2 : 0) + (variables == 0 ? 8 : 0);
+        if (score > best_score) {
+          best_score = score;
+          best = i;
+        }
+      }
+      used[best] = 1;
+      bind_all(schema.literals[best]);
+      order.push_back(best);
+    }
+    return order;
+  }
+
+  // every_literal_triggers: each literal's new tuples start a join (actions, bottom-up); otherwise the caller
+  // says which literal triggers.
+  void add_schema(Schema schema, bool every_literal_triggers) {
+    for (std::uint32_t i = 0; i < schema.literals.size(); ++i) schema.orders.push_back(join_order(schema, i));
+    schema.full_order = join_order(schema, none);
+    auto index = static_cast<std::uint32_t>(schemas_.size());
+    if (every_literal_triggers) {
+      for (std::uint32_t i = 0; i < schema.literals.size(); ++i) {
+        triggers_[schema.literals[i].relation].emplace_back(index, i);
+      }
+    }
+    schemas_.push_back(std::move(schema));
+  }
+
+  void build_schemas() {
+    triggers_.assign(predicate_count_ + domain_.tasks.size(), {});
+    for (ActionId a = 0; a < domain_.actions.size(); ++a) {
+      const Action& action = domain_.actions[a];
+      Schema schema{SchemaKind::Action, a, &action.variables, action.parameter_count, {}, {}, {}, {}};
+      split_precondition(action.precondition, action.parameter_count, schema);
+      add_schema(std::move(schema), true);
+    }
+    // A method's literal 0 is its task: methods are grounded top-down, for the task instances that the
+    // initial task network demands, so literal 0 is their only trigger. Its other literals are the
+    // precondition and its primitive subtasks, whose relations are complete once the actions are.
+    for (MethodId m = 0; m < domain_.methods.size(); ++m) {
+      const Method& method = domain_.methods[m];
+      Schema schema{SchemaKind::Method, m, &method.network.variables, method.network.parameter_count, {}, {}, {}, {}};
+      schema.literals.push_back({task_relation(method.task), method.task_arguments});
+      split_precondition(method.precondition, method.network.parameter_count, schema);
+      add_primitive_subtasks(method.network, schema);
+      add_schema(std::move(schema), false);
+      triggers_[task_relation(method.task)].emplace_back(static_cast<std::uint32_t>(schemas_.size() - 1), 0);
+    }
+    const TaskNetwork& network = *problem_.initial_network;
+    Schema root{SchemaKind::Root, 0, &network.variables, network.parameter_count, {}, {}, {}, {}};
+    split_precondition(network.constraints, network.parameter_count, root);
+    add_primitive_subtasks(network, root);
+    add_schema(std::move(root), false);
+  }
+
+  void add_primitive_subtasks(const TaskNetwork& network, Schema& schema) {
+    for (const Subtask& subtask : network.subtasks) {
+      if (domain_.tasks[subtask.task].primitive)
+        schema.literals.push_back({task_relation(subtask.task), subtask.arguments});
+    }
+  }
+
+  // ---- the fixpoint --------------------------------------------------------------------------------
+
+  // Phase 1, bottom-up: the actions of the delete relaxation, to a fixpoint. Phase 2, top-down: the root's
+  // instances, then the methods of every task instance demanded so far, until no new one is demanded.
+  void reach() {
+    for (const GroundAtom& atom : problem_.init) insert(atom.predicate, atom.arguments);
+    for (std::uint32_t s = 0; s < schemas_.size(); ++s) {
+      if (schemas_[s].kind == SchemaKind::Action && schemas_[s].literals.empty()) run_join(s, none, 0);
+    }
+    drain_events();
+    run_join(static_cast<std::uint32_t>(schemas_.size() - 1), none, 0);
+    drain_events();
+  }
+
+  void drain_events() {
+    while (!events_.empty()) {
+      auto [relation, tuple] = events_.front();
+      events_.pop_front();
+      for (auto [schema, literal] : triggers_[relation]) run_join(schema, literal, tuple);
+    }
+  }
+
+  void insert(std::uint32_t relation, const std::vector<ObjectId>& arguments) {
+    auto [index, is_new] = store_.insert(relation, arguments);
+    if (is_new) events_.emplace_back(relation, index);
+  }
+
+  bool term_value(const Term& t, ObjectId& value) const {
+    if (!t.is_variable()) {
+      value = t.index;
+      return true;
+    }
+    value = binding_[t.index];
+    return value != none;
+  }
+
+  bool filters_hold(const Schema& schema) {
+    for (const Filter& filter : schema.filters) {
+      if (filter.kind == Filter::Kind::NotStatic) {
+        scratch_.clear();
+        bool complete = true;
+        for (const Term& t : filter.arguments) {
+          ObjectId v;
+          if (!term_value(t, v)) {
+            complete = false;
+            break;
+          }
+          scratch_.push_back(v);
+        }
+        if (complete && static_facts_.contains(key(filter.relation, scratch_))) return false;
+        continue;
+      }
+      ObjectId a, b;
+      if (!term_value(filter.left, a) || !term_value(filter.right, b)) continue;
+      if ((filter.kind == Filter::Kind::Equal) != (a == b)) return false;
+    }
+    return true;
+  }
+
+  // Binds the literal's variables to the tuple; returns false (binding unchanged) when they disagree.
+  bool bind(const Schema& schema, const JoinLiteral& literal, const ObjectId* tuple,
+            std::vector<VariableIndex>& newly) {
+    newly.clear();
+    for (std::size_t p = 0; p < literal.arguments.size(); ++p) {
+      const Term& t = literal.arguments[p];
+      if (!t.is_variable()) {
+        if (t.index != tuple[p]) return unbind(newly), false;
+        continue;
+      }
+      ObjectId& slot = binding_[t.index];
+      if (slot == none) {
+        if (!type_members_[(*schema.variables)[t.index].type][tuple[p]]) return unbind(newly), false;
+        slot = tuple[p];
+        newly.push_back(t.index);
+      } else if (slot != tuple[p]) {
+        return unbind(newly), false;
+      }
+    }
+    return true;
+  }
+
+  void unbind(const std::vector<VariableIndex>& variables) {
+    for (VariableIndex v : variables) binding_[v] = none;
+  }
+
+  void run_join(std::uint32_t schema_index, std::uint32_t trigger, std::uint32_t tuple) {
+    const Schema& schema = schemas_[schema_index];
+    binding_.assign(schema.parameter_count, none);
+    if (trigger != none) {
+      std::vector<VariableIndex> newly;
+      const JoinLiteral& literal = schema.literals[trigger];
+      if (!bind(schema, literal, store_.relation(literal.relation).tuple(tuple), newly)) return;
+      if (!filters_hold(schema)) return;
+      join(schema_index, schema.orders[trigger], 0);
+    } else {
+      join(schema_index, schema.full_order, 0);
+    }
+  }
+
+  void join(std::uint32_t schema_index, const std::vector<std::uint32_t>& order, std::size_t depth) {
+    const Schema& schema = schemas_[schema_index];
+    if (depth == order.size()) {
+      enumerate_free(schema_index, 0);
+      return;
+    }
+    const JoinLiteral& literal = schema.literals[order[depth]];
+    const Relation& relation = store_.relation(literal.relation);
+    // The most selective bound argument chooses the candidate tuples.
+    const std::vector<std::uint32_t>* candidates = nullptr;
+    for (std::size_t p = 0; p < literal.arguments.size(); ++p) {
+      ObjectId value;
+      if (!term_value(literal.arguments[p], value)) continue;
+      auto found = relation.by_position[p].find(value);
+      if (found == relation.by_position[p].end()) return;
+      if (candidates == nullptr || found->second.size() < candidates->size()) candidates = &found->second;
+    }
+    // Tuples inserted during this loop are handled by their own events; the snapshot keeps the loop finite
+    // and its indices valid while the vectors grow.
+    std::size_t count = candidates != nullptr ? candidates->size() : relation.size;
+    std::vector<VariableIndex> newly;
+    for (std::size_t k = 0; k < count; ++k) {
+      std::uint32_t i = candidates != nullptr ? (*candidates)[k] : static_cast<std::uint32_t>(k);
+      if (!bind(schema, literal, store_.relation(literal.relation).tuple(i), newly)) continue;
+      if (filters_hold(schema)) join(schema_index, order, depth + 1);
+      unbind(newly);
+    }
+  }
+
+  void enumerate_free(std::uint32_t schema_index, std::uint32_t variable) {
+    const Schema& schema = schemas_[schema_index];
+    while (variable < schema.parameter_count && binding_[variable] != none) ++variable;
+    if (variable == schema.parameter_count) {
+      emit(schema_index);
+      return;
+    }
+    for (ObjectId o : objects_of_type_[(*schema.variables)[variable].type]) {
+      binding_[variable] = o;
+      if (filters_hold(schema)) enumerate_free(schema_index, variable + 1);
+    }
+    binding_[variable] = none;
+  }
+
+  std::vector<ObjectId> instantiate(const std::vector<Term>& terms, const std::vector<ObjectId>& binding) const {
+    std::vector<ObjectId> result;
+    result.reserve(terms.size());
+    for (const Term& t : terms) result.push_back(t.is_variable() ? binding[t.index] : t.index);
+    return result;
+  }
+
+  void emit(std::uint32_t schema_index) {
+    const Schema& schema = schemas_[schema_index];
+    std::vector<std::uint32_t> instance_key{schema_index};
+    instance_key.insert(instance_key.end(), binding_.begin(), binding_.end());
+    if (!seen_instances_.insert(instance_key).second) return;
+    instances_.push_back({schema_index, binding_});
+    std::vector<ObjectId> binding = binding_;  // the insertions below may not change the caller's binding
+    if (schema.kind == SchemaKind::Action) {
+      const Action& action = domain_.actions[schema.id];
+      for (const Effect& effect : action.effects) {
+        if (effect.negative) continue;
+        // Every add of every conditional effect: over-approximates reachability, as it must.
+        std::vector<ObjectId> full = binding;
+        full.resize(action.variables.size(), none);
+        for_each_binding(action.variables, effect.bound, 0, full, [&](const std::vector<ObjectId>& b) {
+          insert(effect.atom.predicate, instantiate(effect.atom.arguments, b));
+        });
+      }
+      insert(task_relation(action.task),
+             std::vector<ObjectId>(binding.begin(), binding.begin() + action.parameter_count));
+    } else {
+      const TaskNetwork& network =
+          schema.kind == SchemaKind::Method ? domain_.methods[schema.id].network : *problem_.initial_network;
+      for (const Subtask& subtask : network.subtasks) {
+        if (!domain_.tasks[subtask.task].primitive)
+          insert(task_relation(subtask.task), instantiate(subtask.arguments, binding));
+      }
+    }
+  }
+
+  void for_each_binding(const std::vector<Variable>& variables, const std::vector<VariableIndex>& bound, std::size_t i,
+                        std::vector<ObjectId>& binding,
+                        const std::function<void(const std::vector<ObjectId>&)>& visit) {
+    if (i == bound.size()) {
+      visit(binding);
+      return;
+    }
+    for (ObjectId o : objects_of_type_[variables[bound[i]].type]) {
+      binding[bound[i]] = o;
+      for_each_binding(variables, bound, i + 1, binding, visit);
+    }
+  }
+
+  // ---- from the fixpoint to the ground model -------------------------------------------------------
+
+  // Ground formulas are built in a scratch arena first, simplified as they are built; only what remains of a
+  // residual formula is copied into the model.
+  static constexpr std::uint32_t formula_true = UINT32_MAX - 1;
+  static constexpr std::uint32_t formula_false = UINT32_MAX - 2;
+
+  std::uint32_t scratch_node(GroundFormula node) {
+    scratch_formulas_.push_back(std::move(node));
+    return static_cast<std::uint32_t>(scratch_formulas_.size() - 1);
+  }
+
+  std::uint32_t ground_atom(const Atom& atom, const std::vector<ObjectId>& binding) {
+    std::vector<ObjectId> arguments = instantiate(atom.arguments, binding);
+    if (!fluent_[atom.predicate]) {
+      return static_facts_.contains(key(atom.predicate, arguments)) ? formula_true : formula_false;
+    }
+    auto tuple = store_.find(atom.predicate, arguments);
+    if (!tuple) return formula_false;  // never reachable, so never true
+    return scratch_node({GroundFormula::Kind::Fact, fact_of_tuple(atom.predicate, *tuple), {}});
+  }
+
+  std::uint32_t ground_formula(const Formula& f, std::vector<ObjectId>& binding,
+                               const std::vector<Variable>& variables) {
+    using K = Formula::Kind;
+    switch (f.kind) {
+      case K::True: return formula_true;
+      case K::Atom: return ground_atom(f.atom, binding);
+      case K::Equal: {
+        ObjectId a = f.left.is_variable() ? binding[f.left.index] : f.left.index;
+        ObjectId b = f.right.is_variable() ? binding[f.right.index] : f.right.index;
+        return a == b ? formula_true : formula_false;
+      }
+      case K::Not: {
+        std::uint32_t inner = ground_formula(f.children[0], binding, variables);
+        if (inner == formula_true) return formula_false;
+        if (inner == formula_false) return formula_true;
+        return scratch_node({GroundFormula::Kind::Not, 0, {inner}});
+      }
+      case K::Imply: {
+        Formula disjunction;
+        disjunction.kind = K::Or;
+        Formula negated;
+        negated.kind = K::Not;
+        negated.children = {f.children[0]};
+        disjunction.children = {std::move(negated), f.children[1]};
+        return ground_formula(disjunction, binding, variables);
+      }
+      case K::And:
+      case K::Or: {
+        bool conjunction = f.kind == K::And;
+        std::vector<std::uint32_t> children;
+        for (const Formula& child : f.children) {
+          std::uint32_t c = ground_formula(child, binding, variables);
+          if (c == (conjunction ? formula_false : formula_true)) return c;
+          if (c == (conjunction ? formula_true : formula_false)) continue;
+          children.push_back(c);
+        }
+        return combine(conjunction, std::move(children));
+      }
+      case K::Forall:
+      case K::Exists: {
+        bool conjunction = f.kind == K::Forall;
+        std::vector<std::uint32_t> children;
+        bool decided = false;
+        std::function<void(std::size_t)> expand = [&](std::size_t i) {
+          if (decided) return;
+          if (i == f.bound.size()) {
+            std::uint32_t c = ground_formula(f.children[0], binding, variables);
+            if (c == (conjunction ? formula_false : formula_true)) {
+              decided = true;
+            } else if (c != (conjunction ? formula_true : formula_false)) {
+              children.push_back(c);
+            }
+            return;
+          }
+          for (ObjectId o : objects_of_type_[variables[f.bound[i]].type]) {
+            binding[f.bound[i]] = o;
+            expand(i + 1);
+          }
+        };
+        expand(0);
+        if (decided) return conjunction ? formula_false : formula_true;
+        return combine(conjunction, std::move(children));
+      }
+    }
+    return formula_true;
+  }
+
+  std::uint32_t combine(bool conjunction, std::vector<std::uint32_t> children) {
+    if (children.empty()) return conjunction ? formula_true : formula_false;
+    if (children.size() == 1) return children[0];
+    // Flatten nested nodes of the same kind, so that a conjunction of literals stays one list.
+    std::vector<std::uint32_t> flat;
+    GroundFormula::Kind kind = conjunction ? GroundFormula::Kind::And : GroundFormula::Kind::Or;
+    for (std::uint32_t c : children) {
+      if (scratch_formulas_[c].kind == kind) {
+        const auto& grandchildren = scratch_formulas_[c].children;
+        flat.insert(flat.end(), grandchildren.begin(), grandchildren.end());
+      } else {
+        flat.push_back(c);
+      }
+    }
+    return scratch_node({kind, 0, std::move(flat)});
+  }
+
+  std::uint32_t copy_formula(std::uint32_t node, GroundModel& model) {
+    GroundFormula copy = scratch_formulas_[node];
+    for (std::uint32_t& child : copy.children) child = copy_formula(child, model);
+    model.formulas.push_back(std::move(copy));
+    return static_cast<std::uint32_t>(model.formulas.size() - 1);
+  }
+
+  // The condition of a ground formula; false when it can never hold.
+  bool to_condition(std::uint32_t node, GroundCondition& condition, GroundModel& model) {
+    condition = {};
+    if (node == formula_false) return false;
+    if (node == formula_true) return true;
+    std::vector<std::uint32_t> parts;
+    if (scratch_formulas_[node].kind == GroundFormula::Kind::And) {
+      parts = scratch_formulas_[node].children;
+    } else {
+      parts = {node};
+    }
+    std::vector<std::uint32_t> rest;
+    for (std::uint32_t part : parts) {
+      const GroundFormula& f = scratch_formulas_[part];
+      if (f.kind == GroundFormula::Kind::Fact) {
+        condition.positive.push_back(f.fact);
+      } else if (f.kind == GroundFormula::Kind::Not &&
+                 scratch_formulas_[f.children[0]].kind == GroundFormula::Kind::Fact) {
+        condition.negative.push_back(scratch_formulas_[f.children[0]].fact);
+      } else {
+        rest.push_back(part);
+      }
+    }
+    auto tidy = [](std::vector<FactId>& facts) {
+      std::sort(facts.begin(), facts.end());
+      facts.erase(std::unique(facts.begin(), facts.end()), facts.end());
+    };
+    tidy(condition.positive);
+    tidy(condition.negative);
+    for (FactId f : condition.positive) {
+      if (std::binary_search(condition.negative.begin(), condition.negative.end(), f)) return false;
+    }
+    if (!rest.empty()) {
+      std::uint32_t residual = rest.size() == 1 ? rest[0] : scratch_node({GroundFormula::Kind::And, 0, rest});
+      condition.residual = copy_formula(residual, model);
+    }
+    return true;
+  }
+
+  std::uint32_t condition_of(const Formula& f, std::vector<ObjectId> binding, const std::vector<Variable>& variables,
+                             GroundCondition& condition, GroundModel& model, bool& possible) {
+    scratch_formulas_.clear();
+    binding.resize(variables.size(), none);
+    std::uint32_t node = ground_formula(f, binding, variables);
+    possible = to_condition(node, condition, model);
+    return node;
+  }
+
+  FactId fact_of_tuple(PredicateId predicate, std::uint32_t tuple) {
+    auto [found, inserted] = fact_ids_.try_emplace((std::uint64_t(predicate) << 32) | tuple, 0);
+    if (inserted) {
+      found->second = static_cast<FactId>(facts_.size());
+      const Relation& r = store_.relation(predicate);
+      facts_.push_back({predicate, std::vector<ObjectId>(r.tuple(tuple), r.tuple(tuple) + r.arity)});
+    }
+    return found->second;
+  }
+
+  GroundModel build_model() {
+    GroundModel model;
+    model.domain = &domain_;
+    model.problem = &problem_;
+    // Fact ids in a fixed order: every fluent tuple of the fixpoint, by predicate then arrival.
+    for (PredicateId p = 0; p < predicate_count_; ++p) {
+      if (!fluent_[p]) continue;
+      for (std::uint32_t i = 0; i < store_.relation(p).size; ++i) fact_of_tuple(p, i);
+    }
+    model.statistics.reachable_facts = facts_.size();
+
+    // Candidate tasks: every task tuple, plus the root.
+    std::vector<GroundTask> tasks;
+    std::unordered_map<std::uint64_t, GroundTaskId> task_of_tuple;
+    auto task_id = [&](TaskId lifted, std::uint32_t tuple) {
+      auto [found, inserted] = task_of_tuple.try_emplace((std::uint64_t(lifted) << 32) | tuple, 0);
+      if (inserted) {
+        found->second = static_cast<GroundTaskId>(tasks.size());
+        const Relation& r = store_.relation(task_relation(lifted));
+        GroundTask task;
+        task.lifted = lifted;
+        task.arguments.assign(r.tuple(tuple), r.tuple(tuple) + r.arity);
+        task.primitive = domain_.tasks[lifted].primitive;
+        tasks.push_back(std::move(task));
+      }
+      return found->second;
+    };
+    auto root = static_cast<GroundTaskId>(tasks.size());
+    tasks.push_back({none, {}, false, none, {}});
+
+    std::vector<GroundAction> actions;
+    std::vector<GroundMethod> methods;
+    for (const Instance& instance : instances_) {
+      const Schema& schema = schemas_[instance.schema];
+      if (schema.kind == SchemaKind::Action) {
+        const Action& lifted = domain_.actions[schema.id];
+        GroundAction action;
+        action.lifted = schema.id;
+        action.arguments = instance.arguments;
+        bool possible = true;
+        condition_of(lifted.precondition, instance.arguments, lifted.variables, action.precondition, model, possible);
+        if (!possible) continue;
+        ground_effects(lifted, instance.arguments, action, model);
+        auto tuple = store_.find(task_relation(lifted.task), instance.arguments);
+        action.task = task_id(lifted.task, *tuple);
+        tasks[action.task].action = static_cast<GroundActionId>(actions.size());
+        actions.push_back(std::move(action));
+      } else {
+        GroundMethod method;
+        method.arguments = instance.arguments;
+        const TaskNetwork* network;
+        const Formula* precondition;
+        if (schema.kind == SchemaKind::Method) {
+          const Method& lifted = domain_.methods[schema.id];
+          method.lifted = schema.id;
+          network = &lifted.network;
+          precondition = &lifted.precondition;
+          method.task = task_id(lifted.task, *store_.find(task_relation(lifted.task),
+                                                          instantiate(lifted.task_arguments, instance.arguments)));
+        } else {
+          method.lifted = none;
+          network = &*problem_.initial_network;
+          precondition = &network->constraints;
+          method.task = root;
+        }
+        bool possible = true;
+        condition_of(*precondition, instance.arguments, network->variables, method.precondition, model, possible);
+        if (!possible) continue;
+        for (std::uint32_t s : network->order) {
+          const Subtask& subtask = network->subtasks[s];
+          method.subtasks.push_back(
+              task_id(subtask.task,
+                      *store_.find(task_relation(subtask.task), instantiate(subtask.arguments, instance.arguments))));
+        }
+        methods.push_back(std::move(method));
+      }
+    }
+    model.statistics.actions_before_pruning = actions.size();
+    model.statistics.methods_before_pruning = methods.size();
+    prune(model, std::move(tasks), std::move(actions), std::move(methods), root);
+    return model;
+  }
+
+  void ground_effects(const Action& lifted, const std::vector<ObjectId>& arguments, GroundAction& action,
+                      GroundModel& model) {
+    std::vector<ObjectId> binding = arguments;
+    binding.resize(lifted.variables.size(), none);
+    for (const Effect& effect : lifted.effects) {
+      for_each_binding(lifted.variables, effect.bound, 0, binding, [&](const std::vector<ObjectId>& b) {
+        std::vector<ObjectId> fact_arguments = instantiate(effect.atom.arguments, b);
+        auto tuple = store_.find(effect.atom.predicate, fact_arguments);
+        if (!tuple) return;  // deleting a fact that can never hold changes nothing
+        FactId fact = fact_of_tuple(effect.atom.predicate, *tuple);
+        if (effect.condition.kind == Formula::Kind::True) {
+          (effect.negative ? action.del : action.add).push_back(fact);
+          return;
+        }
+        ConditionalEffect conditional;
+        bool possible = true;
+        condition_of(effect.condition, b, lifted.variables, conditional.condition, model, possible);
+        if (!possible) return;
+        conditional.fact = fact;
+        conditional.add = !effect.negative;
+        if (conditional.condition.positive.empty() && conditional.condition.negative.empty() &&
+            conditional.condition.residual == none) {
+          (effect.negative ? action.del : action.add).push_back(fact);
+        } else {
+          action.conditional.push_back(std::move(conditional));
+        }
+      });
+    }
+    for (auto* list : {&action.add, &action.del}) {
+      std::sort(list->begin(), list->end());
+      list->erase(std::unique(list->begin(), list->end()), list->end());
+    }
+  }
+
+  // Keeps what the root can reach through methods whose subtasks can all be refined, and renumbers densely.
+  void prune(GroundModel& model, std::vector<GroundTask> tasks, std::vector<GroundAction> actions,
+             std::vector<GroundMethod> methods, GroundTaskId root) {
+    // Bottom-up: a task is refinable when it is a kept action or has a method with refinable subtasks.
+    std::vector<char> refinable(tasks.size(), 0);
+    for (const GroundAction& a : actions) refinable[a.task] = 1;
+    std::vector<std::vector<std::uint32_t>> methods_using(tasks.size());
+    std::vector<std::uint32_t> missing(methods.size(), 0);
+    std::vector<std::uint32_t> worklist;
+    for (std::uint32_t m = 0; m < methods.size(); ++m) {
+      for (GroundTaskId t : methods[m].subtasks) {
+        if (!refinable[t]) {
+          ++missing[m];
+          methods_using[t].push_back(m);
+        }
+      }
+      if (missing[m] == 0) worklist.push_back(m);
+    }
+    std::vector<char> method_ok(methods.size(), 0);
+    while (!worklist.empty()) {
+      std::uint32_t m = worklist.back();
+      worklist.pop_back();
+      method_ok[m] = 1;
+      GroundTaskId t = methods[m].task;
+      if (refinable[t]) continue;
+      refinable[t] = 1;
+      for (std::uint32_t user : methods_using[t]) {
+        if (--missing[user] == 0) worklist.push_back(user);
+      }
+    }
+    std::vector<std::vector<std::uint32_t>> task_methods(tasks.size());
+    for (std::uint32_t m = 0; m < methods.size(); ++m) {
+      if (method_ok[m]) task_methods[methods[m].task].push_back(m);
+    }
+    // Top-down from the root.
+    std::vector<GroundTaskId> new_task(tasks.size(), none);
+    std::vector<std::uint32_t> new_method(methods.size(), none);
+    std::vector<GroundTaskId> order{root};
+    new_task[root] = 0;
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      GroundTaskId t = order[i];
+      for (std::uint32_t m : task_methods[t]) {
+        for (GroundTaskId s : methods[m].subtasks) {
+          if (new_task[s] == none) {
+            new_task[s] = static_cast<GroundTaskId>(order.size());
+            order.push_back(s);
+          }
+        }
+      }
+    }
+    // Facts used by what is kept, renumbered in their first-seen order.
+    std::vector<FactId> new_fact(facts_.size(), none);
+    auto keep_fact = [&](FactId& f) {
+      if (new_fact[f] == none) {
+        new_fact[f] = static_cast<FactId>(model.facts.size());
+        model.facts.push_back(facts_[f]);
+      }
+      f = new_fact[f];
+    };
+    std::function<void(std::uint32_t)> keep_formula_facts = [&](std::uint32_t index) {
+      GroundFormula& formula = model.formulas[index];
+      if (formula.kind == GroundFormula::Kind::Fact) keep_fact(formula.fact);
+      for (std::uint32_t c : formula.children) keep_formula_facts(c);
+    };
+    std::vector<char> formula_done(model.formulas.size(), 0);
+    auto keep_condition = [&](GroundCondition& condition) {
+      for (FactId& f : condition.positive) keep_fact(f);
+      for (FactId& f : condition.negative) keep_fact(f);
+      if (condition.residual != none && !formula_done[condition.residual]) {
+        formula_done[condition.residual] = 1;
+        keep_formula_facts(condition.residual);
+      }
+    };
+    model.tasks.resize(order.size());
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      GroundTask& task = tasks[order[i]];
+      task.methods.clear();
+      if (task.primitive) {
+        GroundAction& action = actions[task.action];
+        action.task = static_cast<GroundTaskId>(i);
+        keep_condition(action.precondition);
+        for (FactId& f : action.add) keep_fact(f);
+        for (FactId& f : action.del) keep_fact(f);
+        for (ConditionalEffect& e : action.conditional) {
+          keep_condition(e.condition);
+          keep_fact(e.fact);
+        }
+        task.action = static_cast<GroundActionId>(model.actions.size());
+        model.actions.push_back(std::move(action));
+      } else {
+        // Methods in the order the domain writes them (SHOP's order), then by arguments.
+        std::vector<std::uint32_t> kept = task_methods[order[i]];
+        std::sort(kept.begin(), kept.end(), [&](std::uint32_t a, std::uint32_t b) {
+          if (methods[a].lifted != methods[b].lifted) return methods[a].lifted < methods[b].lifted;
+          return methods[a].arguments < methods[b].arguments;
+        });
+        for (std::uint32_t m : kept) {
+          GroundMethod method = methods[m];
+          method.task = static_cast<GroundTaskId>(i);
+          for (GroundTaskId& s : method.subtasks) s = new_task[s];
+          keep_condition(method.precondition);
+          new_method[m] = static_cast<GroundMethodId>(model.methods.size());
+          task.methods.push_back(new_method[m]);
+          model.methods.push_back(std::move(method));
+        }
+      }
+      model.tasks[i] = std::move(task);
+    }
+    model.root = 0;
+    // Initial state and goal in the new numbering; facts nothing uses are dropped from the state.
+    for (const GroundAtom& atom : problem_.init) {
+      if (!fluent_[atom.predicate]) continue;
+      auto tuple = store_.find(atom.predicate, atom.arguments);
+      FactId f = fact_of_tuple(atom.predicate, *tuple);
+      if (new_fact[f] != none) model.initial_state.push_back(new_fact[f]);
+    }
+    std::sort(model.initial_state.begin(), model.initial_state.end());
+    model.initial_state.erase(std::unique(model.initial_state.begin(), model.initial_state.end()),
+                              model.initial_state.end());
+    bool possible = true;
+    std::vector<Variable> goal_variables = problem_.goal_variables;
+    condition_of(problem_.goal, {}, goal_variables, model.goal, model, possible);
+    model.goal_unsatisfiable = !possible;
+    if (possible) {
+      // Goal facts were numbered before pruning: renumber them, adding any the actions never touch.
+      formula_done.resize(model.formulas.size(), 0);
+      keep_condition(model.goal);
+    }
+  }
+
+  const Domain& domain_;
+  const Problem& problem_;
+  std::uint32_t predicate_count_;
+  TupleStore store_;
+  std::vector<char> fluent_;
+  std::unordered_set<std::vector<std::uint32_t>, TupleHash> static_facts_;
+  std::vector<std::vector<char>> type_members_;
+  std::vector<std::vector<ObjectId>> objects_of_type_;
+  std::vector<Schema> schemas_;
+  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> triggers_;  // relation -> (schema, literal)
+  std::deque<std::pair<std::uint32_t, std::uint32_t>> events_;                  // (relation, tuple)
+  std::vector<ObjectId> binding_;
+  std::vector<ObjectId> scratch_;
+  std::unordered_set<std::vector<std::uint32_t>, TupleHash> seen_instances_;
+  std::vector<Instance> instances_;
+  std::vector<GroundFormula> scratch_formulas_;
+  std::unordered_map<std::uint64_t, FactId> fact_ids_;
+  std::vector<GroundAtom> facts_;
+};
+
+}  // namespace
+
+GroundModel ground(const Domain& domain, const Problem& problem) { return Grounder(domain, problem).run(); }
+
+std::string GroundModel::task_name(GroundTaskId task) const {
+  const GroundTask& t = tasks[task];
+  std::string name = t.lifted == none ? std::string("__root") : domain->tasks[t.lifted].name;
+  for (ObjectId o : t.arguments) name += " " + problem->objects[o].name;
+  return name;
+}
+
+std::string GroundModel::fact_name(FactId fact) const {
+  const GroundAtom& atom = facts[fact];
+  std::string name = "(" + domain->predicates[atom.predicate].name;
+  for (ObjectId o : atom.arguments) name += " " + problem->objects[o].name;
+  return name + ")";
+}
+
+}  // namespace saphari::htn
