@@ -5,16 +5,20 @@
 /// them: the ids of the initial task network's tasks (`root`) and, for every abstract task, the method used
 /// and the ids of its subtasks. This is the content of the competition's plan format (`==>` ... `<==`), so
 /// that an IPC verifier can check what we write. Names are strings, kept exactly as declared in the domain,
-/// so that a plan can be read without the planner's data structures.
+/// so that a plan can be read without the planner's data structures. Actions and decompositions share one
+/// space of ids.
 ///
 ///     plan::Plan plan = plan::read_plan(text, "p01.plan");
 ///     plan::ValidationReport report = plan::validate(domain, problem, plan);
 ///
-/// The writers, the reader and the validator are in writer.hpp, reader.hpp and validator.hpp.
+/// The writers, the reader and the validator are in writer.hpp, reader.hpp and validator.hpp. The model
+/// itself checks nothing: the reader refuses malformed files, the validator judges the content.
 
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include "saphari/core/diagnostic.hpp"
 
 namespace saphari::plan {
 
@@ -25,6 +29,7 @@ struct Action {
   StepId id = 0;
   std::string name;
   std::vector<std::string> arguments;
+  core::SourceLocation location;  ///< where the reader found it; empty for a plan built in memory
 };
 
 /// One abstract task of the decomposition and how it was refined.
@@ -33,16 +38,20 @@ struct Decomposition {
   std::string task;
   std::vector<std::string> arguments;
   std::string method;
-  std::vector<StepId> subtasks;  ///< ids of actions or of other decompositions, in execution order
+  std::vector<StepId> subtasks;   ///< ids of actions or of other decompositions, in execution order
+  core::SourceLocation location;  ///< where the reader found it; empty for a plan built in memory
 };
 
 struct Plan {
-  std::string domain;           ///< the domain's name
-  std::string problem;          ///< the problem's name
+  std::string domain;           ///< the domain's name; empty when unknown (an IPC plan does not say)
+  std::string problem;          ///< the problem's name; empty when unknown
   std::vector<Action> actions;  ///< in execution order
   std::vector<StepId> root;     ///< the initial task network's tasks, in execution order
   std::vector<Decomposition> decompositions;
   std::uint64_t seed = 0;  ///< written in the header
+
+  std::string file;                    ///< the file it was read from; empty for a plan built in memory
+  core::SourceLocation root_location;  ///< where the reader found `root`
 };
 
 }  // namespace saphari::plan

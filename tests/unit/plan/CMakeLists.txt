@@ -1,0 +1,3 @@
+saphari_unit_test(plan
+  SOURCES writer_test.cpp reader_test.cpp validator_test.cpp
+  DEPENDS saphari::plan)
