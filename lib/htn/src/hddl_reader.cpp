@@ -107,7 +107,11 @@ class DomainReader : public Reader {
     domain_.location = where(define);
     if (define.items.size() < 2 || !define.items[1].is_list || define.items[1].items.size() != 2 ||
         !is_keyword(define.items[1].items[0], "domain")) {
-      fail(define.items.size() < 2 ? define : define.items[1], "expected '(domain NAME)' after 'define'");
+      bool is_problem = define.items.size() >= 2 && define.items[1].is_list && !define.items[1].items.empty() &&
+                        is_keyword(define.items[1].items[0], "problem");
+      fail(define.items.size() < 2 ? define : define.items[1],
+           is_problem ? "this is a problem file; expected '(domain NAME)' after 'define'"
+                      : "expected '(domain NAME)' after 'define'");
     }
     domain_.name = std::string(expect_name(define.items[1].items[1], "a domain name"));
     add_type("object", where(define));
@@ -321,7 +325,11 @@ class DomainReader : public Reader {
     rest.items.erase(rest.items.begin());
     for (TypedName& typed : typed_list(rest, false)) {
       std::string name(typed.name->text);
-      if (constant_index_.contains(name)) fail(*typed.name, fmt::format("constant '{}' is declared twice", name));
+      if (auto first = constant_index_.find(name); first != constant_index_.end()) {
+        throw core::InputError(core::Diagnostic{where(*typed.name),
+                                                fmt::format("constant '{}' is declared twice", name),
+                                                {{domain_.constants[first->second].location, "first declared here"}}});
+      }
       constant_index_.emplace(name, static_cast<ObjectId>(domain_.constants.size()));
       domain_.constants.push_back({name, typed.types, where(*typed.name)});
     }
@@ -332,8 +340,11 @@ class DomainReader : public Reader {
       const SExpr& declaration = expect_list(section.items[i], "a predicate declaration '(name ?x - type ...)'");
       if (declaration.items.empty()) fail(declaration, "empty predicate declaration");
       std::string name(expect_name(declaration.items[0], "a predicate name"));
-      if (domain_.find_predicate(name))
-        fail(declaration.items[0], fmt::format("predicate '{}' is declared twice", name));
+      if (auto first = domain_.find_predicate(name)) {
+        throw core::InputError(core::Diagnostic{where(declaration.items[0]),
+                                                fmt::format("predicate '{}' is declared twice", name),
+                                                {{domain_.predicates[*first].location, "first declared here"}}});
+      }
       SExpr parameters = declaration;
       parameters.items.erase(parameters.items.begin());
       Predicate predicate{name, {}, where(declaration.items[0])};
@@ -379,10 +390,18 @@ class DomainReader : public Reader {
   TaskId add_task(const SExpr& name_expr, std::vector<TypeId> parameter_types, bool primitive, ActionId action) {
     std::string name(expect_name(name_expr, "a task name"));
     if (auto existing = domain_.find_task(name)) {
-      throw core::InputError(
-          core::Diagnostic{where(name_expr),
-                           fmt::format("{} '{}' is declared twice", primitive ? "action" : "task", name),
-                           {{domain_.tasks[*existing].location, "first declared here"}}});
+      const Task& first = domain_.tasks[*existing];
+      const char* kind = primitive ? "action" : "task";
+      const char* first_kind = first.primitive ? "action" : "task";
+      if (first.primitive != primitive) {
+        throw core::InputError(
+            core::Diagnostic{where(name_expr),
+                             fmt::format("{} '{}' has the same name as {} '{}'", kind, name, first_kind, name),
+                             {{first.location, fmt::format("{} '{}' declared here", first_kind, name)}}});
+      }
+      throw core::InputError(core::Diagnostic{where(name_expr),
+                                              fmt::format("{} '{}' is declared twice", kind, name),
+                                              {{first.location, "first declared here"}}});
     }
     auto id = static_cast<TaskId>(domain_.tasks.size());
     domain_.tasks.push_back({name, std::move(parameter_types), primitive, action, where(name_expr)});
@@ -439,14 +458,13 @@ class DomainReader : public Reader {
       return Term::variable(*v);
     }
     auto found = constant_index_.find(std::string(e.text));
-    if (found == constant_index_.end()) {
-      if (problem_objects_ != nullptr) {
-        auto object = problem_objects_->find(std::string(e.text));
-        if (object != problem_objects_->end()) return Term::object(object->second);
-      }
-      fail(e, fmt::format("unknown constant '{}'{}", e.text, suggestion(constant_index_, e.text)));
+    if (found != constant_index_.end()) return Term::object(found->second);
+    if (problem_objects_ != nullptr) {
+      auto object = problem_objects_->find(std::string(e.text));
+      if (object != problem_objects_->end()) return Term::object(object->second);
+      fail(e, fmt::format("unknown object '{}'{}", e.text, suggestion(*problem_objects_, e.text)));
     }
-    return Term::object(found->second);
+    fail(e, fmt::format("unknown constant '{}'{}", e.text, suggestion(constant_index_, e.text)));
   }
 
   Atom atom(const Scope& scope, const SExpr& e) const {
@@ -719,8 +737,11 @@ class DomainReader : public Reader {
     Method method;
     method.name = std::string(expect_name(section.items[1], "a method name"));
     method.location = where(section.items[1]);
-    if (domain_.find_method(method.name))
-      fail(section.items[1], fmt::format("method '{}' is declared twice", method.name));
+    if (auto first = domain_.find_method(method.name)) {
+      throw core::InputError(core::Diagnostic{where(section.items[1]),
+                                              fmt::format("method '{}' is declared twice", method.name),
+                                              {{domain_.methods[*first].location, "first declared here"}}});
+    }
     method.network.variables = parameters_of(fields.contains(":parameters") ? fields[":parameters"] : nullptr);
     method.network.parameter_count = static_cast<std::uint32_t>(method.network.variables.size());
     Scope scope = scope_for(method.network.variables);
@@ -889,6 +910,10 @@ class ProblemReader : public Reader {
       const SExpr& fact = expect_list(section.items[i], "a fact '(predicate objects...)'");
       if (fact.items.empty()) fail(fact, "expected a fact '(predicate objects...)'");
       if (is_keyword(fact.items[0], "=")) fail(fact.items[0], "numeric fluents in ':init' are not supported");
+      if (is_keyword(fact.items[0], "not")) {
+        fail(fact.items[0],
+             "':init' lists only the facts that hold: leave out '(not ...)', a fact not listed is false");
+      }
       Atom a = terms_.atom(scope, fact);
       GroundAtom ground{a.predicate, {}};
       for (const Term& t : a.arguments) ground.arguments.push_back(t.index);
