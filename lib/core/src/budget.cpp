@@ -56,10 +56,10 @@ bool Budget::exhausted() {
     return false;
   }
   calls_until_check_ = check_interval;
-  return check_now();
+  return exhausted_now();
 }
 
-bool Budget::check_now() {
+bool Budget::exhausted_now() {
   if (stop_flag != 0) {
     reason_ = StopReason::Interrupted;
   } else if (limits_.timeout_seconds > 0 && elapsed_seconds() >= limits_.timeout_seconds) {

@@ -21,7 +21,7 @@ void StateStore::load(std::uint32_t id, State& into) const {
 }
 
 BestFirstSearch::BestFirstSearch(const SearchModel& model, SearchStatistics& statistics)
-    : model_(model), statistics_(statistics), states_(model.state_words) {
+    : model_(model), statistics_(statistics), states_(model.state_words), lists_(model) {
   std::uint64_t hash = 0;
   State state = initial_state(model, hash);
   std::uint32_t list = lists_.push(model_, model_.ground.root, no_cell, no_cell);
@@ -38,6 +38,10 @@ void BestFirstSearch::add_child(std::uint32_t parent, Decision decision, const S
   ++statistics_.generated;
   if (!visited_.insert(hash, lists_.hash(list))) {
     ++statistics_.duplicates;
+    return;
+  }
+  if (goal_unreachable(model_, lists_, list, state)) {
+    ++statistics_.dead_ends;
     return;
   }
   Node child;

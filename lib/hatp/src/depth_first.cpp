@@ -3,7 +3,7 @@
 namespace saphari::hatp::detail {
 
 DepthFirstSearch::DepthFirstSearch(const SearchModel& model, SearchStatistics& statistics)
-    : model_(model), statistics_(statistics), state_(initial_state(model, hash_)) {
+    : model_(model), statistics_(statistics), state_(initial_state(model, hash_)), lists_(model) {
   push(lists_.push(model_, model_.ground.root, no_cell, no_cell));
 }
 
@@ -54,6 +54,11 @@ StepResult DepthFirstSearch::run(std::uint64_t node_budget) {
       }
       if (!visited_.insert(hash_, lists_.hash(frame.list))) {
         ++statistics_.duplicates;
+        pop();
+        continue;
+      }
+      if (goal_unreachable(model_, lists_, frame.list, state_)) {
+        ++statistics_.dead_ends;
         pop();
         continue;
       }

@@ -57,10 +57,11 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
     return finish(PlanningStatus::Solved);
   };
   while (depth_first || best_first) {
-    if (budget.exhausted() || core::stop_requested()) {
-      result.stop_reason =
-          budget.stop_reason() == core::StopReason::None ? core::StopReason::Interrupted : budget.stop_reason();
-      result.explanation = "stopped by the " + std::string(core::describe(result.stop_reason));
+    if (budget.exhausted_now()) {
+      result.stop_reason = budget.stop_reason();
+      result.explanation = result.stop_reason == core::StopReason::Interrupted
+                               ? std::string("interrupted by a signal")
+                               : "stopped by the " + std::string(core::describe(result.stop_reason));
       return finish(PlanningStatus::LimitReached);
     }
     if (options.max_nodes > 0 && statistics.expanded >= options.max_nodes) {

@@ -20,6 +20,47 @@ void merge_sorted(std::vector<FactId>& into, const std::vector<FactId>& from) {
 
 }  // namespace
 
+void SearchModel::goal_literals_and_achievers(const htn::GroundModel& model) {
+  for (FactId f : model.goal.positive) goal_literals.emplace_back(f, true);
+  for (FactId f : model.goal.negative) goal_literals.emplace_back(f, false);
+  goal_words = (goal_literals.size() + 63) / 64;
+  goal_achievers.assign(model.tasks.size() * goal_words, 0);
+  if (goal_words == 0) return;
+  std::vector<std::uint32_t> literal_of_add(model.facts.size(), htn::none);
+  std::vector<std::uint32_t> literal_of_del(model.facts.size(), htn::none);
+  for (std::uint32_t i = 0; i < goal_literals.size(); ++i) {
+    (goal_literals[i].second ? literal_of_add : literal_of_del)[goal_literals[i].first] = i;
+  }
+  auto bits = [&](GroundTaskId t) { return goal_achievers.data() + std::size_t(t) * goal_words; };
+  auto mark = [&](GroundTaskId t, std::uint32_t literal) {
+    if (literal != htn::none) bits(t)[literal >> 6] |= std::uint64_t{1} << (literal & 63);
+  };
+  for (GroundTaskId t = 0; t < model.tasks.size(); ++t) {
+    if (!model.tasks[t].primitive) continue;
+    const htn::GroundAction& action = model.actions[model.tasks[t].action];
+    for (FactId f : action.add) mark(t, literal_of_add[f]);
+    for (FactId f : action.del) mark(t, literal_of_del[f]);
+    for (const htn::ConditionalEffect& e : action.conditional)
+      mark(t, (e.add ? literal_of_add : literal_of_del)[e.fact]);
+  }
+  // A union over the decomposition graph, to a fixpoint (it may have cycles).
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (const htn::GroundMethod& method : model.methods) {
+      std::uint64_t* into = bits(method.task);
+      for (GroundTaskId s : method.subtasks) {
+        const std::uint64_t* from = bits(s);
+        for (std::size_t w = 0; w < goal_words; ++w) {
+          if ((from[w] & ~into[w]) != 0) {
+            into[w] |= from[w];
+            changed = true;
+          }
+        }
+      }
+    }
+  }
+}
+
 SearchModel::SearchModel(const htn::GroundModel& model) : ground(model) {
   state_words = (model.facts.size() + 63) / 64;
   zobrist.resize(model.facts.size());
@@ -36,6 +77,8 @@ SearchModel::SearchModel(const htn::GroundModel& model) : ground(model) {
     }
     method_condition.push_back(std::move(condition));
   }
+
+  goal_literals_and_achievers(model);
 
   // Bellman-Ford style fixpoint: the graph is small and usually shallow.
   constexpr std::uint32_t infinite = std::numeric_limits<std::uint32_t>::max() / 4;
@@ -102,7 +145,20 @@ std::uint32_t TaskLists::push(const SearchModel& model, GroundTaskId task, std::
   cell.min_actions = model.min_actions[task] + min_actions(next);
   cell.hash = mix(task, hash(next));
   cells_.push_back(cell);
+  const std::uint64_t* own = model.goal_achievers.data() + std::size_t(task) * goal_words_;
+  const std::uint64_t* rest = goal_bits(next);
+  for (std::size_t w = 0; w < goal_words_; ++w) goal_bits_.push_back(own[w] | (rest != nullptr ? rest[w] : 0));
   return static_cast<std::uint32_t>(cells_.size() - 1);
+}
+
+bool goal_unreachable(const SearchModel& model, const TaskLists& lists, std::uint32_t list, const State& state) {
+  const std::uint64_t* achievable = lists.goal_bits(list);
+  for (std::uint32_t i = 0; i < model.goal_literals.size(); ++i) {
+    auto [fact, positive] = model.goal_literals[i];
+    if (holds(state, fact) == positive) continue;
+    if (achievable == nullptr || ((achievable[i >> 6] >> (i & 63)) & 1U) == 0) return true;
+  }
+  return false;
 }
 
 VisitedSet::VisitedSet() : slots_(1 << 16) {}

@@ -35,6 +35,17 @@ class SearchModel {
   std::vector<htn::GroundCondition> method_condition;
   /// The fewest actions any refinement of the task needs (from the task decomposition graph, ignoring state).
   std::vector<std::uint32_t> min_actions;
+
+  /// The goal's literals, and for each task which of them some action below it in the task decomposition
+  /// graph can make true (adds the fact of a positive literal, deletes that of a negative one), as bitsets
+  /// of goal_words words. A goal literal false now that no task left can make true is a dead end, found
+  /// at once instead of at the end of the plan.
+  std::vector<std::pair<FactId, bool>> goal_literals;
+  std::size_t goal_words = 0;
+  std::vector<std::uint64_t> goal_achievers;  ///< task t's bits at [t * goal_words, (t + 1) * goal_words)
+
+ private:
+  void goal_literals_and_achievers(const htn::GroundModel& model);
 };
 
 using State = std::vector<std::uint64_t>;
@@ -63,17 +74,30 @@ struct Cell {
 
 class TaskLists {
  public:
+  explicit TaskLists(const SearchModel& model) : goal_words_(model.goal_words) {}
   std::uint32_t push(const SearchModel& model, GroundTaskId task, std::uint32_t next, std::uint32_t record);
   const Cell& operator[](std::uint32_t cell) const { return cells_[cell]; }
   std::uint64_t hash(std::uint32_t list) const { return list == no_cell ? 0x51ed270b27a4b4e1ULL : cells_[list].hash; }
   std::uint32_t min_actions(std::uint32_t list) const { return list == no_cell ? 0 : cells_[list].min_actions; }
   std::uint32_t size() const { return static_cast<std::uint32_t>(cells_.size()); }
-  void truncate(std::uint32_t size) { cells_.resize(size); }
-  std::size_t memory_bytes() const { return cells_.capacity() * sizeof(Cell); }
+  void truncate(std::uint32_t size) {
+    cells_.resize(size);
+    goal_bits_.resize(std::size_t(size) * goal_words_);
+  }
+  std::size_t memory_bytes() const { return cells_.capacity() * sizeof(Cell) + goal_bits_.capacity() * 8; }
+  /// Which goal literals some task of the list can make true (goal_words words; null for the empty list).
+  const std::uint64_t* goal_bits(std::uint32_t list) const {
+    return list == no_cell ? nullptr : goal_bits_.data() + std::size_t(list) * goal_words_;
+  }
 
  private:
+  std::size_t goal_words_;
   std::vector<Cell> cells_;
+  std::vector<std::uint64_t> goal_bits_;
 };
+
+/// Whether some goal literal is false in `state` and no task of `list` can make it true.
+bool goal_unreachable(const SearchModel& model, const TaskLists& lists, std::uint32_t list, const State& state);
 
 /// A set of 128-bit keys (state hash, task-list hash), open addressing with linear probing.
 class VisitedSet {

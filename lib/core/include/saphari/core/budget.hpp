@@ -28,13 +28,15 @@ struct BudgetLimits {
 class Budget {
  public:
   explicit Budget(BudgetLimits limits = {});
-  /// True once a limit is reached or a stop was requested; stays true.
+  /// True once a limit is reached or a stop was requested; stays true. Looks at the clock and the memory
+  /// only every check_interval calls: for hot loops.
   bool exhausted();
+  /// The same, looking at the clock and the memory now: for loops whose steps are long.
+  bool exhausted_now();
   StopReason stop_reason() const noexcept { return reason_; }
   double elapsed_seconds() const;
 
  private:
-  bool check_now();
   BudgetLimits limits_;
   std::chrono::steady_clock::time_point start_;
   std::uint32_t calls_until_check_ = 0;

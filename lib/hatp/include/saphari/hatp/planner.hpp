@@ -54,6 +54,7 @@ struct SearchStatistics {
   std::uint64_t generated = 0;   ///< successor nodes created
   std::uint64_t duplicates = 0;  ///< nodes pruned because they had been seen before
   std::uint64_t loops = 0;       ///< refinements pruned by loop detection
+  std::uint64_t dead_ends = 0;   ///< nodes pruned because a goal literal could no longer be achieved
   std::uint64_t max_depth = 0;   ///< the longest refinement path explored
   double grounding_seconds = 0;
   double search_seconds = 0;
