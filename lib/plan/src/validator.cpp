@@ -270,6 +270,14 @@ class Search {
   const std::string& failed_free_parameters() const { return failed_free_; }
   /// For each child (by its index in the children list) with no action below it: the position it takes.
   const std::vector<std::uint32_t>& placement() const { return placement_; }
+  /// After Found: for each of the schema's subtasks, the index in the children list of the child it got.
+  std::vector<std::size_t> assignment() const {
+    std::vector<std::size_t> result(assigned_.size(), npos);
+    for (std::size_t level = 0; level < assigned_.size(); ++level) {
+      result[schema_.network->order[level]] = assigned_[level];
+    }
+    return result;
+  }
 
  private:
   // Resets the binding and binds the task's arguments; checks the conjuncts without parameters.
@@ -779,6 +787,7 @@ class Validator {
     std::string free_parameters;           // Precondition: the parameters it failed for every value of
     std::string unmatched;                 // Structure: a subtask no child matches, shown
     std::size_t unmatched_index = npos;
+    std::vector<std::size_t> assignment;  // Ordering: a match of the subtasks that ignores the order
   };
 
   // Tries with everything, then without the precondition, then without the ordering, so that a failure
@@ -790,40 +799,44 @@ class Validator {
       return Search(domain_, nodes_, types_, evaluator_, schema, task_arguments, children, bounds, state, mode,
                     options_.max_binding_steps);
     };
+    auto verdict = [&](Verdict v) {
+      outcome.verdict = v;
+      return outcome;
+    };
     Search full = search({true, true});
     Search::Result result = full.run();
     if (result == Search::Result::Found) {
       outcome.placement = full.placement();
-      return outcome;
+      return verdict(Verdict::Ok);
     }
-    if (result == Search::Result::GaveUp) return {Verdict::GaveUp, {}, {}, {}, {}, npos};
+    if (result == Search::Result::GaveUp) return verdict(Verdict::GaveUp);
     // Without a state the first search did not check the precondition: it already is the structural one.
     std::optional<Search> structural;
     const Search* basis = &full;
     if (state != nullptr) {
       structural.emplace(search({false, true}));
       result = structural->run();
-      if (result == Search::Result::GaveUp) return {Verdict::GaveUp, {}, {}, {}, {}, npos};
+      if (result == Search::Result::GaveUp) return verdict(Verdict::GaveUp);
       if (result == Search::Result::Found) {
-        return {Verdict::Precondition,
-                structural->placement(),
-                full.failed_condition(),
-                full.failed_free_parameters(),
-                {},
-                npos};
+        outcome.placement = structural->placement();
+        outcome.condition = full.failed_condition();
+        outcome.free_parameters = full.failed_free_parameters();
+        return verdict(Verdict::Precondition);
       }
       basis = &*structural;
     }
-    if (basis->arguments_failed()) return {Verdict::Arguments, {}, {}, {}, {}, npos};
-    if (basis->count_failed()) return {Verdict::Count, {}, {}, {}, {}, npos};
+    if (basis->arguments_failed()) return verdict(Verdict::Arguments);
+    if (basis->count_failed()) return verdict(Verdict::Count);
     Search unordered = search({false, false});
     result = unordered.run();
-    if (result == Search::Result::GaveUp) return {Verdict::GaveUp, {}, {}, {}, {}, npos};
-    if (result == Search::Result::Found) return {Verdict::Ordering, {}, {}, {}, {}, npos};
+    if (result == Search::Result::GaveUp) return verdict(Verdict::GaveUp);
+    if (result == Search::Result::Found) {
+      outcome.assignment = unordered.assignment();
+      return verdict(Verdict::Ordering);
+    }
     Search probe = search({false, false});
-    outcome.verdict = Verdict::Structure;
     outcome.unmatched_index = probe.first_unmatched_subtask(outcome.unmatched);
-    return outcome;
+    return verdict(Verdict::Structure);
   }
 
   const Schema& method_schema(htn::MethodId m) {
@@ -835,12 +848,47 @@ class Validator {
     return *schemas_[m];
   }
 
-  // `subtask 4` or `subtasks 4 5`.
+  // `subtask 4` or `subtasks 4 5`; long lists are cut (a root may have hundreds of tasks).
   std::string ids(std::string_view word, const std::vector<NodeIndex>& children) const {
+    constexpr std::size_t shown = 12;
     std::string text(word);
     if (children.size() != 1) text += 's';
-    for (NodeIndex c : children) text += fmt::format(" {}", id(c));
+    for (std::size_t i = 0; i < children.size() && i < shown; ++i) text += fmt::format(" {}", id(children[i]));
+    if (children.size() > shown) text += fmt::format(" ... ({} in all)", children.size());
     return text;
+  }
+
+  // For an Ordering verdict: one ordering constraint that the children's actions break, under a match of
+  // the subtasks that ignores the order. `what` is "subtask" or "task".
+  std::string broken_order(const Schema& schema, const std::vector<NodeIndex>& children,
+                           const std::vector<std::size_t>& assignment, Bounds bounds, std::string_view what) const {
+    std::size_t k = assignment.size();
+    for (std::size_t a = 0; a < k; ++a) {
+      for (std::size_t b = 0; b < k; ++b) {
+        if (!schema.before[a][b]) continue;
+        const Node& first = nodes_[children[assignment[a]]];
+        const Node& second = nodes_[children[assignment[b]]];
+        if (!first.empty() && !second.empty() && !(first.last < second.first)) {
+          return fmt::format("{} {} must come before {} {}", what, id(children[assignment[a]]), what,
+                             id(children[assignment[b]]));
+        }
+      }
+    }
+    for (std::size_t e = 0; e < k; ++e) {
+      if (!nodes_[children[assignment[e]]].empty()) continue;
+      std::uint32_t lo = bounds.lo, hi = bounds.hi;
+      for (std::size_t o = 0; o < k; ++o) {
+        const Node& other = nodes_[children[assignment[o]]];
+        if (o == e || other.empty()) continue;
+        if (schema.before[o][e]) lo = std::max(lo, other.last + 1);
+        if (schema.before[e][o]) hi = std::min(hi, other.first);
+      }
+      if (lo > hi) {
+        return fmt::format("{} {} has no action, and no place between the {}s it must follow and precede", what,
+                           id(children[assignment[e]]), what);
+      }
+    }
+    return {};
   }
 
   static std::string for_any(const std::string& parameters) {
@@ -899,8 +947,11 @@ class Validator {
                                    for_any(outcome.free_parameters)));
         break;
       case Verdict::Ordering:
-        error(t, fmt::format("{} {} not in an order that method {} allows", ids("subtask", node.children),
-                             are(node.children), method.name));
+        error(t,
+              fmt::format("{} {} not in an order that method {} allows", ids("subtask", node.children),
+                          are(node.children), method.name),
+              {{method.location,
+                broken_order(method_schema(node.method), node.children, outcome.assignment, bounds, "subtask")}});
         break;
       case Verdict::Count:
         error(t, fmt::format("method {} does not decompose it {}", method.name, subtasks),
@@ -947,8 +998,11 @@ class Validator {
                                      for_any(outcome.free_parameters)));
         break;
       case Verdict::Ordering:
-        root_error(fmt::format("{} {} not in an order that the initial task network allows",
-                               ids("task", root_children_), are(root_children_)));
+        root_error(
+            fmt::format("{} {} not in an order that the initial task network allows", ids("task", root_children_),
+                        are(root_children_)),
+            {{problem_.location, broken_order(*root_schema_, root_children_, outcome.assignment,
+                                              Bounds{0, static_cast<std::uint32_t>(plan_.actions.size())}, "task")}});
         break;
       case Verdict::Count:
       case Verdict::Structure:

@@ -404,8 +404,9 @@ std::string steps_problem(const std::string& task) {
 TEST(Validator, ReportsChildrenWhoseActionsBreakTheMethodsOrder) {
   Task steps(steps_domain, steps_problem("pair"));
   EXPECT_TRUE(steps.check("==>\n0 tick\n1 tock\nroot 2\n2 pair -> m-pair 1 0\n<==\n").valid());
-  EXPECT_EQ(messages(steps.check("==>\n0 tock\n1 tick\nroot 2\n2 pair -> m-pair 1 0\n<==\n")),
-            std::vector<std::string>{"task 2 (pair): subtasks 1 0 are not in an order that method m-pair allows"});
+  EXPECT_EQ(printed(steps.check("==>\n0 tock\n1 tick\nroot 2\n2 pair -> m-pair 1 0\n<==\n")),
+            std::vector<std::string>{"p.plan:5:1: error: task 2 (pair): subtasks 1 0 are not in an order that method "
+                                     "m-pair allows\ndomain.hddl:14:12: note: subtask 1 must come before subtask 0"});
 }
 
 TEST(Validator, ChecksTheMethodPreconditionOfATaskWithoutActionsAfterItsOrderedPredecessors) {
@@ -435,6 +436,25 @@ TEST(Validator, ReportsAMethodPreconditionThatHoldsForNoValueOfAParameterOnlyItB
             std::vector<std::string>{"task 1 (patrol): precondition (and (safe ?r) (open ?r)) of method m-patrol does "
                                      "not hold for any ?r"});
   EXPECT_TRUE(Task(domain, replaced(problem, "INIT", "(open r1)")).check(plan).valid());
+}
+
+TEST(Validator, NamesTheFirstTasksOfALongRootAndOneBrokenOrder) {
+  // The initial task network is 14 pairs and then a tick; the plan does the tick (action 30) first.
+  std::string tasks, root, actions = "30 tick\n", decompositions;
+  for (int i = 0; i < 14; ++i) {
+    tasks += " (pair)";
+    actions += std::to_string(2 * i) + " tick\n" + std::to_string(2 * i + 1) + " tock\n";
+    root += " " + std::to_string(100 + i);
+    decompositions +=
+        std::to_string(100 + i) + " pair -> m-pair " + std::to_string(2 * i) + " " + std::to_string(2 * i + 1) + "\n";
+  }
+  Task steps(steps_domain,
+             "(define (problem s) (:domain steps) (:htn :ordered-subtasks (and" + tasks + " (tick))) (:init))");
+  ValidationReport report = steps.check("==>\n" + actions + "root" + root + " 30\n" + decompositions + "<==\n");
+  EXPECT_EQ(printed(report),
+            std::vector<std::string>{"p.plan:31:1: error: root: tasks 100 101 102 103 104 105 106 107 108 109 110 111 "
+                                     "... (15 in all) are not in an order that the initial task network allows\n"
+                                     "problem.hddl:1:1: note: task 100 must come before task 30"});
 }
 
 TEST(Validator, WalksAHundredThousandNestedTasksWithoutRecursion) {
