@@ -21,7 +21,19 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
   PlanningResult result;
   SearchStatistics& statistics = result.statistics;
 
-  htn::GroundModel ground = htn::ground(domain, problem);
+  htn::GroundModel ground;
+  try {
+    ground = htn::ground(domain, problem, &budget);
+  } catch (const htn::GroundingStopped&) {
+    result.stop_reason = budget.stop_reason();
+    result.explanation = result.stop_reason == core::StopReason::Interrupted
+                             ? std::string("interrupted by a signal while grounding")
+                             : "stopped by the " + std::string(core::describe(result.stop_reason)) + " while grounding";
+    result.status = PlanningStatus::LimitReached;
+    statistics.grounding_seconds = budget.elapsed_seconds();
+    statistics.peak_memory_bytes = core::peak_rss_bytes();
+    return result;
+  }
   statistics.grounding_seconds = ground.statistics.seconds;
   statistics.ground_facts = ground.facts.size();
   statistics.ground_actions = ground.actions.size();

@@ -14,12 +14,80 @@ namespace {
 
 // ---- tuples: facts and ground tasks alike ------------------------------------------------------------
 
-struct TupleHash {
-  std::size_t operator()(const std::vector<std::uint32_t>& tuple) const noexcept {
-    std::uint64_t hash = 0x9e3779b97f4a7c15ULL;
-    for (std::uint32_t value : tuple) hash = (hash ^ value) * 0x100000001b3ULL + (hash >> 29);
-    return static_cast<std::size_t>(hash);
+// Interns sequences of integers `prefix, values...` to dense ids, each stored once in one arena, with an
+// open-addressing table. The grounder's tuples, instances and keys all go through it: a hash map keyed by
+// vectors spent most of the grounding time allocating and chasing nodes.
+class SequenceSet {
+ public:
+  SequenceSet() : table_(1024, 0) {}
+
+  // (id, whether it is new)
+  std::pair<std::uint32_t, bool> insert(std::uint32_t prefix, const std::uint32_t* values, std::size_t count) {
+    if ((size() + 1) * 4 > table_.size() * 3) grow();
+    std::uint64_t hash = hash_of(prefix, values, count);
+    std::size_t mask = table_.size() - 1;
+    for (std::size_t i = hash & mask;; i = (i + 1) & mask) {
+      std::uint32_t slot = table_[i];
+      if (slot == 0) {
+        auto id = static_cast<std::uint32_t>(size());
+        starts_.push_back(arena_.size());
+        arena_.push_back(prefix);
+        arena_.insert(arena_.end(), values, values + count);
+        hashes_.push_back(hash);
+        table_[i] = id + 1;
+        return {id, true};
+      }
+      if (hashes_[slot - 1] == hash && equals(slot - 1, prefix, values, count)) return {slot - 1, false};
+    }
   }
+
+  std::optional<std::uint32_t> find(std::uint32_t prefix, const std::uint32_t* values, std::size_t count) const {
+    std::uint64_t hash = hash_of(prefix, values, count);
+    std::size_t mask = table_.size() - 1;
+    for (std::size_t i = hash & mask;; i = (i + 1) & mask) {
+      std::uint32_t slot = table_[i];
+      if (slot == 0) return std::nullopt;
+      if (hashes_[slot - 1] == hash && equals(slot - 1, prefix, values, count)) return slot - 1;
+    }
+  }
+
+  std::size_t size() const { return starts_.size(); }
+
+ private:
+  static std::uint64_t hash_of(std::uint32_t prefix, const std::uint32_t* values, std::size_t count) {
+    std::uint64_t hash = 0x9e3779b97f4a7c15ULL * (prefix + 1);
+    for (std::size_t i = 0; i < count; ++i) {
+      hash = (hash ^ values[i]) * 0xbf58476d1ce4e5b9ULL;
+      hash ^= hash >> 31;
+    }
+    hash ^= count;
+    hash *= 0x94d049bb133111ebULL;
+    return hash ^ (hash >> 29);
+  }
+
+  bool equals(std::uint32_t id, std::uint32_t prefix, const std::uint32_t* values, std::size_t count) const {
+    std::size_t start = starts_[id];
+    std::size_t end = id + 1 < starts_.size() ? starts_[id + 1] : arena_.size();
+    if (end - start != count + 1 || arena_[start] != prefix) return false;
+    return std::equal(values, values + count, arena_.begin() + std::ptrdiff_t(start + 1));
+  }
+
+  void grow() {
+    std::vector<std::uint32_t> old = std::move(table_);
+    table_.assign(old.size() * 2, 0);
+    std::size_t mask = table_.size() - 1;
+    for (std::uint32_t slot : old) {
+      if (slot == 0) continue;
+      std::size_t i = hashes_[slot - 1] & mask;
+      while (table_[i] != 0) i = (i + 1) & mask;
+      table_[i] = slot;
+    }
+  }
+
+  std::vector<std::uint32_t> arena_;
+  std::vector<std::size_t> starts_;
+  std::vector<std::uint64_t> hashes_;
+  std::vector<std::uint32_t> table_;  // id + 1, 0 for an empty slot
 };
 
 // A relation of fixed arity: its tuples in order of arrival and, per argument position, which tuples hold
@@ -28,48 +96,50 @@ struct Relation {
   std::uint32_t arity = 0;
   std::vector<ObjectId> data;  // tuple i is data[i * arity, (i + 1) * arity)
   std::uint32_t size = 0;
-  std::vector<std::unordered_map<ObjectId, std::vector<std::uint32_t>>> by_position;
+  std::vector<std::vector<std::uint32_t>> by_position;  // [position * object_count + object] -> tuples
 
   const ObjectId* tuple(std::uint32_t i) const { return data.data() + std::size_t(i) * arity; }
 };
 
 class TupleStore {
  public:
-  explicit TupleStore(const std::vector<std::uint32_t>& arities) {
+  TupleStore(const std::vector<std::uint32_t>& arities, std::size_t object_count) : object_count_(object_count) {
     relations_.resize(arities.size());
     for (std::size_t r = 0; r < arities.size(); ++r) {
       relations_[r].arity = arities[r];
-      relations_[r].by_position.resize(arities[r]);
+      relations_[r].by_position.resize(arities[r] * object_count);
     }
   }
 
-  // Adds a tuple; returns its index and whether it is new.
+  // Adds a tuple; returns its index in its relation and whether it is new.
   std::pair<std::uint32_t, bool> insert(std::uint32_t relation, const std::vector<ObjectId>& arguments) {
-    key_.assign(1, relation);
-    key_.insert(key_.end(), arguments.begin(), arguments.end());
-    auto [found, inserted] = index_.try_emplace(key_, relations_[relation].size);
-    if (!inserted) return {found->second, false};
+    auto [id, inserted] = index_.insert(relation, arguments.data(), arguments.size());
+    if (!inserted) return {position_[id], false};
     Relation& r = relations_[relation];
     std::uint32_t i = r.size++;
+    position_.push_back(i);
     r.data.insert(r.data.end(), arguments.begin(), arguments.end());
-    for (std::uint32_t p = 0; p < r.arity; ++p) r.by_position[p][arguments[p]].push_back(i);
+    for (std::uint32_t p = 0; p < r.arity; ++p) r.by_position[p * object_count_ + arguments[p]].push_back(i);
     return {i, true};
   }
 
   std::optional<std::uint32_t> find(std::uint32_t relation, const std::vector<ObjectId>& arguments) const {
-    key_.assign(1, relation);
-    key_.insert(key_.end(), arguments.begin(), arguments.end());
-    auto found = index_.find(key_);
-    if (found == index_.end()) return std::nullopt;
-    return found->second;
+    auto id = index_.find(relation, arguments.data(), arguments.size());
+    if (!id) return std::nullopt;
+    return position_[*id];
   }
 
   const Relation& relation(std::uint32_t r) const { return relations_[r]; }
+  // The tuples of relation r with object o at position p (empty when none).
+  const std::vector<std::uint32_t>& with(std::uint32_t r, std::uint32_t p, ObjectId o) const {
+    return relations_[r].by_position[p * object_count_ + o];
+  }
 
  private:
+  std::size_t object_count_;
   std::vector<Relation> relations_;
-  std::unordered_map<std::vector<std::uint32_t>, std::uint32_t, TupleHash> index_;
-  mutable std::vector<std::uint32_t> key_;
+  SequenceSet index_;
+  std::vector<std::uint32_t> position_;  // index_ id -> index in its relation
 };
 
 // ---- schemas: actions, methods and the initial task network, seen as join queries -------------------
@@ -106,11 +176,12 @@ struct Instance {
 
 class Grounder {
  public:
-  Grounder(const Domain& domain, const Problem& problem)
-      : domain_(domain),
+  Grounder(const Domain& domain, const Problem& problem, core::Budget* budget)
+      : budget_(budget),
+        domain_(domain),
         problem_(problem),
         predicate_count_(static_cast<std::uint32_t>(domain.predicates.size())),
-        store_(arities()) {}
+        store_(arities(), problem.objects.size()) {}
 
   GroundModel run() {
     auto start = std::chrono::steady_clock::now();
@@ -143,15 +214,6 @@ class Grounder {
     for (const Action& action : domain_.actions) {
       for (const Effect& effect : action.effects) fluent_[effect.atom.predicate] = true;
     }
-    for (const GroundAtom& atom : problem_.init) {
-      if (!fluent_[atom.predicate]) static_facts_.insert(key(atom.predicate, atom.arguments));
-    }
-  }
-
-  static std::vector<std::uint32_t> key(PredicateId p, const std::vector<ObjectId>& arguments) {
-    std::vector<std::uint32_t> k{p};
-    k.insert(k.end(), arguments.begin(), arguments.end());
-    return k;
   }
 
   void compute_type_members() {
@@ -309,6 +371,7 @@ class Grounder {
     while (!events_.empty()) {
       auto [relation, tuple] = events_.front();
       events_.pop_front();
+      check_budget();
       for (auto [schema, literal] : triggers_[relation]) run_join(schema, literal, tuple);
     }
   }
@@ -340,7 +403,7 @@ class Grounder {
           }
           scratch_.push_back(v);
         }
-        if (complete && static_facts_.contains(key(filter.relation, scratch_))) return false;
+        if (complete && store_.find(filter.relation, scratch_)) return false;
         continue;
       }
       ObjectId a, b;
@@ -403,9 +466,9 @@ class Grounder {
     for (std::size_t p = 0; p < literal.arguments.size(); ++p) {
       ObjectId value;
       if (!term_value(literal.arguments[p], value)) continue;
-      auto found = relation.by_position[p].find(value);
-      if (found == relation.by_position[p].end()) return;
-      if (candidates == nullptr || found->second.size() < candidates->size()) candidates = &found->second;
+      const std::vector<std::uint32_t>& tuples = store_.with(literal.relation, static_cast<std::uint32_t>(p), value);
+      if (tuples.empty()) return;
+      if (candidates == nullptr || tuples.size() < candidates->size()) candidates = &tuples;
     }
     // Tuples inserted during this loop are handled by their own events; the snapshot keeps the loop finite
     // and its indices valid while the vectors grow.
@@ -442,9 +505,8 @@ class Grounder {
 
   void emit(std::uint32_t schema_index) {
     const Schema& schema = schemas_[schema_index];
-    std::vector<std::uint32_t> instance_key{schema_index};
-    instance_key.insert(instance_key.end(), binding_.begin(), binding_.end());
-    if (!seen_instances_.insert(instance_key).second) return;
+    check_budget();
+    if (!seen_instances_.insert(schema_index, binding_.data(), binding_.size()).second) return;
     instances_.push_back({schema_index, binding_});
     std::vector<ObjectId> binding = binding_;  // the insertions below may not change the caller's binding
     if (schema.kind == SchemaKind::Action) {
@@ -498,7 +560,7 @@ class Grounder {
   std::uint32_t ground_atom(const Atom& atom, const std::vector<ObjectId>& binding) {
     std::vector<ObjectId> arguments = instantiate(atom.arguments, binding);
     if (!fluent_[atom.predicate]) {
-      return static_facts_.contains(key(atom.predicate, arguments)) ? formula_true : formula_false;
+      return store_.find(atom.predicate, arguments) ? formula_true : formula_false;
     }
     auto tuple = store_.find(atom.predicate, arguments);
     if (!tuple) return formula_false;  // never reachable, so never true
@@ -687,6 +749,7 @@ class Grounder {
     std::vector<GroundAction> actions;
     std::vector<GroundMethod> methods;
     for (const Instance& instance : instances_) {
+      check_budget();
       const Schema& schema = schemas_[instance.schema];
       if (schema.kind == SchemaKind::Action) {
         const Action& lifted = domain_.actions[schema.id];
@@ -901,12 +964,16 @@ class Grounder {
     }
   }
 
+  void check_budget() {
+    if (budget_ != nullptr && budget_->exhausted()) throw GroundingStopped();
+  }
+
+  core::Budget* budget_;
   const Domain& domain_;
   const Problem& problem_;
   std::uint32_t predicate_count_;
   TupleStore store_;
   std::vector<char> fluent_;
-  std::unordered_set<std::vector<std::uint32_t>, TupleHash> static_facts_;
   std::vector<std::vector<char>> type_members_;
   std::vector<std::vector<ObjectId>> objects_of_type_;
   std::vector<Schema> schemas_;
@@ -914,7 +981,7 @@ class Grounder {
   std::deque<std::pair<std::uint32_t, std::uint32_t>> events_;                  // (relation, tuple)
   std::vector<ObjectId> binding_;
   std::vector<ObjectId> scratch_;
-  std::unordered_set<std::vector<std::uint32_t>, TupleHash> seen_instances_;
+  SequenceSet seen_instances_;
   std::vector<Instance> instances_;
   std::vector<GroundFormula> scratch_formulas_;
   std::unordered_map<std::uint64_t, FactId> fact_ids_;
@@ -923,7 +990,9 @@ class Grounder {
 
 }  // namespace
 
-GroundModel ground(const Domain& domain, const Problem& problem) { return Grounder(domain, problem).run(); }
+GroundModel ground(const Domain& domain, const Problem& problem, core::Budget* budget) {
+  return Grounder(domain, problem, budget).run();
+}
 
 std::string GroundModel::task_name(GroundTaskId task) const {
   const GroundTask& t = tasks[task];

@@ -19,9 +19,11 @@
 /// which keeps every plan found valid.
 
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "saphari/core/budget.hpp"
 #include "saphari/htn/model.hpp"
 
 namespace saphari::htn {
@@ -104,9 +106,16 @@ struct GroundModel {
   std::string fact_name(FactId fact) const;
 };
 
+/// Thrown when the budget given to ground() ran out (time, memory or a stop request) before it finished.
+class GroundingStopped : public std::runtime_error {
+ public:
+  GroundingStopped() : std::runtime_error("grounding stopped by its budget") {}
+};
+
 /// Grounds `problem`. The result's tasks[root].methods is empty when reachability proves that the initial
-/// task network cannot be refined into actions. Throws core::InputError for a problem without an :htn.
-GroundModel ground(const Domain& domain, const Problem& problem);
+/// task network cannot be refined into actions. Throws core::InputError for a problem without an :htn, and
+/// GroundingStopped when `budget` (if any) runs out.
+GroundModel ground(const Domain& domain, const Problem& problem, core::Budget* budget = nullptr);
 
 /// Whether condition holds in a state given as a membership test (used by the searches and tests).
 template <typename Holds>
