@@ -511,7 +511,7 @@ class JsonReader {
     }
     top.check_keys({"format", "version"});
     const ordered_json& version = top.get("version");
-    if (!version.is_number_integer()) fail(top.place("version"), "'version' must be a number");
+    if (!version.is_number_integer()) fail(top.place("version"), "'version' must be a whole number");
     if (!version.is_number_unsigned() || version.get<std::uint64_t>() < 1 ||
         version.get<std::uint64_t>() > static_cast<std::uint64_t>(plan_format_version)) {
       fail(top.place("version"),
@@ -523,7 +523,8 @@ class JsonReader {
     top.check_unknown_keys();
     if (!top.get("tool").is_string()) fail(top.place("tool"), "'tool' must be a string");
     if (!top.get("tool_version").is_string()) fail(top.place("tool_version"), "'tool_version' must be a string");
-    if (!top.get("seed").is_number_unsigned()) fail(top.place("seed"), "'seed' must be a number from 0 up");
+    if (!top.get("seed").is_number_unsigned())
+      fail(top.place("seed"), "'seed' must be a whole number from 0 to 18446744073709551615");
     plan.seed = top.get("seed").get<std::uint64_t>();
     plan.domain = optional_name(top, "domain");
     plan.problem = optional_name(top, "problem");

@@ -673,11 +673,13 @@ class Validator {
       if (node.users.empty()) {
         error(n, "not part of the decomposition (neither in root nor a subtask of any task)");
       } else if (node.users.size() > 1) {
+        constexpr std::size_t shown = 12;
         std::string where;
-        for (std::size_t i = 0; i < node.users.size(); ++i) {
+        for (std::size_t i = 0; i < node.users.size() && i < shown; ++i) {
           if (i > 0) where += i + 1 == node.users.size() ? " and " : ", ";
           where += node.users[i] == no_node ? std::string("in root") : fmt::format("in task {}", id(node.users[i]));
         }
+        if (node.users.size() > shown) where += ", ...";
         error(n, fmt::format("used {} times ({}); each action and task must be used once", node.users.size(), where));
       }
     }

@@ -570,6 +570,36 @@ TEST(ValidatorBenchmarks, RejectsTheForallPlanWhenAnInstanceIsFalse) {
                 "note: the plan is not executed further: the actions after it and the goal are not checked");
 }
 
+TEST(ValidatorBenchmarks, RejectsTheForallPlanWithoutItsAction) {
+  SAPHARI_REQUIRE_BENCHMARKS();
+  Benchmark benchmark("feature-tests/forall-domain.hddl", "feature-tests/forall.hddl");
+  EXPECT_EQ(printed(benchmark.check("==>\nroot 0\n0 task1 -> donothing\n<==\n")),
+            std::vector<std::string>{"variant.plan:3:1: error: task 0 (task1): method donothing does not decompose it "
+                                     "without subtasks\n" +
+                                     test::benchmark_path("hddl/feature-tests/forall-domain.hddl") +
+                                     ":12:11: note: method donothing has 1 subtask"});
+}
+
+const std::string& with_a_goal(std::string& text) {
+  text = replaced(text, "\t(:init", "\t(:goal (and (foo a) (not (foo b))))\n\t(:init");
+  return text;
+}
+
+TEST(ValidatorBenchmarks, RejectsTheForallPlanWhenAGoalAddedToItsProblemFails) {
+  SAPHARI_REQUIRE_BENCHMARKS();
+  Benchmark benchmark("feature-tests/forall-domain.hddl", "feature-tests/forall.hddl", with_a_goal);
+  EXPECT_EQ(messages(benchmark.check_file("feature-tests/plans/forall.plan")),
+            std::vector<std::string>{"goal (not (foo b)) does not hold in the final state"});
+}
+
+TEST(ValidatorBenchmarks, RejectsAMethodThatNeedsOtherSubtasks) {
+  SAPHARI_REQUIRE_BENCHMARKS();
+  Benchmark benchmark("feature-tests/abort-iteration-domain.hddl", "feature-tests/abort-iteration.hddl");
+  EXPECT_TRUE(benchmark.check("==>\n0 noop a\nroot 1\n1 task1 -> dosomething 0\n<==\n").valid());
+  EXPECT_EQ(messages(benchmark.check("==>\n0 noop a\nroot 1\n1 task1 -> iterate 0\n<==\n")),
+            std::vector<std::string>{"task 1 (task1): method iterate does not decompose it into subtask 0"});
+}
+
 TEST(ValidatorBenchmarks, RejectsTheSortofPlanWithAnObjectOfTheWiderType) {
   SAPHARI_REQUIRE_BENCHMARKS();
   Benchmark benchmark("feature-tests/sortof-domain.hddl", "feature-tests/sortof.hddl");
@@ -577,6 +607,16 @@ TEST(ValidatorBenchmarks, RejectsTheSortofPlanWithAnObjectOfTheWiderType) {
             std::vector<std::string>{"task 0 (task1): method donothing does not decompose it into subtask 1"});
   EXPECT_EQ(messages(benchmark.check("==>\n1 noop c\nroot 0\n0 task1 -> donothing 1\n<==\n")),
             std::vector<std::string>{"action 1 (noop c): unknown object 'c'"});
+}
+
+TEST(ValidatorBenchmarks, AcceptsAForall2PlanForTheRightObjectOnly) {
+  SAPHARI_REQUIRE_BENCHMARKS();
+  Benchmark benchmark("feature-tests/forall2-domain.hddl", "feature-tests/forall2.hddl");
+  EXPECT_TRUE(benchmark.check("==>\n0 noop f\nroot 1\n1 task1 -> donothing 0\n<==\n").valid());
+  EXPECT_EQ(messages(benchmark.check("==>\n0 noop e\nroot 1\n1 task1 -> donothing 0\n<==\n")),
+            std::vector<std::string>{"action 0 (noop e): precondition (foo a e) does not hold"});
+  EXPECT_EQ(messages(benchmark.check("==>\n0 noop a\nroot 1\n1 task1 -> donothing 0\n<==\n")),
+            std::vector<std::string>{"action 0 (noop a): argument 1 (a) is not of type B"});
 }
 
 TEST(ValidatorBenchmarks, RejectsVariantsOfTheOnlyPrimitivePlan) {

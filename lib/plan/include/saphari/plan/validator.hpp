@@ -53,7 +53,8 @@ struct ValidationOptions {
 
 struct ValidationReport {
   /// Errors, warnings and notes in the order found: first the plan's names and signatures, then the
-  /// decomposition's structure, then everything that needs a state, in execution order, then the goal.
+  /// decomposition's structure, then everything that needs a state, in execution order, then the goal, then
+  /// the tasks without actions that no parent could place (checked without a state).
   std::vector<core::Diagnostic> diagnostics;
   std::size_t error_count = 0;       ///< all errors, also those beyond max_errors
   std::size_t executed_actions = 0;  ///< actions applied before the first one that could not be
