@@ -74,6 +74,7 @@ std::size_t current_rss_bytes() { return read_status_kilobytes("VmRSS:"); }
 std::size_t peak_rss_bytes() { return read_status_kilobytes("VmHWM:"); }
 
 void request_stop() noexcept { stop_flag = 1; }
+void clear_stop_request() noexcept { stop_flag = 0; }
 bool stop_requested() noexcept { return stop_flag != 0; }
 
 void install_stop_signal_handlers() {

@@ -81,10 +81,12 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
       result.explanation = "stopped by the node limit";
       return finish(PlanningStatus::LimitReached);
     }
-    std::uint64_t turn = slice;
-    if (options.max_nodes > 0) turn = std::min(turn, options.max_nodes - statistics.expanded);
+    // Each search's turn is cut to what the node limit leaves, so that the limit is never overshot.
+    auto turn = [&] {
+      return options.max_nodes > 0 ? std::min(slice, options.max_nodes - statistics.expanded) : slice;
+    };
     if (depth_first) {
-      detail::StepResult step = depth_first->run(turn);
+      detail::StepResult step = depth_first->run(turn());
       if (step == detail::StepResult::Solved) return solved(depth_first->solution(), "depth-first");
       // Loop detection prunes, so an exhausted depth-first search proves nothing while best first goes on.
       if (step == detail::StepResult::Exhausted) {
@@ -95,8 +97,9 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
         }
       }
     }
+    if (options.max_nodes > 0 && statistics.expanded >= options.max_nodes) continue;
     if (best_first) {
-      detail::StepResult step = best_first->run(turn);
+      detail::StepResult step = best_first->run(turn());
       if (step == detail::StepResult::Solved) return solved(best_first->solution(), "best-first");
       if (step == detail::StepResult::Exhausted) {
         result.explanation = "the search space is exhausted: no refinement of the initial task network is executable";

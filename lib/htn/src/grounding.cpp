@@ -943,7 +943,16 @@ class Grounder {
       model.tasks[i] = std::move(task);
     }
     model.root = 0;
-    // Initial state and goal in the new numbering; facts nothing uses are dropped from the state.
+    // The goal before the initial state: a goal fact that no action touches must still be in the state.
+    bool possible = true;
+    std::vector<Variable> goal_variables = problem_.goal_variables;
+    condition_of(problem_.goal, {}, goal_variables, model.goal, model, possible);
+    model.goal_unsatisfiable = !possible;
+    if (possible) {
+      formula_done.resize(model.formulas.size(), 0);
+      keep_condition(model.goal);
+    }
+    // The initial state in the new numbering; facts nothing uses are dropped from it.
     for (const GroundAtom& atom : problem_.init) {
       if (!fluent_[atom.predicate]) continue;
       auto tuple = store_.find(atom.predicate, atom.arguments);
@@ -953,15 +962,6 @@ class Grounder {
     std::sort(model.initial_state.begin(), model.initial_state.end());
     model.initial_state.erase(std::unique(model.initial_state.begin(), model.initial_state.end()),
                               model.initial_state.end());
-    bool possible = true;
-    std::vector<Variable> goal_variables = problem_.goal_variables;
-    condition_of(problem_.goal, {}, goal_variables, model.goal, model, possible);
-    model.goal_unsatisfiable = !possible;
-    if (possible) {
-      // Goal facts were numbered before pruning: renumber them, adding any the actions never touch.
-      formula_done.resize(model.formulas.size(), 0);
-      keep_condition(model.goal);
-    }
   }
 
   void check_budget() {

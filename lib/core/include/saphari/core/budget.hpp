@@ -49,6 +49,8 @@ std::size_t peak_rss_bytes();
 
 /// Asks every Budget of the process to stop at its next check; safe to call from a signal handler.
 void request_stop() noexcept;
+/// Forgets a stop request (for a process that goes on with new work, and for tests).
+void clear_stop_request() noexcept;
 bool stop_requested() noexcept;
 /// Installs SIGINT and SIGTERM handlers that call request_stop().
 void install_stop_signal_handlers();

@@ -1,0 +1,142 @@
+#include "saphari/hatp/planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include "saphari/htn/hddl.hpp"
+#include "saphari/plan/validator.hpp"
+#include "saphari/plan/writer.hpp"
+#include "test_paths.hpp"
+
+namespace saphari::hatp {
+namespace {
+
+struct Instance {
+  htn::Domain domain;
+  htn::Problem problem;
+};
+
+Instance load(const std::string& domain, const std::string& problem) {
+  Instance instance;
+  instance.domain = htn::read_domain_file(test::source_path(domain));
+  instance.problem = htn::read_problem_file(test::source_path(problem), instance.domain);
+  return instance;
+}
+
+std::string validation_errors(const Instance& instance, const plan::Plan& plan) {
+  std::string text;
+  for (const core::Diagnostic& d : plan::validate(instance.domain, instance.problem, plan).diagnostics) {
+    text += core::format(d) + "\n";
+  }
+  return text;
+}
+
+struct ProjectProblem {
+  const char* domain;
+  const char* problem;
+};
+
+class PlannerOnProjectProblems : public ::testing::TestWithParam<std::tuple<ProjectProblem, SearchStrategy>> {};
+
+TEST_P(PlannerOnProjectProblems, FindsAPlanThatTheValidatorAccepts) {
+  auto [files, strategy] = GetParam();
+  Instance instance = load(files.domain, files.problem);
+  PlannerOptions options;
+  options.strategy = strategy;
+  options.timeout_seconds = 60;
+  PlanningResult result = plan(instance.domain, instance.problem, options);
+  ASSERT_EQ(result.status, PlanningStatus::Solved) << result.explanation;
+  ASSERT_TRUE(result.plan);
+  EXPECT_FALSE(result.plan->actions.empty());
+  plan::ValidationReport report = plan::validate(instance.domain, instance.problem, *result.plan);
+  EXPECT_TRUE(report.valid()) << validation_errors(instance, *result.plan);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    EveryStrategy, PlannerOnProjectProblems,
+    ::testing::Combine(
+        ::testing::Values(ProjectProblem{"domains/airbus/domain.hddl", "problems/airbus/p1.hddl"},
+                          ProjectProblem{"domains/airbus/domain.hddl", "problems/airbus/p2.hddl"},
+                          ProjectProblem{"domains/airbus/domain.hddl", "problems/airbus/p3.hddl"},
+                          ProjectProblem{"domains/transport-mini/domain.hddl", "problems/transport-mini/p01.hddl"},
+                          ProjectProblem{"domains/transport-mini/domain.hddl", "problems/transport-mini/p02.hddl"},
+                          ProjectProblem{"domains/transport-mini/domain.hddl", "problems/transport-mini/p03.hddl"}),
+        ::testing::Values(SearchStrategy::Portfolio, SearchStrategy::DepthFirst, SearchStrategy::BestFirst)));
+
+TEST(Planner, GivesTheSamePlanBytesOnEveryRun) {
+  Instance instance = load("domains/airbus/domain.hddl", "problems/airbus/p3.hddl");
+  PlannerOptions options;
+  options.seed = 42;
+  std::string first =
+      plan::plan_to_string(*plan(instance.domain, instance.problem, options).plan, plan::PlanFormat::Native);
+  std::string second =
+      plan::plan_to_string(*plan(instance.domain, instance.problem, options).plan, plan::PlanFormat::Native);
+  EXPECT_EQ(first, second);
+  EXPECT_NE(first.find("seed=42"), std::string::npos);
+}
+
+TEST(Planner, ProvesByReachabilityAloneThatACutOffDestinationHasNoPlan) {
+  Instance instance = load("domains/transport-mini/domain.hddl", "tests/data/hatp/island.hddl");
+  PlanningResult result = plan(instance.domain, instance.problem, {});
+  EXPECT_EQ(result.status, PlanningStatus::Unsolvable);
+  EXPECT_EQ(result.statistics.expanded, 0u) << "reachability must decide before any search";
+  EXPECT_EQ(result.explanation,
+            "reachability analysis proves that the initial task network cannot be refined into actions");
+}
+
+TEST(Planner, ProvesBySearchThatTwoActionsNeedingOneResourceHaveNoPlan) {
+  Instance instance = load("tests/data/hatp/one-shot-domain.hddl", "tests/data/hatp/one-shot-both.hddl");
+  for (SearchStrategy strategy : {SearchStrategy::Portfolio, SearchStrategy::BestFirst}) {
+    PlannerOptions options;
+    options.strategy = strategy;
+    PlanningResult result = plan(instance.domain, instance.problem, options);
+    EXPECT_EQ(result.status, PlanningStatus::Unsolvable);
+    EXPECT_GT(result.statistics.expanded, 0u);
+    EXPECT_EQ(result.explanation,
+              "the search space is exhausted: no refinement of the initial task network is executable");
+  }
+}
+
+TEST(Planner, BacktracksOverAMethodThatCannotReachTheGoal) {
+  Instance instance = load("tests/data/hatp/one-shot-domain.hddl", "tests/data/hatp/one-shot-goal.hddl");
+  PlannerOptions options;
+  options.strategy = SearchStrategy::DepthFirst;
+  PlanningResult result = plan(instance.domain, instance.problem, options);
+  ASSERT_EQ(result.status, PlanningStatus::Solved);
+  ASSERT_EQ(result.plan->actions.size(), 1u);
+  EXPECT_EQ(result.plan->actions[0].name, "b");
+  ASSERT_EQ(result.plan->decompositions.size(), 1u);
+  EXPECT_EQ(result.plan->decompositions[0].method, "either-b");
+}
+
+TEST(Planner, StopsAtTheNodeLimitAndSaysSo) {
+  Instance instance = load("domains/airbus/domain.hddl", "problems/airbus/p3.hddl");
+  PlannerOptions options;
+  options.max_nodes = 5;
+  PlanningResult result = plan(instance.domain, instance.problem, options);
+  EXPECT_EQ(result.status, PlanningStatus::LimitReached);
+  EXPECT_TRUE(result.node_limit);
+  EXPECT_FALSE(result.plan);
+  EXPECT_EQ(result.statistics.expanded, 5u);
+  EXPECT_EQ(result.explanation, "stopped by the node limit");
+}
+
+TEST(Planner, StopsAtAnInterruptRequest) {
+  Instance instance = load("domains/airbus/domain.hddl", "problems/airbus/p3.hddl");
+  core::request_stop();
+  PlanningResult result = plan(instance.domain, instance.problem, {});
+  core::clear_stop_request();
+  EXPECT_EQ(result.status, PlanningStatus::LimitReached);
+  EXPECT_EQ(result.stop_reason, core::StopReason::Interrupted);
+}
+
+TEST(Planner, NumbersActionsInExecutionOrderThenTasks) {
+  Instance instance = load("domains/transport-mini/domain.hddl", "problems/transport-mini/p01.hddl");
+  plan::Plan found = *plan(instance.domain, instance.problem, {}).plan;
+  for (std::size_t i = 0; i < found.actions.size(); ++i) EXPECT_EQ(found.actions[i].id, i);
+  for (const plan::Decomposition& d : found.decompositions) EXPECT_GE(d.id, found.actions.size());
+  EXPECT_EQ(found.domain, "transport-mini");
+  EXPECT_EQ(found.problem, "transport-mini-p01");
+}
+
+}  // namespace
+}  // namespace saphari::hatp
