@@ -1,0 +1,169 @@
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "test_paths.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ToolRun {
+  int status = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+class HatpPlanCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    scratch_ = fs::temp_directory_path() /
+               ("saphari-cli-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(scratch_);
+    fs::create_directories(scratch_);
+  }
+  void TearDown() override { fs::remove_all(scratch_); }
+
+  // Runs hatp-plan from the repository root, so that diagnostics name files as the tests give them.
+  ToolRun hatp_plan(const std::string& arguments) {
+    fs::path out = scratch_ / "stdout";
+    fs::path err = scratch_ / "stderr";
+    std::string command = "cd '" + std::string(SAPHARI_SOURCE_DIR) + "' && '" + HATP_PLAN_EXECUTABLE + "' " +
+                          arguments + " > '" + out.string() + "' 2> '" + err.string() + "' < /dev/null";
+    int raw = std::system(command.c_str());
+    ToolRun run;
+    run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    run.out = read_file(out);
+    run.err = read_file(err);
+    return run;
+  }
+
+  std::string scratch(const std::string& name) const { return (scratch_ / name).string(); }
+
+  fs::path scratch_;
+};
+
+const char* airbus = "domains/airbus/domain.hddl problems/airbus/p1.hddl";
+
+TEST_F(HatpPlanCli, EveryBadInputCaseExitsWith30WithItsExactDiagnosticAndWritesNothing) {
+  fs::path folder = fs::path(SAPHARI_SOURCE_DIR) / "tests/bad-input/hddl";
+  int cases = 0;
+  for (const auto& entry : fs::directory_iterator(folder)) {
+    std::string name = entry.path().filename().string();
+    if (!name.ends_with(".expected")) continue;
+    std::string stem = name.substr(0, name.size() - 9);
+    std::string domain = "tests/bad-input/hddl/" + stem + ".domain.hddl";
+    std::string problem = "tests/bad-input/hddl/" + stem + ".problem.hddl";
+    if (!fs::exists(fs::path(SAPHARI_SOURCE_DIR) / problem)) problem = "problems/transport-mini/p01.hddl";
+    std::string plan = scratch(stem + ".plan");
+    ToolRun run = hatp_plan(domain + " " + problem + " -o " + plan);
+    EXPECT_EQ(run.status, 30) << stem;
+    EXPECT_EQ(run.err, read_file(entry.path())) << stem;
+    EXPECT_FALSE(fs::exists(plan)) << stem << ": no output file on bad input";
+    ++cases;
+  }
+  EXPECT_GE(cases, 15);
+  EXPECT_EQ(std::distance(fs::directory_iterator(scratch_), fs::directory_iterator()), 2) << "only stdout and stderr";
+}
+
+TEST_F(HatpPlanCli, WritesAPlanAndExitsWith0) {
+  ToolRun run = hatp_plan(std::string(airbus) + " -o " + scratch("p1.plan"));
+  EXPECT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(run.err, "");
+  std::string plan = read_file(scratch("p1.plan"));
+  EXPECT_EQ(plan.rfind(";; saphari-plan 1 hatp-plan ", 0), 0u);
+  EXPECT_NE(plan.find("\naction 0 "), std::string::npos);
+}
+
+TEST_F(HatpPlanCli, GivesTheSameBytesOnTwoRuns) {
+  for (const char* format : {"native", "json", "ipc"}) {
+    ToolRun first =
+        hatp_plan("domains/airbus/domain.hddl problems/airbus/p3.hddl --seed 7 --format " + std::string(format));
+    ToolRun second =
+        hatp_plan("domains/airbus/domain.hddl problems/airbus/p3.hddl --seed 7 --format " + std::string(format));
+    EXPECT_EQ(first.status, 0);
+    EXPECT_FALSE(first.out.empty());
+    EXPECT_EQ(first.out, second.out) << format;
+  }
+}
+
+TEST_F(HatpPlanCli, ValidatesItsOwnPlanAndRefusesATamperedOneWith30) {
+  ASSERT_EQ(hatp_plan(std::string(airbus) + " -o " + scratch("p1.plan")).status, 0);
+  ToolRun valid = hatp_plan(std::string(airbus) + " --validate " + scratch("p1.plan"));
+  EXPECT_EQ(valid.status, 0) << valid.err;
+  // Swap what actions 0 and 1 do, keeping their ids: the file still reads, but the plan is wrong.
+  std::string plan = read_file(scratch("p1.plan"));
+  std::size_t first = plan.find("\naction 0 ") + 1;
+  std::size_t second = plan.find("\naction 1 ") + 1;
+  std::size_t first_end = plan.find('\n', first);
+  std::size_t second_end = plan.find('\n', second);
+  std::string first_what = plan.substr(first + 9, first_end - first - 9);
+  std::string second_what = plan.substr(second + 9, second_end - second - 9);
+  std::string tampered =
+      plan.substr(0, first + 9) + second_what + "\n" + plan.substr(second, 9) + first_what + plan.substr(second_end);
+  std::ofstream(scratch("tampered.plan")) << tampered;
+  ToolRun invalid = hatp_plan(std::string(airbus) + " --validate " + scratch("tampered.plan"));
+  EXPECT_EQ(invalid.status, 30);
+  EXPECT_NE(invalid.err.find(": error: "), std::string::npos) << invalid.err;
+  EXPECT_NE(invalid.err.find("the plan is not valid"), std::string::npos) << invalid.err;
+}
+
+TEST_F(HatpPlanCli, ExitsWith10WhenReachabilityProvesThereIsNoPlan) {
+  ToolRun run =
+      hatp_plan("domains/transport-mini/domain.hddl tests/data/hatp/island.hddl -o " + scratch("island.plan"));
+  EXPECT_EQ(run.status, 10);
+  EXPECT_EQ(run.err,
+            "hatp-plan: tests/data/hatp/island.hddl: no plan: reachability analysis proves that the initial task "
+            "network cannot be refined into actions\n");
+  EXPECT_FALSE(fs::exists(scratch("island.plan")));
+}
+
+TEST_F(HatpPlanCli, ExitsWith20AtTheNodeLimitSayingWhatWasExploredAndWritesNoPlan) {
+  ToolRun run = hatp_plan("domains/airbus/domain.hddl problems/airbus/p3.hddl --max-nodes 3 -o " + scratch("p3.plan"));
+  EXPECT_EQ(run.status, 20);
+  EXPECT_NE(run.err.find("stopped by the node limit after"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("explored 3 nodes"), std::string::npos) << run.err;
+  EXPECT_FALSE(fs::exists(scratch("p3.plan")));
+}
+
+TEST_F(HatpPlanCli, RefusesUnknownFlagsAndBadValuesWith31) {
+  EXPECT_EQ(hatp_plan(std::string(airbus) + " --colour red").status, 31);
+  EXPECT_EQ(hatp_plan(std::string(airbus) + " --format xml").status, 31);
+  EXPECT_EQ(hatp_plan(std::string(airbus) + " --timeout -1").status, 31);
+  EXPECT_EQ(hatp_plan(std::string(airbus) + " --max-nodes many").status, 31);
+  EXPECT_EQ(hatp_plan("domains/airbus/domain.hddl").status, 31);
+  ToolRun run = hatp_plan(std::string(airbus) + " --search sideways");
+  EXPECT_EQ(run.status, 31);
+  EXPECT_NE(run.err.find("--search"), std::string::npos) << run.err;
+}
+
+TEST_F(HatpPlanCli, RefusesAnOutputItCannotWriteWith31BeforePlanning) {
+  ToolRun run = hatp_plan(std::string(airbus) + " -o /nonexistent/dir/p1.plan");
+  EXPECT_EQ(run.status, 31);
+  EXPECT_EQ(run.err, "hatp-plan: error: cannot write '/nonexistent/dir/p1.plan': No such file or directory\n");
+}
+
+TEST_F(HatpPlanCli, ReportsAMissingInputFileWith30) {
+  ToolRun run = hatp_plan("domains/airbus/nothing.hddl problems/airbus/p1.hddl");
+  EXPECT_EQ(run.status, 30);
+  EXPECT_EQ(run.err, "domains/airbus/nothing.hddl: error: cannot open file: No such file or directory\n");
+}
+
+TEST_F(HatpPlanCli, PrintsItsVersion) {
+  ToolRun run = hatp_plan("--version");
+  EXPECT_EQ(run.status, 0);
+  EXPECT_EQ(run.out.rfind("hatp-plan 0.", 0), 0u) << run.out;
+}
+
+}  // namespace
