@@ -192,59 +192,47 @@ void VisitedSet::grow() {
   }
 }
 
-plan::Plan extract_plan(const SearchModel& model, const std::vector<Decision>& decisions) {
-  const htn::GroundModel& ground = model.ground;
-  const htn::Domain& domain = *ground.domain;
-  const htn::Problem& problem = *ground.problem;
-  auto names = [&](const std::vector<htn::ObjectId>& objects) {
-    std::vector<std::string> result;
-    for (htn::ObjectId o : objects) result.push_back(problem.objects[o].name);
-    return result;
-  };
+plan::Plan build_plan(const std::string& domain, const std::string& problem, const std::vector<RefinementStep>& steps) {
   plan::Plan result;
-  result.domain = domain.name;
-  result.problem = problem.name;
-
+  result.domain = domain;
+  result.problem = problem;
   // Provisional ids in order of creation; actions are renumbered 0..n-1 in execution order at the end and
-  // decompositions after them, as the competition's plans are numbered.
-  struct Pending {
-    std::uint32_t provisional;
-    GroundTaskId task;
-  };
+  // decompositions after them, as the competition's plans are numbered. The stack holds the provisional ids
+  // of the tasks still to refine, the next one last.
   std::uint32_t next_provisional = 0;
-  std::vector<Pending> stack{{next_provisional++, ground.root}};
+  std::vector<std::uint32_t> stack{next_provisional++};
   std::vector<std::uint32_t> action_order;    // provisional ids of actions, in execution order
   std::vector<std::uint32_t> compound_order;  // provisional ids of decompositions, in creation order
   std::vector<plan::Decomposition> decompositions;
   std::vector<std::uint32_t> root_children;
-  for (const Decision& decision : decisions) {
-    Pending top = stack.back();
+  bool first = true;
+  for (const RefinementStep& step : steps) {
+    std::uint32_t top = stack.back();
     stack.pop_back();
-    if (!decision.is_method) {
-      const htn::GroundAction& action = ground.actions[decision.id];
-      action_order.push_back(top.provisional);
-      plan::Action step;
-      step.id = top.provisional;
-      step.name = domain.actions[action.lifted].name;
-      step.arguments = names(action.arguments);
-      result.actions.push_back(std::move(step));
+    if (!step.is_method) {
+      action_order.push_back(top);
+      plan::Action action;
+      action.id = top;
+      action.name = step.name;
+      action.arguments = step.arguments;
+      result.actions.push_back(std::move(action));
+      first = false;
       continue;
     }
-    const htn::GroundMethod& method = ground.methods[decision.id];
     std::vector<std::uint32_t> children;
-    for (std::size_t i = 0; i < method.subtasks.size(); ++i) children.push_back(next_provisional++);
-    for (std::size_t i = method.subtasks.size(); i-- > 0;) stack.push_back({children[i], method.subtasks[i]});
-    if (method.lifted == htn::none) {
+    for (std::size_t i = 0; i < step.subtask_count; ++i) children.push_back(next_provisional++);
+    for (std::size_t i = step.subtask_count; i-- > 0;) stack.push_back(children[i]);
+    if (first) {  // the root's refinement: the initial task network
       root_children = children;
+      first = false;
       continue;
     }
-    const htn::GroundTask& task = ground.tasks[top.task];
-    compound_order.push_back(top.provisional);
+    compound_order.push_back(top);
     plan::Decomposition decomposition;
-    decomposition.id = top.provisional;
-    decomposition.task = domain.tasks[task.lifted].name;
-    decomposition.arguments = names(task.arguments);
-    decomposition.method = domain.methods[method.lifted].name;
+    decomposition.id = top;
+    decomposition.task = step.task;
+    decomposition.arguments = step.task_arguments;
+    decomposition.method = step.name;
     decomposition.subtasks.assign(children.begin(), children.end());
     decompositions.push_back(std::move(decomposition));
   }
@@ -255,11 +243,43 @@ plan::Plan extract_plan(const SearchModel& model, const std::vector<Decision>& d
   for (plan::Action& action : result.actions) action.id = final_id[action.id];
   for (plan::Decomposition& d : decompositions) {
     d.id = final_id[d.id];
-    for (plan::StepId& s : d.subtasks) s = final_id[s];
+    for (plan::StepId& sub : d.subtasks) sub = final_id[sub];
   }
   for (std::uint32_t p : root_children) result.root.push_back(final_id[p]);
   result.decompositions = std::move(decompositions);
   return result;
+}
+
+plan::Plan extract_plan(const SearchModel& model, const std::vector<Decision>& decisions) {
+  const htn::GroundModel& ground = model.ground;
+  const htn::Domain& domain = *ground.domain;
+  const htn::Problem& problem = *ground.problem;
+  auto names = [&](const std::vector<htn::ObjectId>& objects) {
+    std::vector<std::string> result;
+    for (htn::ObjectId o : objects) result.push_back(problem.objects[o].name);
+    return result;
+  };
+  std::vector<RefinementStep> steps;
+  for (const Decision& decision : decisions) {
+    RefinementStep step;
+    step.is_method = decision.is_method;
+    if (!decision.is_method) {
+      const htn::GroundAction& action = ground.actions[decision.id];
+      step.name = domain.actions[action.lifted].name;
+      step.arguments = names(action.arguments);
+    } else {
+      const htn::GroundMethod& method = ground.methods[decision.id];
+      step.subtask_count = method.subtasks.size();
+      if (method.lifted != htn::none) {
+        const htn::GroundTask& task = ground.tasks[method.task];
+        step.name = domain.methods[method.lifted].name;
+        step.task = domain.tasks[task.lifted].name;
+        step.task_arguments = names(task.arguments);
+      }
+    }
+    steps.push_back(std::move(step));
+  }
+  return build_plan(domain.name, problem.name, steps);
 }
 
 }  // namespace saphari::hatp::detail

@@ -120,7 +120,21 @@ class VisitedSet {
 
 enum class StepResult { Continue, Solved, Exhausted };
 
-/// Turns the decisions from the root into the plan file's model (actions, root, decompositions).
+/// One refinement of the first task, in names: an action applied, or a method (the first step is the root's,
+/// whose subtasks are the initial task network) with its task and how many subtasks it put in front.
+struct RefinementStep {
+  bool is_method = false;
+  std::string name;  ///< the action's or the method's name
+  std::vector<std::string> arguments;
+  std::string task;
+  std::vector<std::string> task_arguments;
+  std::size_t subtask_count = 0;
+};
+
+/// The plan file's model (actions, root, decompositions) of the refinements from the root, in order.
+plan::Plan build_plan(const std::string& domain, const std::string& problem, const std::vector<RefinementStep>& steps);
+
+/// build_plan for the ground searches' decisions.
 plan::Plan extract_plan(const SearchModel& model, const std::vector<Decision>& decisions);
 
 }  // namespace saphari::hatp::detail
