@@ -1,1 +1,7 @@
-
+# hddl-suite: runs hatp-plan on every IPC HDDL benchmark and prints a table per domain (see bench/README.md).
+# It links only fmt and CLI11: the planner runs as a child process. It knows the source tree so that its default
+# benchmarks folder is ../shared/benchmarks/hddl from the repository root, wherever it is started.
+saphari_app(hddl-suite SOURCES hddl_suite.cpp DEPENDS fmt::fmt CLI11::CLI11)
+target_compile_definitions(hddl-suite PRIVATE SAPHARI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The suite runs the hatp-plan built beside it, so building the suite builds the planner.
+add_dependencies(hddl-suite hatp-plan)
