@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
                  "check this plan against the domain and problem instead of planning");
   std::string search = "portfolio";
   app.add_option("--search", search, "search: both interleaved, or one alone")
-      ->check(CLI::IsMember({"portfolio", "depth-first", "best-first"}));
+      ->check(CLI::IsMember({"portfolio", "depth-first", "best-first", "lifted"}));
   app.add_option("--timeout", options.planner.timeout_seconds, "stop after this many seconds (0: no limit)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--max-nodes", options.planner.max_nodes, "stop after expanding this many nodes (0: no limit)");
@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
   options.format = *plan::parse_plan_format(format);
   options.planner.strategy = search == "depth-first"  ? hatp::SearchStrategy::DepthFirst
                              : search == "best-first" ? hatp::SearchStrategy::BestFirst
+                             : search == "lifted"     ? hatp::SearchStrategy::Lifted
                                                       : hatp::SearchStrategy::Portfolio;
   options.planner.memory_bytes = static_cast<std::size_t>(memory_mib * 1024 * 1024);
   options.verbosity = quiet ? -1 : verbose ? 1 : 0;

@@ -5,108 +5,222 @@
 
 #include "best_first.hpp"
 #include "depth_first.hpp"
+#include "lifted_search.hpp"
 #include "saphari/htn/grounding.hpp"
 
 namespace saphari::hatp {
 namespace {
 
-// Expansions per turn of each search in the portfolio: small enough that the faster one for a problem
-// finishes nearly as early as it would alone, large enough that switching costs nothing.
+// Expansions per turn of each search in the portfolio: small enough that the fastest one for a problem
+// finishes nearly as early as it would alone, large enough that switching costs nothing. Turns are counted
+// in nodes, never in time, so that the same inputs always give the same plan.
 constexpr std::uint64_t slice = 512;
+
+// The lifted search runs alone this many expansions before grounding starts: it solves the easy problems of
+// domains whose ground model is large without paying for grounding.
+constexpr std::uint64_t lifted_probe = 20'000;
+
+// Ground actions and methods (before pruning) beyond which grounding is abandoned for the lifted search: about
+// 1 GiB of grounder memory on the competition domains.
+constexpr std::size_t max_ground_instances = 1'500'000;
+
+// A first grounding stops at this size, cheap enough to try on every problem: small problems then get the
+// reachability verdict at once, and only larger ones pay for the lifted probe before grounding in full.
+constexpr std::size_t small_ground_instances = 100'000;
+
+// One search of the portfolio, resumable.
+class Engine {
+ public:
+  virtual ~Engine() = default;
+  virtual detail::StepResult run(std::uint64_t nodes) = 0;
+  virtual plan::Plan solution() const = 0;
+  virtual const char* name() const = 0;
+  /// Whether running out of nodes proves that no plan exists (no pruning that could lose plans).
+  virtual bool complete() const = 0;
+};
+
+class LiftedEngine : public Engine {
+ public:
+  LiftedEngine(const htn::Domain& domain, const htn::Problem& problem, SearchStatistics& statistics)
+      : search_(domain, problem, statistics) {}
+  detail::StepResult run(std::uint64_t nodes) override { return search_.run(nodes); }
+  plan::Plan solution() const override { return search_.solution(); }
+  const char* name() const override { return "lifted depth-first"; }
+  bool complete() const override { return false; }
+
+ private:
+  detail::LiftedSearch search_;
+};
+
+class DepthFirstEngine : public Engine {
+ public:
+  DepthFirstEngine(const detail::SearchModel& model, SearchStatistics& statistics)
+      : model_(model), search_(model, statistics) {}
+  detail::StepResult run(std::uint64_t nodes) override { return search_.run(nodes); }
+  plan::Plan solution() const override { return detail::extract_plan(model_, search_.solution()); }
+  const char* name() const override { return "depth-first"; }
+  bool complete() const override { return false; }
+
+ private:
+  const detail::SearchModel& model_;
+  detail::DepthFirstSearch search_;
+};
+
+class BestFirstEngine : public Engine {
+ public:
+  BestFirstEngine(const detail::SearchModel& model, SearchStatistics& statistics)
+      : model_(model), search_(model, statistics) {}
+  detail::StepResult run(std::uint64_t nodes) override { return search_.run(nodes); }
+  plan::Plan solution() const override { return detail::extract_plan(model_, search_.solution()); }
+  const char* name() const override { return "best-first"; }
+  bool complete() const override { return true; }
+
+ private:
+  const detail::SearchModel& model_;
+  detail::BestFirstSearch search_;
+};
+
+std::string stop_explanation(core::StopReason reason, const char* while_doing) {
+  std::string text = reason == core::StopReason::Interrupted ? std::string("interrupted by a signal")
+                                                             : "stopped by the " + std::string(core::describe(reason));
+  return text + while_doing;
+}
 
 }  // namespace
 
 PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, const PlannerOptions& options) {
+  if (!problem.initial_network) {
+    throw core::InputError(problem.location,
+                           "the problem has no ':htn' section: hatp-plan needs an initial task network");
+  }
   core::Budget budget({options.timeout_seconds, options.memory_bytes});
   PlanningResult result;
   SearchStatistics& statistics = result.statistics;
-
-  htn::GroundModel ground;
-  try {
-    ground = htn::ground(domain, problem, &budget);
-  } catch (const htn::GroundingStopped&) {
-    result.stop_reason = budget.stop_reason();
-    result.explanation = result.stop_reason == core::StopReason::Interrupted
-                             ? std::string("interrupted by a signal while grounding")
-                             : "stopped by the " + std::string(core::describe(result.stop_reason)) + " while grounding";
-    result.status = PlanningStatus::LimitReached;
-    statistics.grounding_seconds = budget.elapsed_seconds();
-    statistics.peak_memory_bytes = core::peak_rss_bytes();
-    return result;
-  }
-  statistics.grounding_seconds = ground.statistics.seconds;
-  statistics.ground_facts = ground.facts.size();
-  statistics.ground_actions = ground.actions.size();
-  statistics.ground_methods = ground.methods.size();
-  statistics.ground_tasks = ground.tasks.size();
   auto finish = [&](PlanningStatus status) -> PlanningResult {
     result.status = status;
     statistics.search_seconds = budget.elapsed_seconds() - statistics.grounding_seconds;
     statistics.peak_memory_bytes = core::peak_rss_bytes();
     return std::move(result);
   };
-  if (ground.tasks[ground.root].methods.empty()) {
-    result.explanation = "reachability analysis proves that the initial task network cannot be refined into actions";
-    return finish(PlanningStatus::Unsolvable);
-  }
-  if (ground.goal_unsatisfiable) {
-    result.explanation = "reachability analysis proves that the goal can never hold";
-    return finish(PlanningStatus::Unsolvable);
-  }
-
-  detail::SearchModel model(ground);
-  std::unique_ptr<detail::DepthFirstSearch> depth_first;
-  std::unique_ptr<detail::BestFirstSearch> best_first;
-  if (options.strategy != SearchStrategy::BestFirst)
-    depth_first = std::make_unique<detail::DepthFirstSearch>(model, statistics);
-  if (options.strategy != SearchStrategy::DepthFirst)
-    best_first = std::make_unique<detail::BestFirstSearch>(model, statistics);
-
-  auto solved = [&](std::vector<detail::Decision> decisions, const char* by) {
-    result.plan = detail::extract_plan(model, decisions);
+  auto solved = [&](const Engine& engine) {
+    result.plan = engine.solution();
     result.plan->seed = options.seed;
-    statistics.solved_by = by;
+    statistics.solved_by = engine.name();
     return finish(PlanningStatus::Solved);
   };
-  while (depth_first || best_first) {
-    if (budget.exhausted_now()) {
-      result.stop_reason = budget.stop_reason();
-      result.explanation = result.stop_reason == core::StopReason::Interrupted
-                               ? std::string("interrupted by a signal")
-                               : "stopped by the " + std::string(core::describe(result.stop_reason));
-      return finish(PlanningStatus::LimitReached);
-    }
-    if (options.max_nodes > 0 && statistics.expanded >= options.max_nodes) {
+  auto out_of_nodes = [&] { return options.max_nodes > 0 && statistics.expanded >= options.max_nodes; };
+  // Each turn is cut to what the node limit leaves, so that the limit is never overshot.
+  auto turn = [&](std::uint64_t nodes) {
+    return options.max_nodes > 0 ? std::min(nodes, options.max_nodes - statistics.expanded) : nodes;
+  };
+  auto limit_reached = [&](const char* while_doing) {
+    if (out_of_nodes()) {
       result.node_limit = true;
       result.explanation = "stopped by the node limit";
+    } else {
+      result.stop_reason = budget.stop_reason();
+      result.explanation = stop_explanation(result.stop_reason, while_doing);
+    }
+    return finish(PlanningStatus::LimitReached);
+  };
+
+  std::vector<std::unique_ptr<Engine>> engines;
+  htn::GroundModel ground;
+  std::unique_ptr<detail::SearchModel> model;
+  // Grounds within `max_instances`; false when the model is larger. Fills `model` and the ground engines.
+  enum class Grounded { Yes, TooLarge, Stopped, Unsolvable };
+  auto try_grounding = [&](std::size_t max_instances) {
+    double start = budget.elapsed_seconds();
+    try {
+      ground = htn::ground(domain, problem, &budget, max_instances);
+    } catch (const htn::GroundingStopped& stopped) {
+      statistics.grounding_seconds += budget.elapsed_seconds() - start;
+      return stopped.reason() == htn::GroundingStopped::Reason::TooLarge ? Grounded::TooLarge : Grounded::Stopped;
+    }
+    statistics.grounding_seconds += ground.statistics.seconds;
+    statistics.ground_facts = ground.facts.size();
+    statistics.ground_actions = ground.actions.size();
+    statistics.ground_methods = ground.methods.size();
+    statistics.ground_tasks = ground.tasks.size();
+    if (ground.tasks[ground.root].methods.empty()) {
+      result.explanation = "reachability analysis proves that the initial task network cannot be refined into actions";
+      return Grounded::Unsolvable;
+    }
+    if (ground.goal_unsatisfiable) {
+      result.explanation = "reachability analysis proves that the goal can never hold";
+      return Grounded::Unsolvable;
+    }
+    model = std::make_unique<detail::SearchModel>(ground);
+    if (options.strategy != SearchStrategy::BestFirst) {
+      engines.push_back(std::make_unique<DepthFirstEngine>(*model, statistics));
+    }
+    if (options.strategy != SearchStrategy::DepthFirst) {
+      engines.push_back(std::make_unique<BestFirstEngine>(*model, statistics));
+    }
+    return Grounded::Yes;
+  };
+  auto after_grounding = [&](Grounded grounded) -> std::optional<PlanningResult> {
+    if (grounded == Grounded::Unsolvable) return finish(PlanningStatus::Unsolvable);
+    if (grounded == Grounded::Stopped) return limit_reached(" while grounding");
+    return std::nullopt;
+  };
+
+  bool grounded_small = false;
+  if (options.strategy != SearchStrategy::Lifted) {
+    Grounded grounded =
+        try_grounding(options.strategy == SearchStrategy::Portfolio ? small_ground_instances : max_ground_instances);
+    if (auto done = after_grounding(grounded)) return std::move(*done);
+    grounded_small = grounded == Grounded::Yes;
+    if (grounded == Grounded::TooLarge && options.strategy != SearchStrategy::Portfolio) {
+      statistics.grounding_abandoned = true;
+      result.explanation = "the ground model is too large for this search; try --search portfolio or lifted";
       return finish(PlanningStatus::LimitReached);
     }
-    // Each search's turn is cut to what the node limit leaves, so that the limit is never overshot.
-    auto turn = [&] {
-      return options.max_nodes > 0 ? std::min(slice, options.max_nodes - statistics.expanded) : slice;
-    };
-    if (depth_first) {
-      detail::StepResult step = depth_first->run(turn());
-      if (step == detail::StepResult::Solved) return solved(depth_first->solution(), "depth-first");
-      // Loop detection prunes, so an exhausted depth-first search proves nothing while best first goes on.
+  }
+  if (options.strategy == SearchStrategy::Lifted ||
+      (options.strategy == SearchStrategy::Portfolio && !grounded_small)) {
+    auto lifted = std::make_unique<LiftedEngine>(domain, problem, statistics);
+    bool exhausted = false;
+    if (options.strategy == SearchStrategy::Portfolio) {
+      for (std::uint64_t probed = 0; probed < lifted_probe;) {
+        if (budget.exhausted_now() || out_of_nodes()) return limit_reached("");
+        std::uint64_t before = statistics.expanded;
+        detail::StepResult step = lifted->run(turn(std::min(slice, lifted_probe - probed)));
+        if (step == detail::StepResult::Solved) return solved(*lifted);
+        if (step == detail::StepResult::Exhausted) {
+          exhausted = true;
+          break;
+        }
+        probed += std::max<std::uint64_t>(1, statistics.expanded - before);
+      }
+      Grounded grounded = try_grounding(max_ground_instances);
+      if (auto done = after_grounding(grounded)) return std::move(*done);
+      statistics.grounding_abandoned = grounded == Grounded::TooLarge;
+    }
+    if (!exhausted) engines.insert(engines.begin(), std::move(lifted));
+  } else if (options.strategy == SearchStrategy::Portfolio) {
+    engines.insert(engines.begin(), std::make_unique<LiftedEngine>(domain, problem, statistics));
+  }
+
+  std::string exhausted_explanation = "the depth-first search space (with loop pruning) is exhausted";
+  while (!engines.empty()) {
+    for (std::size_t i = 0; i < engines.size();) {
+      if (budget.exhausted_now() || out_of_nodes()) return limit_reached("");
+      detail::StepResult step = engines[i]->run(turn(slice));
+      if (step == detail::StepResult::Solved) return solved(*engines[i]);
       if (step == detail::StepResult::Exhausted) {
-        depth_first.reset();
-        if (!best_first) {
-          result.explanation = "the depth-first search space (with loop pruning) is exhausted";
+        if (engines[i]->complete()) {
+          result.explanation = "the search space is exhausted: no refinement of the initial task network is executable";
           return finish(PlanningStatus::Unsolvable);
         }
+        // Loop detection prunes, so an exhausted depth-first search proves nothing while another goes on.
+        engines.erase(engines.begin() + std::ptrdiff_t(i));
+        continue;
       }
-    }
-    if (options.max_nodes > 0 && statistics.expanded >= options.max_nodes) continue;
-    if (best_first) {
-      detail::StepResult step = best_first->run(turn());
-      if (step == detail::StepResult::Solved) return solved(best_first->solution(), "best-first");
-      if (step == detail::StepResult::Exhausted) {
-        result.explanation = "the search space is exhausted: no refinement of the initial task network is executable";
-        return finish(PlanningStatus::Unsolvable);
-      }
+      ++i;
     }
   }
+  result.explanation = exhausted_explanation;
   return finish(PlanningStatus::Unsolvable);
 }
 

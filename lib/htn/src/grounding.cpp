@@ -102,8 +102,9 @@ struct Instance {
 
 class Grounder {
  public:
-  Grounder(const Domain& domain, const Problem& problem, core::Budget* budget)
+  Grounder(const Domain& domain, const Problem& problem, core::Budget* budget, std::size_t max_instances)
       : budget_(budget),
+        max_instances_(max_instances),
         domain_(domain),
         problem_(problem),
         predicate_count_(static_cast<std::uint32_t>(domain.predicates.size())),
@@ -434,6 +435,8 @@ class Grounder {
     check_budget();
     if (!seen_instances_.insert(schema_index, binding_.data(), binding_.size()).second) return;
     instances_.push_back({schema_index, binding_});
+    if (max_instances_ > 0 && instances_.size() > max_instances_)
+      throw GroundingStopped(GroundingStopped::Reason::TooLarge);
     std::vector<ObjectId> binding = binding_;  // the insertions below may not change the caller's binding
     if (schema.kind == SchemaKind::Action) {
       const Action& action = domain_.actions[schema.id];
@@ -891,10 +894,11 @@ class Grounder {
   }
 
   void check_budget() {
-    if (budget_ != nullptr && budget_->exhausted()) throw GroundingStopped();
+    if (budget_ != nullptr && budget_->exhausted()) throw GroundingStopped(GroundingStopped::Reason::Budget);
   }
 
   core::Budget* budget_;
+  std::size_t max_instances_;
   const Domain& domain_;
   const Problem& problem_;
   std::uint32_t predicate_count_;
@@ -916,8 +920,8 @@ class Grounder {
 
 }  // namespace
 
-GroundModel ground(const Domain& domain, const Problem& problem, core::Budget* budget) {
-  return Grounder(domain, problem, budget).run();
+GroundModel ground(const Domain& domain, const Problem& problem, core::Budget* budget, std::size_t max_instances) {
+  return Grounder(domain, problem, budget, max_instances).run();
 }
 
 std::string GroundModel::task_name(GroundTaskId task) const {

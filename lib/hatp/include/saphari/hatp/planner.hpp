@@ -30,9 +30,10 @@
 namespace saphari::hatp {
 
 enum class SearchStrategy {
-  Portfolio,   ///< depth first and best first interleaved (the default)
-  DepthFirst,  ///< SHOP's order only
-  BestFirst,   ///< greedy best first only
+  Portfolio,   ///< lifted first for a few nodes, then all three interleaved (the default)
+  DepthFirst,  ///< ground depth first in SHOP's order only
+  BestFirst,   ///< ground greedy best first only
+  Lifted,      ///< lifted depth first only, without grounding
 };
 
 struct PlannerOptions {
@@ -63,7 +64,8 @@ struct SearchStatistics {
   std::size_t ground_methods = 0;
   std::size_t ground_tasks = 0;
   std::size_t peak_memory_bytes = 0;
-  std::string solved_by;  ///< "depth-first" or "best-first"
+  bool grounding_abandoned = false;  ///< the ground model was too large: the lifted search went on alone
+  std::string solved_by;             ///< "lifted depth-first", "depth-first" or "best-first"
 };
 
 struct PlanningResult {

@@ -106,16 +106,26 @@ struct GroundModel {
   std::string fact_name(FactId fact) const;
 };
 
-/// Thrown when the budget given to ground() ran out (time, memory or a stop request) before it finished.
+/// Thrown when the budget given to ground() ran out (time, memory or a stop request) before it finished, or
+/// when the model grew beyond the size it was allowed.
 class GroundingStopped : public std::runtime_error {
  public:
-  GroundingStopped() : std::runtime_error("grounding stopped by its budget") {}
+  enum class Reason { Budget, TooLarge };
+  explicit GroundingStopped(Reason reason)
+      : std::runtime_error(reason == Reason::Budget ? "grounding stopped by its budget" : "ground model too large"),
+        reason_(reason) {}
+  Reason reason() const noexcept { return reason_; }
+
+ private:
+  Reason reason_;
 };
 
 /// Grounds `problem`. The result's tasks[root].methods is empty when reachability proves that the initial
 /// task network cannot be refined into actions. Throws core::InputError for a problem without an :htn, and
-/// GroundingStopped when `budget` (if any) runs out.
-GroundModel ground(const Domain& domain, const Problem& problem, core::Budget* budget = nullptr);
+/// GroundingStopped when `budget` (if any) runs out or when more than `max_instances` ground actions and
+/// methods (before pruning; 0: no limit) would be built.
+GroundModel ground(const Domain& domain, const Problem& problem, core::Budget* budget = nullptr,
+                   std::size_t max_instances = 0);
 
 /// Whether condition holds in a state given as a membership test (used by the searches and tests).
 template <typename Holds>

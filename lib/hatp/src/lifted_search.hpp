@@ -1,0 +1,30 @@
+#pragma once
+// Lifted depth-first refinement: SHOP's search without grounding, for problems whose ground model is too large
+// to build (Childsnack's serve methods bind a sandwich, a bread, a filling and a tray each: millions of ground
+// methods, of which the search needs a few hundred).
+//
+// Method variables are bound when the method is tried, by joining its precondition (and that of its first
+// subtask, when an action) against the current state; variables still free range over their type. The same
+// loop detection, memoisation of (state, task list) and goal-achievability pruning as the ground depth-first
+// search, the last with achiever patterns computed on the lifted task decomposition graph.
+
+#include <memory>
+
+#include "saphari/core/sequence_set.hpp"
+#include "search_space.hpp"
+
+namespace saphari::hatp::detail {
+
+class LiftedSearch {
+ public:
+  LiftedSearch(const htn::Domain& domain, const htn::Problem& problem, SearchStatistics& statistics);
+  ~LiftedSearch();
+  StepResult run(std::uint64_t node_budget);
+  plan::Plan solution() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace saphari::hatp::detail
