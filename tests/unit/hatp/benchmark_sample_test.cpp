@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <filesystem>
 
 #include "saphari/hatp/planner.hpp"
@@ -53,6 +54,16 @@ TEST_P(PlannerOnFirstBenchmarkProblems, SolvesItWithAValidPlan) {
                           test::benchmark_path(std::string("hddl/") + problem));
 }
 
+// Blocksworld-GTOHP/p14.hddl -> Blocksworld_GTOHP_p14
+std::string benchmark_test_name(const ::testing::TestParamInfo<std::pair<const char*, const char*>>& param) {
+  std::string name = param.param.second;
+  name = name.substr(0, name.size() - 5);
+  for (char& c : name) {
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  }
+  return name;
+}
+
 INSTANTIATE_TEST_SUITE_P(EveryDomain, PlannerOnFirstBenchmarkProblems,
                          ::testing::Values(std::pair{"Barman-BDI/domain.hddl", "Barman-BDI/pfile01.hddl"},
                                            std::pair{"Blocksworld-GTOHP/domain.hddl", "Blocksworld-GTOHP/p01.hddl"},
@@ -65,7 +76,8 @@ INSTANTIATE_TEST_SUITE_P(EveryDomain, PlannerOnFirstBenchmarkProblems,
                                            std::pair{"Rover-GTOHP/domain.hddl", "Rover-GTOHP/p01.hddl"},
                                            std::pair{"Satellite-GTOHP/domain.hddl", "Satellite-GTOHP/p01.hddl"},
                                            std::pair{"Transport/domain.hddl", "Transport/pfile01.hddl"},
-                                           std::pair{"Woodworking/domain.hddl", "Woodworking/01--p01-complete.hddl"}));
+                                           std::pair{"Woodworking/domain.hddl", "Woodworking/01--p01-complete.hddl"}),
+                         benchmark_test_name);
 
 }  // namespace
 }  // namespace saphari::hatp

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
+
 #include "saphari/htn/hddl.hpp"
 #include "saphari/plan/validator.hpp"
 #include "saphari/plan/writer.hpp"
@@ -51,6 +53,17 @@ TEST_P(PlannerOnProjectProblems, FindsAPlanThatTheValidatorAccepts) {
   EXPECT_TRUE(report.valid()) << validation_errors(instance, *result.plan);
 }
 
+// problems/airbus/p1.hddl with SearchStrategy::Lifted -> airbus_p1_Lifted
+std::string project_test_name(const ::testing::TestParamInfo<std::tuple<ProjectProblem, SearchStrategy>>& param) {
+  static const char* strategies[] = {"Portfolio", "DepthFirst", "BestFirst", "Lifted"};
+  std::string name = std::get<0>(param.param).problem;
+  name = name.substr(9, name.size() - 14);
+  for (char& c : name) {
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  }
+  return name + "_" + strategies[static_cast<int>(std::get<1>(param.param))];
+}
+
 INSTANTIATE_TEST_SUITE_P(
     EveryStrategy, PlannerOnProjectProblems,
     ::testing::Combine(
@@ -60,7 +73,9 @@ INSTANTIATE_TEST_SUITE_P(
                           ProjectProblem{"domains/transport-mini/domain.hddl", "problems/transport-mini/p01.hddl"},
                           ProjectProblem{"domains/transport-mini/domain.hddl", "problems/transport-mini/p02.hddl"},
                           ProjectProblem{"domains/transport-mini/domain.hddl", "problems/transport-mini/p03.hddl"}),
-        ::testing::Values(SearchStrategy::Portfolio, SearchStrategy::DepthFirst, SearchStrategy::BestFirst)));
+        ::testing::Values(SearchStrategy::Portfolio, SearchStrategy::DepthFirst, SearchStrategy::BestFirst,
+                          SearchStrategy::Lifted)),
+    project_test_name);
 
 TEST(Planner, GivesTheSamePlanBytesOnEveryRun) {
   Instance instance = load("domains/airbus/domain.hddl", "problems/airbus/p3.hddl");
@@ -98,14 +113,16 @@ TEST(Planner, ProvesBySearchThatTwoActionsNeedingOneResourceHaveNoPlan) {
 
 TEST(Planner, BacktracksOverAMethodThatCannotReachTheGoal) {
   Instance instance = load("tests/data/hatp/one-shot-domain.hddl", "tests/data/hatp/one-shot-goal.hddl");
-  PlannerOptions options;
-  options.strategy = SearchStrategy::DepthFirst;
-  PlanningResult result = plan(instance.domain, instance.problem, options);
-  ASSERT_EQ(result.status, PlanningStatus::Solved);
-  ASSERT_EQ(result.plan->actions.size(), 1u);
-  EXPECT_EQ(result.plan->actions[0].name, "b");
-  ASSERT_EQ(result.plan->decompositions.size(), 1u);
-  EXPECT_EQ(result.plan->decompositions[0].method, "either-b");
+  for (SearchStrategy strategy : {SearchStrategy::DepthFirst, SearchStrategy::Lifted}) {
+    PlannerOptions options;
+    options.strategy = strategy;
+    PlanningResult result = plan(instance.domain, instance.problem, options);
+    ASSERT_EQ(result.status, PlanningStatus::Solved);
+    ASSERT_EQ(result.plan->actions.size(), 1u);
+    EXPECT_EQ(result.plan->actions[0].name, "b");
+    ASSERT_EQ(result.plan->decompositions.size(), 1u);
+    EXPECT_EQ(result.plan->decompositions[0].method, "either-b");
+  }
 }
 
 TEST(Planner, StopsAtTheNodeLimitAndSaysSo) {
