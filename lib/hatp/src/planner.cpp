@@ -52,32 +52,22 @@ class LiftedEngine : public Engine {
   detail::LiftedSearch search_;
 };
 
-class DepthFirstEngine : public Engine {
+// A search over the ground model: DepthFirstSearch or BestFirstSearch.
+template <typename Search>
+class GroundEngine : public Engine {
  public:
-  DepthFirstEngine(const detail::SearchModel& model, SearchStatistics& statistics)
-      : model_(model), search_(model, statistics) {}
+  GroundEngine(const detail::SearchModel& model, SearchStatistics& statistics, const char* name, bool complete)
+      : model_(model), search_(model, statistics), name_(name), complete_(complete) {}
   detail::StepResult run(std::uint64_t nodes) override { return search_.run(nodes); }
   plan::Plan solution() const override { return detail::extract_plan(model_, search_.solution()); }
-  const char* name() const override { return "depth-first"; }
-  bool complete() const override { return false; }
+  const char* name() const override { return name_; }
+  bool complete() const override { return complete_; }
 
  private:
   const detail::SearchModel& model_;
-  detail::DepthFirstSearch search_;
-};
-
-class BestFirstEngine : public Engine {
- public:
-  BestFirstEngine(const detail::SearchModel& model, SearchStatistics& statistics)
-      : model_(model), search_(model, statistics) {}
-  detail::StepResult run(std::uint64_t nodes) override { return search_.run(nodes); }
-  plan::Plan solution() const override { return detail::extract_plan(model_, search_.solution()); }
-  const char* name() const override { return "best-first"; }
-  bool complete() const override { return true; }
-
- private:
-  const detail::SearchModel& model_;
-  detail::BestFirstSearch search_;
+  Search search_;
+  const char* name_;
+  bool complete_;
 };
 
 std::string stop_explanation(core::StopReason reason, const char* while_doing) {
@@ -152,10 +142,12 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
     }
     model = std::make_unique<detail::SearchModel>(ground);
     if (options.strategy != SearchStrategy::BestFirst) {
-      engines.push_back(std::make_unique<DepthFirstEngine>(*model, statistics));
+      engines.push_back(
+          std::make_unique<GroundEngine<detail::DepthFirstSearch>>(*model, statistics, "depth-first", false));
     }
     if (options.strategy != SearchStrategy::DepthFirst) {
-      engines.push_back(std::make_unique<BestFirstEngine>(*model, statistics));
+      engines.push_back(
+          std::make_unique<GroundEngine<detail::BestFirstSearch>>(*model, statistics, "best-first", true));
     }
     return Grounded::Yes;
   };
