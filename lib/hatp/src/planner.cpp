@@ -79,10 +79,7 @@ std::string stop_explanation(core::StopReason reason, const char* while_doing) {
 }  // namespace
 
 PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, const PlannerOptions& options) {
-  if (!problem.initial_network) {
-    throw core::InputError(problem.location,
-                           "the problem has no ':htn' section: hatp-plan needs an initial task network");
-  }
+  htn::require_initial_network(problem);
   core::Budget budget({options.timeout_seconds, options.memory_bytes});
   PlanningResult result;
   SearchStatistics& statistics = result.statistics;
@@ -194,7 +191,6 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
     engines.insert(engines.begin(), std::make_unique<LiftedEngine>(domain, problem, statistics));
   }
 
-  std::string exhausted_explanation = "the depth-first search space (with loop pruning) is exhausted";
   while (!engines.empty()) {
     for (std::size_t i = 0; i < engines.size();) {
       if (budget.exhausted_now() || out_of_nodes()) return limit_reached("");
@@ -212,7 +208,7 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
       ++i;
     }
   }
-  result.explanation = exhausted_explanation;
+  result.explanation = "the depth-first search space (with loop pruning) is exhausted";
   return finish(PlanningStatus::Unsolvable);
 }
 

@@ -112,10 +112,7 @@ class Grounder {
 
   GroundModel run() {
     auto start = std::chrono::steady_clock::now();
-    if (!problem_.initial_network) {
-      throw core::InputError(problem_.location,
-                             "the problem has no ':htn' section: hatp-plan needs an initial task network");
-    }
+    require_initial_network(problem_);
     find_static_predicates();
     compute_type_members();
     build_schemas();

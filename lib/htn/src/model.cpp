@@ -29,6 +29,14 @@ bool Domain::is_subtype(TypeId type, TypeId ancestor) const {
   return false;
 }
 
+const TaskNetwork& require_initial_network(const Problem& problem) {
+  if (!problem.initial_network) {
+    throw core::InputError(problem.location,
+                           "the problem has no ':htn' section: hatp-plan needs an initial task network");
+  }
+  return *problem.initial_network;
+}
+
 bool has_type(const Domain& domain, const Problem& problem, ObjectId o, TypeId t) {
   for (TypeId declared : problem.objects[o].types) {
     if (domain.is_subtype(declared, t)) return true;

@@ -187,6 +187,10 @@ struct Problem {
   std::unordered_map<std::string, ObjectId> object_index;
 };
 
+/// The problem's initial task network. Throws core::InputError at the problem when it has no :htn, which an
+/// HTN planner cannot do without.
+const TaskNetwork& require_initial_network(const Problem& problem);
+
 /// Whether object o is of type t (one of its declared types is t or a subtype of t).
 bool has_type(const Domain& domain, const Problem& problem, ObjectId o, TypeId t);
 
