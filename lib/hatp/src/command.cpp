@@ -13,13 +13,14 @@ namespace {
 
 void report_statistics(std::ostream& err, const SearchStatistics& s) {
   err << fmt::format(
-      "hatp-plan: grounding {:.3f} s: {} facts, {} actions, {} methods, {} tasks\n"
+      "hatp-plan: grounding {:.3f} s: {} facts, {} actions, {} methods, {} tasks ({} actions and {} methods "
+      "before pruning)\n"
       "hatp-plan: search {:.3f} s: {} expanded, {} generated, {} duplicates, {} loops and {} dead ends pruned, "
       "depth {}\n"
       "hatp-plan: peak memory {:.1f} MiB\n",
-      s.grounding_seconds, s.ground_facts, s.ground_actions, s.ground_methods, s.ground_tasks, s.search_seconds,
-      s.expanded, s.generated, s.duplicates, s.loops, s.dead_ends, s.max_depth,
-      double(s.peak_memory_bytes) / (1024.0 * 1024.0));
+      s.grounding_seconds, s.ground_facts, s.ground_actions, s.ground_methods, s.ground_tasks, s.actions_before_pruning,
+      s.methods_before_pruning, s.search_seconds, s.expanded, s.generated, s.duplicates, s.loops, s.dead_ends,
+      s.max_depth, double(s.peak_memory_bytes) / (1024.0 * 1024.0));
 }
 
 core::ExitCode validate_command(const CommandOptions& options, const htn::Domain& domain, const htn::Problem& problem,

@@ -129,6 +129,8 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
     statistics.ground_actions = ground.actions.size();
     statistics.ground_methods = ground.methods.size();
     statistics.ground_tasks = ground.tasks.size();
+    statistics.actions_before_pruning = ground.statistics.actions_before_pruning;
+    statistics.methods_before_pruning = ground.statistics.methods_before_pruning;
     if (ground.tasks[ground.root].methods.empty()) {
       result.explanation = "reachability analysis proves that the initial task network cannot be refined into actions";
       return Grounded::Unsolvable;

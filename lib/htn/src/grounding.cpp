@@ -18,11 +18,14 @@ namespace {
 
 // A relation of fixed arity: its tuples in order of arrival and, per argument position, which tuples hold
 // which object there. Relations are the predicates (facts) followed by the tasks (ground task instances).
+// A primitive task's tuple may leave a position open (none): an action pattern, whose variable no precondition
+// literal binds, stands for every object there instead of one tuple per object.
 struct Relation {
   std::uint32_t arity = 0;
   std::vector<ObjectId> data;  // tuple i is data[i * arity, (i + 1) * arity)
   std::uint32_t size = 0;
   std::vector<std::vector<std::uint32_t>> by_position;  // [position * object_count + object] -> tuples
+  std::vector<std::vector<std::uint32_t>> open;         // [position] -> tuples open there
 
   const ObjectId* tuple(std::uint32_t i) const { return data.data() + std::size_t(i) * arity; }
 };
@@ -34,6 +37,7 @@ class TupleStore {
     for (std::size_t r = 0; r < arities.size(); ++r) {
       relations_[r].arity = arities[r];
       relations_[r].by_position.resize(arities[r] * object_count);
+      relations_[r].open.resize(arities[r]);
     }
   }
 
@@ -45,7 +49,9 @@ class TupleStore {
     std::uint32_t i = r.size++;
     position_.push_back(i);
     r.data.insert(r.data.end(), arguments.begin(), arguments.end());
-    for (std::uint32_t p = 0; p < r.arity; ++p) r.by_position[p * object_count_ + arguments[p]].push_back(i);
+    for (std::uint32_t p = 0; p < r.arity; ++p) {
+      (arguments[p] == none ? r.open[p] : r.by_position[p * object_count_ + arguments[p]]).push_back(i);
+    }
     return {i, true};
   }
 
@@ -60,6 +66,8 @@ class TupleStore {
   const std::vector<std::uint32_t>& with(std::uint32_t r, std::uint32_t p, ObjectId o) const {
     return relations_[r].by_position[p * object_count_ + o];
   }
+  // The tuples of relation r open at position p.
+  const std::vector<std::uint32_t>& open_at(std::uint32_t r, std::uint32_t p) const { return relations_[r].open[p]; }
 
  private:
   std::size_t object_count_;
@@ -82,7 +90,13 @@ struct Filter {
   std::vector<Term> arguments;
 };
 
-enum class SchemaKind { Action, Method, Root };
+// Actions are grounded bottom-up over the relaxed facts. Methods twice: a demand schema (the method's task,
+// then its precondition and primitive subtasks) passes demand down to its compound subtasks, as patterns in
+// which what the method does not bind is left open; a refinement schema (precondition, primitive and compound
+// subtasks) then builds the ground methods bottom-up from refinable subtasks, for demanded task instances only.
+// Demand alone enumerates every object for a variable that only a compound subtask mentions, a product that
+// made some domains' grounding explode; refinement alone grounds for task instances nothing asks for.
+enum class SchemaKind { Action, MethodDemand, Method, RootDemand, Root };
 
 struct Schema {
   SchemaKind kind = SchemaKind::Action;
@@ -229,15 +243,22 @@ class Grounder {
     return order;
   }
 
-  // every_literal_triggers: each literal's new tuples start a join (actions, bottom-up); otherwise the caller
-  // says which literal triggers.
-  void add_schema(Schema schema, bool every_literal_triggers) {
+  // Which literals' new tuples start a join of the schema.
+  enum class Triggers { EveryLiteral, CompoundSubtasks, None };
+
+  bool is_compound_task_relation(std::uint32_t relation) const {
+    return relation >= predicate_count_ && !domain_.tasks[relation - predicate_count_].primitive;
+  }
+
+  void add_schema(Schema schema, Triggers triggers) {
     for (std::uint32_t i = 0; i < schema.literals.size(); ++i) schema.orders.push_back(join_order(schema, i));
     schema.full_order = join_order(schema, none);
     auto index = static_cast<std::uint32_t>(schemas_.size());
-    if (every_literal_triggers) {
-      for (std::uint32_t i = 0; i < schema.literals.size(); ++i) {
-        triggers_[schema.literals[i].relation].emplace_back(index, i);
+    for (std::uint32_t i = 0; i < schema.literals.size(); ++i) {
+      std::uint32_t relation = schema.literals[i].relation;
+      if (triggers == Triggers::EveryLiteral ||
+          (triggers == Triggers::CompoundSubtasks && is_compound_task_relation(relation))) {
+        triggers_[relation].emplace_back(index, i);
       }
     }
     schemas_.push_back(std::move(schema));
@@ -245,50 +266,80 @@ class Grounder {
 
   void build_schemas() {
     triggers_.assign(predicate_count_ + domain_.tasks.size(), {});
+    demand_triggers_.assign(domain_.tasks.size(), {});
+    demand_masks_.assign(domain_.tasks.size(), {});
     for (ActionId a = 0; a < domain_.actions.size(); ++a) {
       const Action& action = domain_.actions[a];
       Schema schema{SchemaKind::Action, a, &action.variables, action.parameter_count, {}, {}, {}, {}};
       split_precondition(action.precondition, action.parameter_count, schema);
-      add_schema(std::move(schema), true);
+      add_schema(std::move(schema), Triggers::EveryLiteral);
     }
-    // A method's literal 0 is its task: methods are grounded top-down, for the task instances that the
-    // initial task network demands, so literal 0 is their only trigger. Its other literals are the
-    // precondition and its primitive subtasks, whose relations are complete once the actions are.
     for (MethodId m = 0; m < domain_.methods.size(); ++m) {
       const Method& method = domain_.methods[m];
-      Schema schema{SchemaKind::Method, m, &method.network.variables, method.network.parameter_count, {}, {}, {}, {}};
-      schema.literals.push_back({task_relation(method.task), method.task_arguments});
-      split_precondition(method.precondition, method.network.parameter_count, schema);
-      add_primitive_subtasks(method.network, schema);
-      add_schema(std::move(schema), false);
-      triggers_[task_relation(method.task)].emplace_back(static_cast<std::uint32_t>(schemas_.size() - 1), 0);
+      // Demand: literal 0 is the method's task, its only trigger.
+      Schema demand{
+          SchemaKind::MethodDemand, m, &method.network.variables, method.network.parameter_count, {}, {}, {}, {}};
+      demand.literals.push_back({task_relation(method.task), method.task_arguments});
+      split_precondition(method.precondition, method.network.parameter_count, demand);
+      add_subtasks(method.network, demand, false);
+      demand_triggers_[method.task].push_back(static_cast<std::uint32_t>(schemas_.size()));
+      add_schema(std::move(demand), Triggers::None);
+      // Refinement: triggered by its compound subtasks, whose relations grow while primitive ones are complete.
+      Schema refinement{
+          SchemaKind::Method, m, &method.network.variables, method.network.parameter_count, {}, {}, {}, {}};
+      split_precondition(method.precondition, method.network.parameter_count, refinement);
+      add_subtasks(method.network, refinement, true);
+      add_schema(std::move(refinement), Triggers::CompoundSubtasks);
     }
     const TaskNetwork& network = *problem_.initial_network;
+    Schema root_demand{SchemaKind::RootDemand, 0, &network.variables, network.parameter_count, {}, {}, {}, {}};
+    split_precondition(network.constraints, network.parameter_count, root_demand);
+    add_subtasks(network, root_demand, false);
+    root_demand_ = static_cast<std::uint32_t>(schemas_.size());
+    add_schema(std::move(root_demand), Triggers::None);
     Schema root{SchemaKind::Root, 0, &network.variables, network.parameter_count, {}, {}, {}, {}};
     split_precondition(network.constraints, network.parameter_count, root);
-    add_primitive_subtasks(network, root);
-    add_schema(std::move(root), false);
+    add_subtasks(network, root, true);
+    root_ = static_cast<std::uint32_t>(schemas_.size());
+    add_schema(std::move(root), Triggers::None);
   }
 
-  void add_primitive_subtasks(const TaskNetwork& network, Schema& schema) {
+  // The network's primitive subtasks as join literals, and its compound ones too when `compound`.
+  void add_subtasks(const TaskNetwork& network, Schema& schema, bool compound) {
     for (const Subtask& subtask : network.subtasks) {
-      if (domain_.tasks[subtask.task].primitive)
+      if (compound || domain_.tasks[subtask.task].primitive)
         schema.literals.push_back({task_relation(subtask.task), subtask.arguments});
     }
   }
 
   // ---- the fixpoint --------------------------------------------------------------------------------
 
-  // Phase 1, bottom-up: the actions of the delete relaxation, to a fixpoint. Phase 2, top-down: the root's
-  // instances, then the methods of every task instance demanded so far, until no new one is demanded.
+  // Phase 1, bottom-up: the actions of the delete relaxation, to a fixpoint. Phase 2, top-down: demand
+  // patterns from the initial task network down through the methods. Phase 3, bottom-up: the ground methods
+  // whose subtasks are all refinable, for demanded task instances, to a fixpoint; then the root's.
   void reach() {
     for (const GroundAtom& atom : problem_.init) insert(atom.predicate, atom.arguments);
     for (std::uint32_t s = 0; s < schemas_.size(); ++s) {
-      if (schemas_[s].kind == SchemaKind::Action && schemas_[s].literals.empty()) run_join(s, none, 0);
+      if (schemas_[s].kind == SchemaKind::Action && schemas_[s].literals.empty()) run_join(s, none, nullptr);
     }
     drain_events();
-    run_join(static_cast<std::uint32_t>(schemas_.size() - 1), none, 0);
+
+    run_join(root_demand_, none, nullptr);
+    while (next_demand_ < demand_.size()) {
+      std::uint32_t id = next_demand_++;
+      check_budget();
+      for (std::uint32_t schema : demand_triggers_[demand_.prefix(id)]) run_join(schema, 0, demand_.values(id));
+    }
+
+    for (std::uint32_t s = 0; s < schemas_.size(); ++s) {
+      const Schema& schema = schemas_[s];
+      if (schema.kind != SchemaKind::Method) continue;
+      bool triggered = std::any_of(schema.literals.begin(), schema.literals.end(),
+                                   [&](const JoinLiteral& l) { return is_compound_task_relation(l.relation); });
+      if (!triggered) run_join(s, none, nullptr);
+    }
     drain_events();
+    run_join(root_, none, nullptr);
   }
 
   void drain_events() {
@@ -296,8 +347,31 @@ class Grounder {
       auto [relation, tuple] = events_.front();
       events_.pop_front();
       check_budget();
-      for (auto [schema, literal] : triggers_[relation]) run_join(schema, literal, tuple);
+      for (auto [schema, literal] : triggers_[relation])
+        run_join(schema, literal, store_.relation(relation).tuple(tuple));
     }
+  }
+
+  // A demanded task pattern: the task's arguments, none where any object may come.
+  void demand(TaskId task, const std::vector<ObjectId>& pattern) {
+    auto [id, is_new] = demand_.insert(task, pattern.data(), pattern.size());
+    if (!is_new) return;
+    count_instance();
+    std::vector<char> open(pattern.size());
+    for (std::size_t p = 0; p < pattern.size(); ++p) open[p] = pattern[p] == none;
+    auto& masks = demand_masks_[task];
+    if (std::find(masks.begin(), masks.end(), open) == masks.end()) masks.push_back(std::move(open));
+  }
+
+  bool demanded(TaskId task, const std::vector<ObjectId>& arguments) {
+    for (const std::vector<char>& open : demand_masks_[task]) {
+      scratch_ = arguments;
+      for (std::size_t p = 0; p < open.size(); ++p) {
+        if (open[p]) scratch_[p] = none;
+      }
+      if (demand_.find(task, scratch_.data(), scratch_.size())) return true;
+    }
+    return false;
   }
 
   void insert(std::uint32_t relation, const std::vector<ObjectId>& arguments) {
@@ -343,6 +417,7 @@ class Grounder {
     newly.clear();
     for (std::size_t p = 0; p < literal.arguments.size(); ++p) {
       const Term& t = literal.arguments[p];
+      if (tuple[p] == none) continue;  // an open position of a demand pattern
       if (!t.is_variable()) {
         if (t.index != tuple[p]) return unbind(newly), false;
         continue;
@@ -363,13 +438,12 @@ class Grounder {
     for (VariableIndex v : variables) binding_[v] = none;
   }
 
-  void run_join(std::uint32_t schema_index, std::uint32_t trigger, std::uint32_t tuple) {
+  void run_join(std::uint32_t schema_index, std::uint32_t trigger, const ObjectId* tuple) {
     const Schema& schema = schemas_[schema_index];
     binding_.assign(schema.parameter_count, none);
     if (trigger != none) {
       std::vector<VariableIndex> newly;
-      const JoinLiteral& literal = schema.literals[trigger];
-      if (!bind(schema, literal, store_.relation(literal.relation).tuple(tuple), newly)) return;
+      if (!bind(schema, schema.literals[trigger], tuple, newly)) return;
       if (!filters_hold(schema)) return;
       join(schema_index, schema.orders[trigger], 0);
     } else {
@@ -380,26 +454,42 @@ class Grounder {
   void join(std::uint32_t schema_index, const std::vector<std::uint32_t>& order, std::size_t depth) {
     const Schema& schema = schemas_[schema_index];
     if (depth == order.size()) {
-      enumerate_free(schema_index, 0);
+      if (schema.kind == SchemaKind::MethodDemand || schema.kind == SchemaKind::RootDemand) {
+        demand_subtasks(schema);
+      } else if (schema.kind == SchemaKind::Action) {
+        emit_action_pattern(schema_index);
+      } else {
+        enumerate_free(schema_index, 0);
+      }
       return;
     }
     const JoinLiteral& literal = schema.literals[order[depth]];
     const Relation& relation = store_.relation(literal.relation);
-    // The most selective bound argument chooses the candidate tuples.
+    // The most selective bound argument chooses the candidate tuples: those with its value there, and those
+    // open there.
     const std::vector<std::uint32_t>* candidates = nullptr;
+    const std::vector<std::uint32_t>* open = nullptr;
     for (std::size_t p = 0; p < literal.arguments.size(); ++p) {
       ObjectId value;
       if (!term_value(literal.arguments[p], value)) continue;
-      const std::vector<std::uint32_t>& tuples = store_.with(literal.relation, static_cast<std::uint32_t>(p), value);
-      if (tuples.empty()) return;
-      if (candidates == nullptr || tuples.size() < candidates->size()) candidates = &tuples;
+      auto position = static_cast<std::uint32_t>(p);
+      const std::vector<std::uint32_t>& tuples = store_.with(literal.relation, position, value);
+      const std::vector<std::uint32_t>& open_tuples = store_.open_at(literal.relation, position);
+      if (tuples.empty() && open_tuples.empty()) return;
+      if (candidates == nullptr || tuples.size() + open_tuples.size() < candidates->size() + open->size()) {
+        candidates = &tuples;
+        open = &open_tuples;
+      }
     }
     // Tuples inserted during this loop are handled by their own events; the snapshot keeps the loop finite
     // and its indices valid while the vectors grow.
     std::size_t count = candidates != nullptr ? candidates->size() : relation.size;
+    std::size_t open_count = open != nullptr ? open->size() : 0;
     std::vector<VariableIndex> newly;
-    for (std::size_t k = 0; k < count; ++k) {
-      std::uint32_t i = candidates != nullptr ? (*candidates)[k] : static_cast<std::uint32_t>(k);
+    for (std::size_t k = 0; k < count + open_count; ++k) {
+      std::uint32_t i = candidates == nullptr ? static_cast<std::uint32_t>(k)
+                        : k < count           ? (*candidates)[k]
+                                              : (*open)[k - count];
       if (!bind(schema, literal, store_.relation(literal.relation).tuple(i), newly)) continue;
       if (filters_hold(schema)) join(schema_index, order, depth + 1);
       unbind(newly);
@@ -427,35 +517,104 @@ class Grounder {
     return result;
   }
 
+  const TaskNetwork& network_of(const Schema& schema) const {
+    bool root = schema.kind == SchemaKind::Root || schema.kind == SchemaKind::RootDemand;
+    return root ? *problem_.initial_network : domain_.methods[schema.id].network;
+  }
+
+  void demand_subtasks(const Schema& schema) {
+    for (const Subtask& subtask : network_of(schema).subtasks) {
+      if (!domain_.tasks[subtask.task].primitive) demand(subtask.task, instantiate(subtask.arguments, binding_));
+    }
+  }
+
+  void count_instance() {
+    if (max_instances_ > 0 && ++instance_count_ > max_instances_)
+      throw GroundingStopped(GroundingStopped::Reason::TooLarge);
+  }
+
+  // An action's binding from its precondition literals: parameters no literal binds stay open. The adds are
+  // grounded for every object at an open position they mention; the action itself only when a method uses it.
+  void emit_action_pattern(std::uint32_t schema_index) {
+    const Schema& schema = schemas_[schema_index];
+    const Action& action = domain_.actions[schema.id];
+    check_budget();
+    std::vector<VariableIndex> open;
+    for (VariableIndex v = 0; v < action.parameter_count; ++v) {
+      if (binding_[v] != none) continue;
+      if (objects_of_type_[action.variables[v].type].empty()) return;
+      open.push_back(v);
+    }
+    if (!seen_instances_.insert(schema_index, binding_.data(), binding_.size()).second) return;
+    count_instance();
+    std::vector<ObjectId> binding = binding_;  // the insertions below may not change the caller's binding
+    std::vector<ObjectId> arguments(binding.begin(), binding.begin() + action.parameter_count);
+    if (open.empty()) add_ground_action(schema.id, arguments);
+    insert(task_relation(action.task), arguments);
+    for (const Effect& effect : action.effects) {
+      if (effect.negative) continue;
+      // Every add of every conditional effect: over-approximates reachability, as it must.
+      std::vector<VariableIndex> enumerated = effect.bound;
+      for (const Term& t : effect.atom.arguments) {
+        if (t.is_variable() && t.index < action.parameter_count && binding[t.index] == none &&
+            std::find(enumerated.begin(), enumerated.end(), t.index) == enumerated.end()) {
+          enumerated.push_back(t.index);
+        }
+      }
+      std::vector<ObjectId> full = binding;
+      full.resize(action.variables.size(), none);
+      for_each_binding(action.variables, enumerated, 0, full, [&](const std::vector<ObjectId>& b) {
+        insert(effect.atom.predicate, instantiate(effect.atom.arguments, b));
+      });
+    }
+  }
+
+  void add_ground_action(ActionId action, const std::vector<ObjectId>& arguments) {
+    if (!ground_actions_.insert(action, arguments.data(), arguments.size()).second) return;
+    instances_.push_back({action_schema(action), arguments});
+    insert(task_relation(domain_.actions[action].task), arguments);
+  }
+
+  // Action schemas come first, in the domain's order.
+  static std::uint32_t action_schema(ActionId action) { return action; }
+
+  // Whether the ground action of the arguments is possible as far as its schema can tell alone: the types of
+  // the parameters its pattern left open, and its filters.
+  bool action_possible(ActionId action, const std::vector<ObjectId>& arguments) {
+    const Action& lifted = domain_.actions[action];
+    for (VariableIndex v = 0; v < lifted.parameter_count; ++v) {
+      if (!type_members_[lifted.variables[v].type][arguments[v]]) return false;
+    }
+    std::vector<ObjectId> saved = std::move(binding_);
+    binding_ = arguments;
+    bool possible = filters_hold(schemas_[action_schema(action)]);
+    binding_ = std::move(saved);
+    return possible;
+  }
+
   void emit(std::uint32_t schema_index) {
     const Schema& schema = schemas_[schema_index];
     check_budget();
-    if (!seen_instances_.insert(schema_index, binding_.data(), binding_.size()).second) return;
-    instances_.push_back({schema_index, binding_});
-    if (max_instances_ > 0 && instances_.size() > max_instances_)
-      throw GroundingStopped(GroundingStopped::Reason::TooLarge);
-    std::vector<ObjectId> binding = binding_;  // the insertions below may not change the caller's binding
-    if (schema.kind == SchemaKind::Action) {
-      const Action& action = domain_.actions[schema.id];
-      for (const Effect& effect : action.effects) {
-        if (effect.negative) continue;
-        // Every add of every conditional effect: over-approximates reachability, as it must.
-        std::vector<ObjectId> full = binding;
-        full.resize(action.variables.size(), none);
-        for_each_binding(action.variables, effect.bound, 0, full, [&](const std::vector<ObjectId>& b) {
-          insert(effect.atom.predicate, instantiate(effect.atom.arguments, b));
-        });
-      }
-      insert(task_relation(action.task),
-             std::vector<ObjectId>(binding.begin(), binding.begin() + action.parameter_count));
-    } else {
-      const TaskNetwork& network =
-          schema.kind == SchemaKind::Method ? domain_.methods[schema.id].network : *problem_.initial_network;
-      for (const Subtask& subtask : network.subtasks) {
-        if (!domain_.tasks[subtask.task].primitive)
-          insert(task_relation(subtask.task), instantiate(subtask.arguments, binding));
-      }
+    std::vector<ObjectId> task_arguments;
+    if (schema.kind == SchemaKind::Method) {
+      const Method& method = domain_.methods[schema.id];
+      task_arguments = instantiate(method.task_arguments, binding_);
+      if (!demanded(method.task, task_arguments)) return;
     }
+    if (seen_instances_.find(schema_index, binding_.data(), binding_.size())) return;
+    std::vector<ObjectId> binding = binding_;  // the insertions below may not change the caller's binding
+    std::vector<std::pair<ActionId, std::vector<ObjectId>>> primitive;
+    for (const Subtask& subtask : network_of(schema).subtasks) {
+      const Task& task = domain_.tasks[subtask.task];
+      if (!task.primitive) continue;
+      primitive.emplace_back(task.action, instantiate(subtask.arguments, binding));
+      if (!action_possible(primitive.back().first, primitive.back().second)) return;
+    }
+    seen_instances_.insert(schema_index, binding.data(), binding.size());
+    instances_.push_back({schema_index, binding});
+    count_instance();
+    for (const auto& [action, arguments] : primitive) add_ground_action(action, arguments);
+    if (schema.kind == SchemaKind::Method) insert(task_relation(domain_.methods[schema.id].task), task_arguments);
   }
 
   void for_each_binding(const std::vector<Variable>& variables, const std::vector<VariableIndex>& bound, std::size_t i,
@@ -905,10 +1064,18 @@ class Grounder {
   std::vector<std::vector<ObjectId>> objects_of_type_;
   std::vector<Schema> schemas_;
   std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> triggers_;  // relation -> (schema, literal)
-  std::deque<std::pair<std::uint32_t, std::uint32_t>> events_;                  // (relation, tuple)
+  std::vector<std::vector<std::uint32_t>> demand_triggers_;                     // task -> its methods' demand schemas
+  std::uint32_t root_demand_ = 0;
+  std::uint32_t root_ = 0;
+  core::SequenceSet demand_;  // task, pattern
+  std::uint32_t next_demand_ = 0;
+  std::vector<std::vector<std::vector<char>>> demand_masks_;  // task -> its patterns' open positions
+  std::size_t instance_count_ = 0;
+  std::deque<std::pair<std::uint32_t, std::uint32_t>> events_;  // (relation, tuple)
   std::vector<ObjectId> binding_;
   std::vector<ObjectId> scratch_;
   core::SequenceSet seen_instances_;
+  core::SequenceSet ground_actions_;  // action, arguments
   std::vector<Instance> instances_;
   std::vector<GroundFormula> scratch_formulas_;
   std::unordered_map<std::uint64_t, FactId> fact_ids_;

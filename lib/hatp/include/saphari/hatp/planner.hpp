@@ -63,6 +63,8 @@ struct SearchStatistics {
   std::size_t ground_actions = 0;
   std::size_t ground_methods = 0;
   std::size_t ground_tasks = 0;
+  std::size_t actions_before_pruning = 0;  ///< what relaxed reachability and refinability kept, before the
+  std::size_t methods_before_pruning = 0;  ///< top-down pruning from the initial task network
   std::size_t peak_memory_bytes = 0;
   bool grounding_abandoned = false;  ///< the ground model was too large: the lifted search went on alone
   std::string solved_by;             ///< "lifted depth-first", "depth-first" or "best-first"
