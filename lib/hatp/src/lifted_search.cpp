@@ -1,6 +1,7 @@
 #include "lifted_search.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <set>
 
 #include "saphari/core/rng.hpp"
@@ -348,8 +349,8 @@ struct LiftedSearch::Impl {
     std::vector<JoinLiteral> ordered;
     std::vector<char> used(plan.literals.size(), 0);
     for (std::size_t step = 0; step < plan.literals.size(); ++step) {
-      std::size_t best = 0;
-      int best_score = -1;
+      std::size_t best = plan.literals.size();
+      int best_score = std::numeric_limits<int>::min();
       for (std::size_t i = 0; i < plan.literals.size(); ++i) {
         if (used[i]) continue;
         int score = 0;

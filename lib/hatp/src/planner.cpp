@@ -16,9 +16,12 @@ namespace {
 // in nodes, never in time, so that the same inputs always give the same plan.
 constexpr std::uint64_t slice = 512;
 
-// The lifted search runs alone this many expansions before grounding starts: it solves the easy problems of
-// domains whose ground model is large without paying for grounding.
-constexpr std::uint64_t lifted_probe = 20'000;
+// The lifted search runs alone for this many nodes (expanded plus generated) before grounding starts: it
+// solves the easy problems of domains whose ground model is large without paying for grounding.
+constexpr std::uint64_t lifted_probe = 60'000;
+// What a turn of the probe counts for at least: a turn that paused in a long enumeration of bindings has
+// spent its work without creating nodes.
+constexpr std::uint64_t least_probe_turn = 4 * slice;
 
 // Ground actions and methods (before pruning) beyond which grounding is abandoned for the lifted search: about
 // 1 GiB of grounder memory on the competition domains.
@@ -173,16 +176,18 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
     auto lifted = std::make_unique<LiftedEngine>(domain, problem, statistics);
     bool exhausted = false;
     if (options.strategy == SearchStrategy::Portfolio) {
+      // Generated nodes count too: a node with millions of children (bindings of free variables) must not
+      // keep the probe from ever ending.
       for (std::uint64_t probed = 0; probed < lifted_probe;) {
         if (budget.exhausted_now() || out_of_nodes()) return limit_reached("");
-        std::uint64_t before = statistics.expanded;
+        std::uint64_t before = statistics.expanded + statistics.generated;
         detail::StepResult step = lifted->run(turn(std::min(slice, lifted_probe - probed)));
         if (step == detail::StepResult::Solved) return solved(*lifted);
         if (step == detail::StepResult::Exhausted) {
           exhausted = true;
           break;
         }
-        probed += std::max<std::uint64_t>(1, statistics.expanded - before);
+        probed += std::max<std::uint64_t>(least_probe_turn, statistics.expanded + statistics.generated - before);
       }
       Grounded grounded = try_grounding(max_ground_instances);
       if (auto done = after_grounding(grounded)) return std::move(*done);
