@@ -503,6 +503,9 @@ struct LiftedSearch::Impl {
   // Work units (candidates looked at) one run() may spend: a method with millions of failing bindings then
   // pauses, and the search resumes it on its next turn instead of ignoring the time limit meanwhile.
   static constexpr std::uint64_t work_limit_ = 200'000;
+  // What creating a child costs in those units, per subtask and word of goal achievers it pushes: a node
+  // whose children are all dead ends (bindings of free variables) then pauses too.
+  static constexpr std::uint64_t generation_work_ = 16;
   std::uint64_t work_ = 0;
 
   // Advances to the next binding that satisfies the method's precondition and its first action's.
@@ -831,6 +834,7 @@ struct LiftedSearch::Impl {
         list = push_cell(intern_instance(subtask.task, args), list, record);
       }
       ++statistics.generated;
+      work_ += generation_work_ * (1 + plan.network->order.size() * goal_words);
       push_frame(list);
     }
     return StepResult::Continue;

@@ -250,17 +250,20 @@ class Grounder {
     return relation >= predicate_count_ && !domain_.tasks[relation - predicate_count_].primitive;
   }
 
+  // A join order per triggering literal (a demand schema's literal 0, its task, included); join_order is
+  // quadratic in the literals, and an initial task network may have thousands.
   void add_schema(Schema schema, Triggers triggers) {
-    for (std::uint32_t i = 0; i < schema.literals.size(); ++i) schema.orders.push_back(join_order(schema, i));
-    schema.full_order = join_order(schema, none);
     auto index = static_cast<std::uint32_t>(schemas_.size());
+    schema.orders.resize(schema.literals.size());
     for (std::uint32_t i = 0; i < schema.literals.size(); ++i) {
       std::uint32_t relation = schema.literals[i].relation;
-      if (triggers == Triggers::EveryLiteral ||
-          (triggers == Triggers::CompoundSubtasks && is_compound_task_relation(relation))) {
-        triggers_[relation].emplace_back(index, i);
-      }
+      bool demand_trigger = i == 0 && schema.kind == SchemaKind::MethodDemand;
+      bool triggering = triggers == Triggers::EveryLiteral ||
+                        (triggers == Triggers::CompoundSubtasks && is_compound_task_relation(relation));
+      if (triggering) triggers_[relation].emplace_back(index, i);
+      if (triggering || demand_trigger) schema.orders[i] = join_order(schema, i);
     }
+    schema.full_order = join_order(schema, none);
     schemas_.push_back(std::move(schema));
   }
 
@@ -490,6 +493,7 @@ class Grounder {
       std::uint32_t i = candidates == nullptr ? static_cast<std::uint32_t>(k)
                         : k < count           ? (*candidates)[k]
                                               : (*open)[k - count];
+      check_budget();  // a join can run long without emitting anything
       if (!bind(schema, literal, store_.relation(literal.relation).tuple(i), newly)) continue;
       if (filters_hold(schema)) join(schema_index, order, depth + 1);
       unbind(newly);
@@ -504,6 +508,7 @@ class Grounder {
       return;
     }
     for (ObjectId o : objects_of_type_[(*schema.variables)[variable].type]) {
+      check_budget();
       binding_[variable] = o;
       if (filters_hold(schema)) enumerate_free(schema_index, variable + 1);
     }
