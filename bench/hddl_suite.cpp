@@ -70,7 +70,7 @@ struct Options {
   std::string planner;
   std::string benchmarks;
   double timeout_seconds = 20;
-  double memory_mib = 4096;
+  double memory_mib = 1024;  // the ceiling: no problem above 1 GiB
   std::vector<std::string> domains;
   std::string csv_path;
   std::string format = "ipc";

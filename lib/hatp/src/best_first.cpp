@@ -20,8 +20,8 @@ void StateStore::load(std::uint32_t id, State& into) const {
   into.assign(arena_.begin() + std::ptrdiff_t(id * words_), arena_.begin() + std::ptrdiff_t((id + 1) * words_));
 }
 
-BestFirstSearch::BestFirstSearch(const SearchModel& model, SearchStatistics& statistics)
-    : model_(model), statistics_(statistics), states_(model.state_words), lists_(model) {
+BestFirstSearch::BestFirstSearch(const SearchModel& model, SearchStatistics& statistics, std::size_t visited_bytes)
+    : model_(model), statistics_(statistics), states_(model.state_words), lists_(model), visited_(visited_bytes) {
   std::uint64_t hash = 0;
   State state = initial_state(model, hash);
   std::uint32_t list = lists_.push(model_, model_.ground.root, no_cell, no_cell);

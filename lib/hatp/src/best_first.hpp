@@ -26,7 +26,8 @@ class StateStore {
 
 class BestFirstSearch {
  public:
-  BestFirstSearch(const SearchModel& model, SearchStatistics& statistics);
+  /// visited_bytes: the most the visited set may hold (0: no limit).
+  BestFirstSearch(const SearchModel& model, SearchStatistics& statistics, std::size_t visited_bytes);
   StepResult run(std::uint64_t node_budget);
   std::vector<Decision> solution() const;
   std::size_t memory_bytes() const;

@@ -2,8 +2,12 @@
 
 namespace saphari::hatp::detail {
 
-DepthFirstSearch::DepthFirstSearch(const SearchModel& model, SearchStatistics& statistics)
-    : model_(model), statistics_(statistics), state_(initial_state(model, hash_)), lists_(model) {
+DepthFirstSearch::DepthFirstSearch(const SearchModel& model, SearchStatistics& statistics, std::size_t visited_bytes)
+    : model_(model),
+      statistics_(statistics),
+      state_(initial_state(model, hash_)),
+      lists_(model),
+      visited_(visited_bytes) {
   push(lists_.push(model_, model_.ground.root, no_cell, no_cell));
 }
 

@@ -7,7 +7,8 @@ namespace saphari::hatp::detail {
 
 class DepthFirstSearch {
  public:
-  DepthFirstSearch(const SearchModel& model, SearchStatistics& statistics);
+  /// visited_bytes: the most the visited set may hold (0: no limit).
+  DepthFirstSearch(const SearchModel& model, SearchStatistics& statistics, std::size_t visited_bytes);
   /// Expands up to `node_budget` nodes.
   StepResult run(std::uint64_t node_budget);
   /// The decisions from the root to the solution, after run() returned Solved.

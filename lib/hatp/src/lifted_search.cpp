@@ -60,7 +60,8 @@ struct MethodPlan {
 }  // namespace
 
 struct LiftedSearch::Impl {
-  Impl(const htn::Domain& d, const htn::Problem& p, SearchStatistics& s) : domain(d), problem(p), statistics(s) {
+  Impl(const htn::Domain& d, const htn::Problem& p, SearchStatistics& s, std::size_t visited_bytes)
+      : domain(d), problem(p), statistics(s), visited(visited_bytes) {
     object_count = problem.objects.size();
     objects_of_type.resize(domain.types.size());
     is_of_type.assign(domain.types.size(), std::vector<char>(object_count, 0));
@@ -840,6 +841,13 @@ struct LiftedSearch::Impl {
     return StepResult::Continue;
   }
 
+  std::size_t memory_bytes() const {
+    return visited.memory_bytes() + atoms.memory_bytes() + instances.memory_bytes() + cells.capacity() * sizeof(Cell) +
+           records.capacity() * sizeof(Record) +
+           (instance_bits.capacity() + cell_bits.capacity() + truth.capacity()) * 8 + undo.capacity() * 4 +
+           stack.capacity() * sizeof(Frame);
+  }
+
   plan::Plan solution() const {
     auto names = [&](const ObjectId* objects, std::size_t count) {
       std::vector<std::string> result;
@@ -871,13 +879,16 @@ struct LiftedSearch::Impl {
   }
 };
 
-LiftedSearch::LiftedSearch(const htn::Domain& domain, const htn::Problem& problem, SearchStatistics& statistics)
-    : impl_(std::make_unique<Impl>(domain, problem, statistics)) {}
+LiftedSearch::LiftedSearch(const htn::Domain& domain, const htn::Problem& problem, SearchStatistics& statistics,
+                           std::size_t visited_bytes)
+    : impl_(std::make_unique<Impl>(domain, problem, statistics, visited_bytes)) {}
 
 LiftedSearch::~LiftedSearch() = default;
 
 StepResult LiftedSearch::run(std::uint64_t node_budget) { return impl_->run(node_budget); }
 
 plan::Plan LiftedSearch::solution() const { return impl_->solution(); }
+
+std::size_t LiftedSearch::memory_bytes() const { return impl_->memory_bytes(); }
 
 }  // namespace saphari::hatp::detail

@@ -17,10 +17,14 @@ namespace saphari::hatp::detail {
 
 class LiftedSearch {
  public:
-  LiftedSearch(const htn::Domain& domain, const htn::Problem& problem, SearchStatistics& statistics);
+  /// visited_bytes: the most the visited set may hold (0: no limit).
+  LiftedSearch(const htn::Domain& domain, const htn::Problem& problem, SearchStatistics& statistics,
+               std::size_t visited_bytes);
   ~LiftedSearch();
   StepResult run(std::uint64_t node_budget);
   plan::Plan solution() const;
+  /// What the search's own structures hold (visited set, task lists, interned atoms and instances).
+  std::size_t memory_bytes() const;
 
  private:
   struct Impl;

@@ -40,16 +40,21 @@ class Engine {
   virtual const char* name() const = 0;
   /// Whether running out of nodes proves that no plan exists (no pruning that could lose plans).
   virtual bool complete() const = 0;
+  /// What its own structures hold, counted from their sizes: the same inputs give the same figure, so that
+  /// shedding an engine on it keeps the output deterministic (the resident size would not).
+  virtual std::size_t memory_bytes() const = 0;
 };
 
 class LiftedEngine : public Engine {
  public:
-  LiftedEngine(const htn::Domain& domain, const htn::Problem& problem, SearchStatistics& statistics)
-      : search_(domain, problem, statistics) {}
+  LiftedEngine(const htn::Domain& domain, const htn::Problem& problem, SearchStatistics& statistics,
+               std::size_t visited_bytes)
+      : search_(domain, problem, statistics, visited_bytes) {}
   detail::StepResult run(std::uint64_t nodes) override { return search_.run(nodes); }
   plan::Plan solution() const override { return search_.solution(); }
   const char* name() const override { return "lifted depth-first"; }
   bool complete() const override { return false; }
+  std::size_t memory_bytes() const override { return search_.memory_bytes(); }
 
  private:
   detail::LiftedSearch search_;
@@ -59,12 +64,14 @@ class LiftedEngine : public Engine {
 template <typename Search>
 class GroundEngine : public Engine {
  public:
-  GroundEngine(const detail::SearchModel& model, SearchStatistics& statistics, const char* name, bool complete)
-      : model_(model), search_(model, statistics), name_(name), complete_(complete) {}
+  GroundEngine(const detail::SearchModel& model, SearchStatistics& statistics, std::size_t visited_bytes,
+               const char* name, bool complete)
+      : model_(model), search_(model, statistics, visited_bytes), name_(name), complete_(complete) {}
   detail::StepResult run(std::uint64_t nodes) override { return search_.run(nodes); }
   plan::Plan solution() const override { return detail::extract_plan(model_, search_.solution()); }
   const char* name() const override { return name_; }
   bool complete() const override { return complete_; }
+  std::size_t memory_bytes() const override { return search_.memory_bytes(); }
 
  private:
   const detail::SearchModel& model_;
@@ -114,6 +121,8 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
     return finish(PlanningStatus::LimitReached);
   };
 
+  // Each search's visited set may hold an eighth of the memory limit: together they stay well inside it.
+  const std::size_t visited_bytes = options.memory_bytes / 8;
   std::vector<std::unique_ptr<Engine>> engines;
   htn::GroundModel ground;
   std::unique_ptr<detail::SearchModel> model;
@@ -144,12 +153,12 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
     }
     model = std::make_unique<detail::SearchModel>(ground);
     if (options.strategy != SearchStrategy::BestFirst) {
-      engines.push_back(
-          std::make_unique<GroundEngine<detail::DepthFirstSearch>>(*model, statistics, "depth-first", false));
+      engines.push_back(std::make_unique<GroundEngine<detail::DepthFirstSearch>>(*model, statistics, visited_bytes,
+                                                                                 "depth-first", false));
     }
     if (options.strategy != SearchStrategy::DepthFirst) {
-      engines.push_back(
-          std::make_unique<GroundEngine<detail::BestFirstSearch>>(*model, statistics, "best-first", true));
+      engines.push_back(std::make_unique<GroundEngine<detail::BestFirstSearch>>(*model, statistics, visited_bytes,
+                                                                                "best-first", true));
     }
     return Grounded::Yes;
   };
@@ -173,7 +182,7 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
   }
   if (options.strategy == SearchStrategy::Lifted ||
       (options.strategy == SearchStrategy::Portfolio && !grounded_small)) {
-    auto lifted = std::make_unique<LiftedEngine>(domain, problem, statistics);
+    auto lifted = std::make_unique<LiftedEngine>(domain, problem, statistics, visited_bytes);
     bool exhausted = false;
     if (options.strategy == SearchStrategy::Portfolio) {
       // Generated nodes count too: a node with millions of children (bindings of free variables) must not
@@ -195,10 +204,29 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
     }
     if (!exhausted) engines.insert(engines.begin(), std::move(lifted));
   } else if (options.strategy == SearchStrategy::Portfolio) {
-    engines.insert(engines.begin(), std::make_unique<LiftedEngine>(domain, problem, statistics));
+    engines.insert(engines.begin(), std::make_unique<LiftedEngine>(domain, problem, statistics, visited_bytes));
   }
 
+  // With a memory limit, the engines together may hold this share of it; beyond, the largest is dropped
+  // while another remains, so that the ones that need little memory go on instead of all stopping.
+  auto shed_memory = [&] {
+    if (options.memory_bytes == 0) return;
+    std::size_t allowed = options.memory_bytes / 2;
+    while (engines.size() > 1) {
+      std::size_t total = 0;
+      std::size_t largest = 0;
+      for (std::size_t i = 0; i < engines.size(); ++i) {
+        total += engines[i]->memory_bytes();
+        if (engines[i]->memory_bytes() > engines[largest]->memory_bytes()) largest = i;
+      }
+      if (total <= allowed) return;
+      statistics.shed.push_back(engines[largest]->name());
+      engines.erase(engines.begin() + std::ptrdiff_t(largest));
+    }
+  };
+
   while (!engines.empty()) {
+    shed_memory();
     for (std::size_t i = 0; i < engines.size();) {
       if (budget.exhausted_now() || out_of_nodes()) return limit_reached("");
       detail::StepResult step = engines[i]->run(turn(slice));

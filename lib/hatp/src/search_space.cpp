@@ -161,13 +161,18 @@ bool goal_unreachable(const SearchModel& model, const TaskLists& lists, std::uin
   return false;
 }
 
-VisitedSet::VisitedSet() : slots_(1 << 16) {}
+VisitedSet::VisitedSet(std::size_t max_bytes) : slots_(1 << 16) {
+  if (max_bytes > 0) max_slots_ = std::max<std::size_t>(slots_.size(), max_bytes / sizeof(Slot));
+}
 
 bool VisitedSet::insert(std::uint64_t state_hash, std::uint64_t list_hash) {
   // (0, 0) marks an empty slot; a real key that happens to be (0, 0) is moved aside.
   std::uint64_t a = state_hash;
   std::uint64_t b = list_hash == 0 && a == 0 ? 1 : list_hash;
-  if ((size_ + 1) * 10 > slots_.size() * 7) grow();
+  if ((size_ + 1) * 10 > slots_.size() * 7) {
+    if (max_slots_ > 0 && slots_.size() * 2 > max_slots_) return true;  // full: remember nothing more
+    grow();
+  }
   std::size_t mask = slots_.size() - 1;
   for (std::size_t i = mix(a, b) & mask;; i = (i + 1) & mask) {
     Slot& slot = slots_[i];

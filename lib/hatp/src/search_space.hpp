@@ -99,10 +99,11 @@ class TaskLists {
 /// Whether some goal literal is false in `state` and no task of `list` can make it true.
 bool goal_unreachable(const SearchModel& model, const TaskLists& lists, std::uint32_t list, const State& state);
 
-/// A set of 128-bit keys (state hash, task-list hash), open addressing with linear probing.
+/// A set of 128-bit keys (state hash, task-list hash), open addressing with linear probing. With a memory
+/// limit it stops growing there: new keys are then forgotten, which costs duplicate work, never a plan.
 class VisitedSet {
  public:
-  VisitedSet();
+  explicit VisitedSet(std::size_t max_bytes = 0);
   /// False when the key was already there.
   bool insert(std::uint64_t state_hash, std::uint64_t list_hash);
   std::size_t size() const { return size_; }
@@ -116,6 +117,7 @@ class VisitedSet {
   void grow();
   std::vector<Slot> slots_;
   std::size_t size_ = 0;
+  std::size_t max_slots_ = 0;  // 0: no limit
 };
 
 enum class StepResult { Continue, Solved, Exhausted };

@@ -836,8 +836,15 @@ class Grounder {
     auto root = static_cast<GroundTaskId>(tasks.size());
     tasks.push_back({none, {}, false, none, {}});
 
+    // Sized once: these vectors are the grounder's largest, and doubling would hold two copies at its peak.
+    std::size_t action_instances = ground_actions_.size();
     std::vector<GroundAction> actions;
     std::vector<GroundMethod> methods;
+    actions.reserve(action_instances);
+    methods.reserve(instances_.size() - action_instances);
+    std::size_t task_tuples = 1;
+    for (TaskId t = 0; t < domain_.tasks.size(); ++t) task_tuples += store_.relation(task_relation(t)).size;
+    tasks.reserve(task_tuples);
     for (const Instance& instance : instances_) {
       check_budget();
       const Schema& schema = schemas_[instance.schema];
@@ -884,6 +891,11 @@ class Grounder {
         methods.push_back(std::move(method));
       }
     }
+    // What the fixpoint kept is in the model's terms now.
+    instances_ = {};
+    seen_instances_ = {};
+    ground_actions_ = {};
+    demand_ = {};
     model.statistics.actions_before_pruning = actions.size();
     model.statistics.methods_before_pruning = methods.size();
     prune(model, std::move(tasks), std::move(actions), std::move(methods), root);
@@ -998,6 +1010,14 @@ class Grounder {
       }
     };
     model.tasks.resize(order.size());
+    std::size_t kept_actions = 0;
+    std::size_t kept_methods = 0;
+    for (GroundTaskId t : order) {
+      kept_actions += tasks[t].primitive ? 1 : 0;
+      kept_methods += task_methods[t].size();
+    }
+    model.actions.reserve(kept_actions);
+    model.methods.reserve(kept_methods);
     for (std::size_t i = 0; i < order.size(); ++i) {
       GroundTask& task = tasks[order[i]];
       task.methods.clear();
@@ -1021,7 +1041,7 @@ class Grounder {
           return methods[a].arguments < methods[b].arguments;
         });
         for (std::uint32_t m : kept) {
-          GroundMethod method = methods[m];
+          GroundMethod method = std::move(methods[m]);  // each method belongs to one task, kept once
           method.task = static_cast<GroundTaskId>(i);
           for (GroundTaskId& s : method.subtasks) s = new_task[s];
           keep_condition(method.precondition);

@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "saphari/core/budget.hpp"
 #include "saphari/htn/model.hpp"
@@ -68,6 +69,7 @@ struct SearchStatistics {
   std::size_t peak_memory_bytes = 0;
   bool grounding_abandoned = false;  ///< the ground model was too large: the lifted search went on alone
   std::string solved_by;             ///< "lifted depth-first", "depth-first" or "best-first"
+  std::vector<std::string> shed;     ///< searches dropped to stay within the memory limit, in order
 };
 
 struct PlanningResult {
