@@ -16,11 +16,11 @@ void report_statistics(std::ostream& err, const SearchStatistics& s) {
       "hatp-plan: grounding {:.3f} s: {} facts, {} actions, {} methods, {} tasks ({} actions and {} methods "
       "before pruning)\n"
       "hatp-plan: search {:.3f} s: {} expanded, {} generated, {} duplicates, {} loops and {} dead ends pruned, "
-      "depth {}\n"
+      "depth {}, {} lifted binding candidates\n"
       "hatp-plan: peak memory {:.1f} MiB\n",
       s.grounding_seconds, s.ground_facts, s.ground_actions, s.ground_methods, s.ground_tasks, s.actions_before_pruning,
       s.methods_before_pruning, s.search_seconds, s.expanded, s.generated, s.duplicates, s.loops, s.dead_ends,
-      s.max_depth, double(s.peak_memory_bytes) / (1024.0 * 1024.0));
+      s.max_depth, s.candidates, double(s.peak_memory_bytes) / (1024.0 * 1024.0));
   for (const std::string& name : s.shed) {
     err << fmt::format("hatp-plan: the {} search was dropped to stay within the memory limit\n", name);
   }

@@ -459,6 +459,7 @@ struct LiftedSearch::Impl {
     if (level.candidates == nullptr) {
       VariableIndex v = cursor.free[depth - plan.literals.size()];
       if (level.next >= level.count) return false;
+      ++statistics.candidates;
       cursor.binding[v] = objects_of_type[plan.network->variables[v].type][level.next++];
       level.newly.push_back(v);
       return true;
@@ -466,6 +467,7 @@ struct LiftedSearch::Impl {
     const JoinLiteral& literal = plan.literals[depth];
     while (level.next < level.count) {
       std::uint32_t atom = (*level.candidates)[level.next++];
+      ++statistics.candidates;
       if (!holds(atom)) continue;
       const ObjectId* args = atoms.values(atom);
       bool consistent = true;

@@ -118,6 +118,27 @@ TEST(Grounding, TurnsAConditionalEffectIntoAConditionOnTheFact) {
   EXPECT_TRUE(found);
 }
 
+TEST(Grounding, GroundsAMethodOnlyWhereItsCompoundSubtasksCanBeRefined) {
+  auto g = ground_files("tests/data/hatp/workshop-domain.hddl", "tests/data/hatp/workshop-p1.hddl");
+  const GroundModel& model = g->model;
+  std::set<std::string> polished;
+  for (const GroundMethod& method : model.methods) {
+    if (method.lifted == none || g->domain.methods[method.lifted].name != "finish-and-polish-another") continue;
+    polished.insert(model.task_name(method.subtasks[1]));
+  }
+  EXPECT_EQ(polished, (std::set<std::string>{"polish p2 m2", "polish p3 m3"}))
+      << "only the parts that fit a machine can be polished, so only they make a finishing method";
+  EXPECT_EQ(model.statistics.methods_before_pruning, model.methods.size())
+      << "none of the nine (part, machine) choices that cannot be refined is ever grounded";
+}
+
+TEST(Grounding, GroundsAnActionParameterNoPreconditionBindsOnlyAsMethodsUseIt) {
+  auto g = ground_files("tests/data/hatp/workshop-domain.hddl", "tests/data/hatp/workshop-p1.hddl");
+  EXPECT_EQ(action_names(g->model), (std::set<std::string>{"spray p1 red m1", "rub p2 m2 m2", "rub p3 m3 m3"}));
+  EXPECT_EQ(g->model.statistics.actions_before_pruning, 3U)
+      << "rub's tool and spray's part are open in the relaxation; a ground action exists only as a subtask";
+}
+
 TEST(Grounding, RefusesAProblemWithoutAnInitialTaskNetwork) {
   Domain domain = read_domain_file(test::source_path("domains/transport-mini/domain.hddl"));
   Problem problem = read_problem(

@@ -155,5 +155,18 @@ TEST(Planner, NumbersActionsInExecutionOrderThenTasks) {
   EXPECT_EQ(found.problem, "transport-mini-p01");
 }
 
+TEST(LiftedSearch, JoinsEveryLiteralOfAMethodSoThatBindingCostsOneScanPerParameter) {
+  Instance instance = load("tests/data/hatp/catering-domain.hddl", "tests/data/hatp/catering-p40.hddl");
+  PlannerOptions options;
+  options.strategy = SearchStrategy::Lifted;
+  PlanningResult result = plan(instance.domain, instance.problem, options);
+  ASSERT_EQ(result.status, PlanningStatus::Solved);
+  EXPECT_EQ(validation_errors(instance, *result.plan), "");
+  // Guest k takes the first clean plate and the first dish in the kitchen, each found after the k - 1 used
+  // ones, and its own (hungry g): 2 * (1 + ... + 40) + 40 candidates. Joined in a bad order, the plates and
+  // dishes are tried in pairs (about twenty times as many).
+  EXPECT_LE(result.statistics.candidates, 2U * (40 * 41 / 2) + 40);
+}
+
 }  // namespace
 }  // namespace saphari::hatp

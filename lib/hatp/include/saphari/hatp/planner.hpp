@@ -58,6 +58,7 @@ struct SearchStatistics {
   std::uint64_t loops = 0;       ///< refinements pruned by loop detection
   std::uint64_t dead_ends = 0;   ///< nodes pruned because a goal literal could no longer be achieved
   std::uint64_t max_depth = 0;   ///< the longest refinement path explored
+  std::uint64_t candidates = 0;  ///< lifted search: atoms and objects tried while binding method parameters
   double grounding_seconds = 0;
   double search_seconds = 0;
   std::size_t ground_facts = 0;
