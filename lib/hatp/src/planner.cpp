@@ -6,6 +6,7 @@
 #include "best_first.hpp"
 #include "depth_first.hpp"
 #include "lifted_search.hpp"
+#include "saphari/htn/factoring.hpp"
 #include "saphari/htn/grounding.hpp"
 
 namespace saphari::hatp {
@@ -124,14 +125,18 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
   // Each search's visited set may hold an eighth of the memory limit: together they stay well inside it.
   const std::size_t visited_bytes = options.memory_bytes / 8;
   std::vector<std::unique_ptr<Engine>> engines;
+  // The ground searches see the domain with private parameters factored out; the lifted search needs no
+  // such help, since it binds parameters only when their literals are joined.
+  std::optional<htn::FactoredModel> factored;
   htn::GroundModel ground;
   std::unique_ptr<detail::SearchModel> model;
   // Grounds within `max_instances`; false when the model is larger. Fills `model` and the ground engines.
   enum class Grounded { Yes, TooLarge, Stopped, Unsolvable };
   auto try_grounding = [&](std::size_t max_instances) {
     double start = budget.elapsed_seconds();
+    if (!factored) factored = htn::factor_private_parameters(domain, problem);
     try {
-      ground = htn::ground(domain, problem, &budget, max_instances);
+      ground = htn::ground(factored->domain, factored->problem, &budget, max_instances);
     } catch (const htn::GroundingStopped& stopped) {
       statistics.grounding_seconds += budget.elapsed_seconds() - start;
       return stopped.reason() == htn::GroundingStopped::Reason::TooLarge ? Grounded::TooLarge : Grounded::Stopped;

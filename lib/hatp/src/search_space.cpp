@@ -145,9 +145,12 @@ std::uint32_t TaskLists::push(const SearchModel& model, GroundTaskId task, std::
   cell.min_actions = model.min_actions[task] + min_actions(next);
   cell.hash = mix(task, hash(next));
   cells_.push_back(cell);
+  // Grown first: `rest` points into the same vector, and a reallocation in the middle would leave it dangling.
+  goal_bits_.resize(goal_bits_.size() + goal_words_);
   const std::uint64_t* own = model.goal_achievers.data() + std::size_t(task) * goal_words_;
   const std::uint64_t* rest = goal_bits(next);
-  for (std::size_t w = 0; w < goal_words_; ++w) goal_bits_.push_back(own[w] | (rest != nullptr ? rest[w] : 0));
+  std::uint64_t* bits = goal_bits_.data() + (cells_.size() - 1) * goal_words_;
+  for (std::size_t w = 0; w < goal_words_; ++w) bits[w] = own[w] | (rest != nullptr ? rest[w] : 0);
   return static_cast<std::uint32_t>(cells_.size() - 1);
 }
 
@@ -224,6 +227,10 @@ plan::Plan build_plan(const std::string& domain, const std::string& problem, con
       first = false;
       continue;
     }
+    if (step.transparent) {
+      stack.push_back(top);  // the one subtask is refined under the auxiliary task's id
+      continue;
+    }
     std::vector<std::uint32_t> children;
     for (std::size_t i = 0; i < step.subtask_count; ++i) children.push_back(next_provisional++);
     for (std::size_t i = step.subtask_count; i-- > 0;) stack.push_back(children[i]);
@@ -278,6 +285,7 @@ plan::Plan extract_plan(const SearchModel& model, const std::vector<Decision>& d
       if (method.lifted != htn::none) {
         const htn::GroundTask& task = ground.tasks[method.task];
         step.name = domain.methods[method.lifted].name;
+        step.transparent = domain.methods[method.lifted].auxiliary;
         step.task = domain.tasks[task.lifted].name;
         step.task_arguments = names(task.arguments);
       }

@@ -131,6 +131,7 @@ struct RefinementStep {
   std::string task;
   std::vector<std::string> task_arguments;
   std::size_t subtask_count = 0;
+  bool transparent = false;  ///< an auxiliary method (htn/factoring.hpp): its one subtask takes its place
 };
 
 /// The plan file's model (actions, root, decompositions) of the refinements from the root, in order.

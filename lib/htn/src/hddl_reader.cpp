@@ -404,7 +404,7 @@ class DomainReader : public Reader {
                                               {{first.location, "first declared here"}}});
     }
     auto id = static_cast<TaskId>(domain_.tasks.size());
-    domain_.tasks.push_back({name, std::move(parameter_types), primitive, action, where(name_expr)});
+    domain_.tasks.push_back({name, std::move(parameter_types), primitive, action, false, where(name_expr)});
     domain_.task_index.emplace(name, id);
     return id;
   }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <set>
 
+#include "saphari/htn/factoring.hpp"
 #include "saphari/htn/hddl.hpp"
 #include "test_paths.hpp"
 
@@ -137,6 +138,25 @@ TEST(Grounding, GroundsAnActionParameterNoPreconditionBindsOnlyAsMethodsUseIt) {
   EXPECT_EQ(action_names(g->model), (std::set<std::string>{"spray p1 red m1", "rub p2 m2 m2", "rub p3 m3 m3"}));
   EXPECT_EQ(g->model.statistics.actions_before_pruning, 3U)
       << "rub's tool and spray's part are open in the relaxation; a ground action exists only as a subtask";
+}
+
+TEST(Factoring, MovesTheParametersOnlyOneSubtaskNamesIntoAnAuxiliaryMethod) {
+  Domain domain = read_domain_file(test::source_path("tests/data/hatp/workshop-domain.hddl"));
+  Problem problem = read_problem_file(test::source_path("tests/data/hatp/workshop-p1.hddl"), domain);
+  FactoredModel factored = factor_private_parameters(domain, problem);
+  // finish-and-polish-another's ?other and ?m appear only in (polish ?other ?m). paint-on-a-machine's ?m
+  // appears only in its one subtask, which names every other parameter too: no fewer instances factored.
+  ASSERT_EQ(factored.auxiliary_methods, 1U);
+  const Method& finish = factored.domain.methods[*factored.domain.find_method("finish-and-polish-another")];
+  EXPECT_EQ(finish.network.parameter_count, 2U) << "?p and ?c are left";
+  const Task& auxiliary = factored.domain.tasks[finish.network.subtasks[1].task];
+  EXPECT_TRUE(auxiliary.auxiliary);
+  EXPECT_TRUE(auxiliary.parameter_types.empty());
+  const Method& bind = factored.domain.methods.back();
+  EXPECT_TRUE(bind.auxiliary);
+  EXPECT_EQ(bind.network.parameter_count, 2U) << "?other and ?m, bound when the polishing comes first";
+  EXPECT_EQ(factored.domain.tasks[bind.network.subtasks[0].task].name, "polish");
+  EXPECT_EQ(domain.methods.size() + 1, factored.domain.methods.size()) << "the original domain is unchanged";
 }
 
 TEST(Grounding, RefusesAProblemWithoutAnInitialTaskNetwork) {

@@ -168,5 +168,19 @@ TEST(LiftedSearch, JoinsEveryLiteralOfAMethodSoThatBindingCostsOneScanPerParamet
   EXPECT_LE(result.statistics.candidates, 2U * (40 * 41 / 2) + 40);
 }
 
+TEST(Planner, ShowsNoAuxiliaryTaskOfTheFactoredDomainInItsPlans) {
+  Instance instance = load("tests/data/hatp/workshop-domain.hddl", "tests/data/hatp/workshop-p1.hddl");
+  for (SearchStrategy strategy : {SearchStrategy::DepthFirst, SearchStrategy::BestFirst}) {
+    PlannerOptions options;
+    options.strategy = strategy;
+    PlanningResult result = plan(instance.domain, instance.problem, options);
+    ASSERT_EQ(result.status, PlanningStatus::Solved);
+    EXPECT_EQ(validation_errors(instance, *result.plan), "") << "a decomposition by the domain as written";
+    std::string text = plan::plan_to_string(*result.plan, plan::PlanFormat::Native);
+    EXPECT_EQ(text.find("__"), std::string::npos) << text;
+    EXPECT_NE(text.find("-> finish-and-polish-another"), std::string::npos) << text;
+  }
+}
+
 }  // namespace
 }  // namespace saphari::hatp

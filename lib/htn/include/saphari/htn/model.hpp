@@ -99,6 +99,7 @@ struct Task {
   std::vector<TypeId> parameter_types;
   bool primitive = false;
   ActionId action = none;  ///< when primitive
+  bool auxiliary = false;  ///< added by htn::factor_private_parameters, never shown in a plan
   core::SourceLocation location;
 };
 
@@ -135,8 +136,9 @@ struct Method {
   std::string name;
   TaskId task = 0;
   std::vector<Term> task_arguments;
-  Formula precondition;  ///< `:precondition` and `:constraints` together
-  TaskNetwork network;   ///< its variables are the method's variables
+  Formula precondition;    ///< `:precondition` and `:constraints` together
+  TaskNetwork network;     ///< its variables are the method's variables
+  bool auxiliary = false;  ///< added by htn::factor_private_parameters: its one subtask stands in its place
   core::SourceLocation location;
 };
 
