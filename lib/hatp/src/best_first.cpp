@@ -5,19 +5,30 @@
 namespace saphari::hatp::detail {
 
 std::uint32_t StateStore::intern(const State& state, std::uint64_t hash) {
+  scratch_.clear();
+  for (std::size_t w = 0; w < state.size(); ++w) {
+    for (std::uint64_t bits = state[w]; bits != 0; bits &= bits - 1) {
+      scratch_.push_back(static_cast<FactId>(w * 64 + static_cast<std::size_t>(__builtin_ctzll(bits))));
+    }
+  }
   auto range = index_.equal_range(hash);
   for (auto it = range.first; it != range.second; ++it) {
-    if (std::equal(state.begin(), state.end(), arena_.begin() + std::ptrdiff_t(it->second * words_))) return it->second;
+    auto begin = arena_.begin() + std::ptrdiff_t(starts_[it->second]);
+    auto end = arena_.begin() + std::ptrdiff_t(starts_[it->second + 1]);
+    if (std::equal(scratch_.begin(), scratch_.end(), begin, end)) return it->second;
   }
   auto id = static_cast<std::uint32_t>(hashes_.size());
-  arena_.insert(arena_.end(), state.begin(), state.end());
+  arena_.insert(arena_.end(), scratch_.begin(), scratch_.end());
+  starts_.push_back(arena_.size());
   hashes_.push_back(hash);
   index_.emplace(hash, id);
   return id;
 }
 
 void StateStore::load(std::uint32_t id, State& into) const {
-  into.assign(arena_.begin() + std::ptrdiff_t(id * words_), arena_.begin() + std::ptrdiff_t((id + 1) * words_));
+  into.assign(words_, 0);
+  for (std::size_t i = starts_[id]; i < starts_[id + 1]; ++i)
+    into[arena_[i] >> 6] |= std::uint64_t{1} << (arena_[i] & 63);
 }
 
 BestFirstSearch::BestFirstSearch(const SearchModel& model, SearchStatistics& statistics, std::size_t visited_bytes)

@@ -8,20 +8,26 @@
 
 namespace saphari::hatp::detail {
 
-/// States interned in one arena: a state shared by many nodes (only their task lists differ) is stored once.
+/// States interned in one arena: a state shared by many nodes (only their task lists differ) is stored once,
+/// as the sorted list of its true facts. States are sparse (Transport's hold 130 of 11,640 facts), so the
+/// list is a few times smaller than the bitset; the open list holds hundreds of thousands of them.
 class StateStore {
  public:
   explicit StateStore(std::size_t words) : words_(words) {}
   std::uint32_t intern(const State& state, std::uint64_t hash);
   void load(std::uint32_t id, State& into) const;
   std::uint64_t hash(std::uint32_t id) const { return hashes_[id]; }
-  std::size_t memory_bytes() const { return arena_.capacity() * 8 + hashes_.capacity() * 8 + index_.size() * 32; }
+  std::size_t memory_bytes() const {
+    return arena_.capacity() * 4 + starts_.capacity() * 8 + hashes_.capacity() * 8 + index_.size() * 32;
+  }
 
  private:
   std::size_t words_;
-  std::vector<std::uint64_t> arena_;
+  std::vector<FactId> arena_;  // state i's true facts are arena_[starts_[i], starts_[i + 1])
+  std::vector<std::size_t> starts_{0};
   std::vector<std::uint64_t> hashes_;
   std::unordered_multimap<std::uint64_t, std::uint32_t> index_;
+  std::vector<FactId> scratch_;
 };
 
 class BestFirstSearch {

@@ -871,6 +871,7 @@ struct LiftedSearch::Impl {
         step.subtask_count = plan.network->subtasks.size();
         if (plan.task != none) {
           step.name = domain.methods[frame.cursor.method].name;
+          step.transparent = domain.methods[frame.cursor.method].auxiliary;
           step.task = domain.tasks[task].name;
           step.task_arguments = names(instances.values(instance), instances.length(instance));
         }

@@ -125,18 +125,18 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
   // Each search's visited set may hold an eighth of the memory limit: together they stay well inside it.
   const std::size_t visited_bytes = options.memory_bytes / 8;
   std::vector<std::unique_ptr<Engine>> engines;
-  // The ground searches see the domain with private parameters factored out; the lifted search needs no
-  // such help, since it binds parameters only when their literals are joined.
-  std::optional<htn::FactoredModel> factored;
+  // Every search sees the domain with private parameters factored out: the ground ones for the size of the
+  // ground model, the lifted one because a parameter bound later, when its subtask comes first, is a choice
+  // that no longer multiplies the others' (the initial task network's parameters above all).
+  const htn::FactoredModel factored = htn::factor_private_parameters(domain, problem);
   htn::GroundModel ground;
   std::unique_ptr<detail::SearchModel> model;
   // Grounds within `max_instances`; false when the model is larger. Fills `model` and the ground engines.
   enum class Grounded { Yes, TooLarge, Stopped, Unsolvable };
   auto try_grounding = [&](std::size_t max_instances) {
     double start = budget.elapsed_seconds();
-    if (!factored) factored = htn::factor_private_parameters(domain, problem);
     try {
-      ground = htn::ground(factored->domain, factored->problem, &budget, max_instances);
+      ground = htn::ground(factored.domain, factored.problem, &budget, max_instances);
     } catch (const htn::GroundingStopped& stopped) {
       statistics.grounding_seconds += budget.elapsed_seconds() - start;
       return stopped.reason() == htn::GroundingStopped::Reason::TooLarge ? Grounded::TooLarge : Grounded::Stopped;
@@ -187,7 +187,7 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
   }
   if (options.strategy == SearchStrategy::Lifted ||
       (options.strategy == SearchStrategy::Portfolio && !grounded_small)) {
-    auto lifted = std::make_unique<LiftedEngine>(domain, problem, statistics, visited_bytes);
+    auto lifted = std::make_unique<LiftedEngine>(factored.domain, factored.problem, statistics, visited_bytes);
     bool exhausted = false;
     if (options.strategy == SearchStrategy::Portfolio) {
       // Generated nodes count too: a node with millions of children (bindings of free variables) must not
@@ -209,7 +209,8 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
     }
     if (!exhausted) engines.insert(engines.begin(), std::move(lifted));
   } else if (options.strategy == SearchStrategy::Portfolio) {
-    engines.insert(engines.begin(), std::make_unique<LiftedEngine>(domain, problem, statistics, visited_bytes));
+    engines.insert(engines.begin(),
+                   std::make_unique<LiftedEngine>(factored.domain, factored.problem, statistics, visited_bytes));
   }
 
   // With a memory limit, the engines together may hold this share of it; beyond, the largest is dropped
