@@ -1,5 +1,9 @@
 #include "saphari/core/budget.hpp"
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include <csignal>
 #include <cstdio>
 #include <cstring>
@@ -72,6 +76,12 @@ bool Budget::exhausted_now() {
 
 std::size_t current_rss_bytes() { return read_status_kilobytes("VmRSS:"); }
 std::size_t peak_rss_bytes() { return read_status_kilobytes("VmHWM:"); }
+
+void release_free_memory() {
+#if defined(__GLIBC__)
+  malloc_trim(0);
+#endif
+}
 
 void request_stop() noexcept { stop_flag = 1; }
 void clear_stop_request() noexcept { stop_flag = 0; }

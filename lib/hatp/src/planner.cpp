@@ -129,6 +129,7 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
   // ground model, the lifted one because a parameter bound later, when its subtask comes first, is a choice
   // that no longer multiplies the others' (the initial task network's parameters above all).
   const htn::FactoredModel factored = htn::factor_private_parameters(domain, problem);
+  std::size_t ground_bytes = 0;
   htn::GroundModel ground;
   std::unique_ptr<detail::SearchModel> model;
   // Grounds within `max_instances`; false when the model is larger. Fills `model` and the ground engines.
@@ -157,6 +158,8 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
       return Grounded::Unsolvable;
     }
     model = std::make_unique<detail::SearchModel>(ground);
+    ground_bytes = ground.memory_bytes();
+    core::release_free_memory();  // the grounder's temporaries, freed but still resident
     if (options.strategy != SearchStrategy::BestFirst) {
       engines.push_back(std::make_unique<GroundEngine<detail::DepthFirstSearch>>(*model, statistics, visited_bytes,
                                                                                  "depth-first", false));
@@ -217,7 +220,12 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
   // while another remains, so that the ones that need little memory go on instead of all stopping.
   auto shed_memory = [&] {
     if (options.memory_bytes == 0) return;
-    std::size_t allowed = options.memory_bytes / 2;
+    // What the ground and search models leave of the limit (measured: about 1.5 times the ground model's
+    // own count once the grounder's memory is released), less an eighth for everything else; at least a
+    // quarter of it.
+    std::size_t reserved = options.memory_bytes / 8 + ground_bytes * 3 / 2;
+    std::size_t allowed =
+        reserved < options.memory_bytes * 3 / 4 ? options.memory_bytes - reserved : options.memory_bytes / 4;
     while (engines.size() > 1) {
       std::size_t total = 0;
       std::size_t largest = 0;

@@ -1113,6 +1113,27 @@ GroundModel ground(const Domain& domain, const Problem& problem, core::Budget* b
   return Grounder(domain, problem, budget, max_instances).run();
 }
 
+std::size_t GroundModel::memory_bytes() const {
+  constexpr std::size_t chunk = 16;  // malloc's overhead per allocation
+  auto bytes = [&](const auto& vector) {
+    using Element = typename std::decay_t<decltype(vector)>::value_type;
+    return vector.capacity() * sizeof(Element) + (vector.capacity() > 0 ? chunk : 0);
+  };
+  auto condition_bytes = [&](const GroundCondition& c) { return bytes(c.positive) + bytes(c.negative); };
+  std::size_t total = bytes(facts) + bytes(initial_state) + bytes(actions) + bytes(methods) + bytes(tasks) +
+                      bytes(formulas) + condition_bytes(goal);
+  for (const GroundAtom& atom : facts) total += bytes(atom.arguments);
+  for (const GroundAction& a : actions) {
+    total += bytes(a.arguments) + condition_bytes(a.precondition) + bytes(a.add) + bytes(a.del) + bytes(a.conditional);
+    for (const ConditionalEffect& e : a.conditional) total += condition_bytes(e.condition);
+  }
+  for (const GroundMethod& m : methods)
+    total += bytes(m.arguments) + condition_bytes(m.precondition) + bytes(m.subtasks);
+  for (const GroundTask& t : tasks) total += bytes(t.arguments) + bytes(t.methods);
+  for (const GroundFormula& f : formulas) total += bytes(f.children);
+  return total;
+}
+
 std::string GroundModel::task_name(GroundTaskId task) const {
   const GroundTask& t = tasks[task];
   std::string name = t.lifted == none ? std::string("__root") : domain->tasks[t.lifted].name;

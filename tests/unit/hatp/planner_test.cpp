@@ -32,6 +32,12 @@ std::string validation_errors(const Instance& instance, const plan::Plan& plan) 
   return text;
 }
 
+PlanningResult plan_with(const Instance& instance, SearchStrategy strategy) {
+  PlannerOptions options;
+  options.strategy = strategy;
+  return plan(instance.domain, instance.problem, options);
+}
+
 struct ProjectProblem {
   const char* domain;
   const char* problem;
@@ -101,9 +107,7 @@ TEST(Planner, ProvesByReachabilityAloneThatACutOffDestinationHasNoPlan) {
 TEST(Planner, ProvesBySearchThatTwoActionsNeedingOneResourceHaveNoPlan) {
   Instance instance = load("tests/data/hatp/one-shot-domain.hddl", "tests/data/hatp/one-shot-both.hddl");
   for (SearchStrategy strategy : {SearchStrategy::Portfolio, SearchStrategy::BestFirst}) {
-    PlannerOptions options;
-    options.strategy = strategy;
-    PlanningResult result = plan(instance.domain, instance.problem, options);
+    PlanningResult result = plan_with(instance, strategy);
     EXPECT_EQ(result.status, PlanningStatus::Unsolvable);
     EXPECT_GT(result.statistics.expanded, 0u);
     EXPECT_EQ(result.explanation,
@@ -114,9 +118,7 @@ TEST(Planner, ProvesBySearchThatTwoActionsNeedingOneResourceHaveNoPlan) {
 TEST(Planner, BacktracksOverAMethodThatCannotReachTheGoal) {
   Instance instance = load("tests/data/hatp/one-shot-domain.hddl", "tests/data/hatp/one-shot-goal.hddl");
   for (SearchStrategy strategy : {SearchStrategy::DepthFirst, SearchStrategy::Lifted}) {
-    PlannerOptions options;
-    options.strategy = strategy;
-    PlanningResult result = plan(instance.domain, instance.problem, options);
+    PlanningResult result = plan_with(instance, strategy);
     ASSERT_EQ(result.status, PlanningStatus::Solved);
     ASSERT_EQ(result.plan->actions.size(), 1u);
     EXPECT_EQ(result.plan->actions[0].name, "b");
@@ -157,9 +159,7 @@ TEST(Planner, NumbersActionsInExecutionOrderThenTasks) {
 
 TEST(LiftedSearch, JoinsEveryLiteralOfAMethodSoThatBindingCostsOneScanPerParameter) {
   Instance instance = load("tests/data/hatp/catering-domain.hddl", "tests/data/hatp/catering-p40.hddl");
-  PlannerOptions options;
-  options.strategy = SearchStrategy::Lifted;
-  PlanningResult result = plan(instance.domain, instance.problem, options);
+  PlanningResult result = plan_with(instance, SearchStrategy::Lifted);
   ASSERT_EQ(result.status, PlanningStatus::Solved);
   EXPECT_EQ(validation_errors(instance, *result.plan), "");
   // Guest k takes the first clean plate and the first dish in the kitchen, each found after the k - 1 used
@@ -171,9 +171,7 @@ TEST(LiftedSearch, JoinsEveryLiteralOfAMethodSoThatBindingCostsOneScanPerParamet
 TEST(Planner, ShowsNoAuxiliaryTaskOfTheFactoredDomainInItsPlans) {
   Instance instance = load("tests/data/hatp/workshop-domain.hddl", "tests/data/hatp/workshop-p1.hddl");
   for (SearchStrategy strategy : {SearchStrategy::DepthFirst, SearchStrategy::BestFirst}) {
-    PlannerOptions options;
-    options.strategy = strategy;
-    PlanningResult result = plan(instance.domain, instance.problem, options);
+    PlanningResult result = plan_with(instance, strategy);
     ASSERT_EQ(result.status, PlanningStatus::Solved);
     EXPECT_EQ(validation_errors(instance, *result.plan), "") << "a decomposition by the domain as written";
     std::string text = plan::plan_to_string(*result.plan, plan::PlanFormat::Native);

@@ -101,6 +101,10 @@ struct GroundModel {
   bool goal_unsatisfiable = false;  ///< the goal is false whatever the state (e.g. an unreachable fact)
   GroundingStatistics statistics;
 
+  /// What the model holds, counted from its vectors' sizes (with a malloc chunk's overhead per vector):
+  /// deterministic, unlike the resident size, so that decisions made on it keep outputs reproducible.
+  std::size_t memory_bytes() const;
+
   /// `name arg1 arg2` of a ground task, as the plan files print it.
   std::string task_name(GroundTaskId task) const;
   std::string fact_name(FactId fact) const;
