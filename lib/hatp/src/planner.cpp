@@ -28,6 +28,9 @@ constexpr std::uint64_t least_probe_turn = 4 * slice;
 // 1 GiB of grounder memory on the competition domains.
 constexpr std::size_t max_ground_instances = 1'500'000;
 
+// Nodes the lifted search gets before anything is ground.
+constexpr std::uint64_t quick_probe = 2 * 1024;
+
 // A first grounding stops at this size, cheap enough to try on every problem: small problems then get the
 // reachability verdict at once, and only larger ones pay for the lifted probe before grounding in full.
 constexpr std::size_t small_ground_instances = 100'000;
@@ -176,6 +179,33 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
     return std::nullopt;
   };
 
+  // The lifted search, created first: a short probe before any grounding solves at once the problems it
+  // finds quickly, for which grounding would cost more than their whole search.
+  std::unique_ptr<LiftedEngine> lifted;
+  bool lifted_exhausted = false;
+  if (options.strategy == SearchStrategy::Lifted || options.strategy == SearchStrategy::Portfolio) {
+    lifted = std::make_unique<LiftedEngine>(factored.domain, factored.problem, statistics, visited_bytes);
+  }
+  // Runs the lifted search alone for about `nodes` nodes. Generated nodes count too: a node with millions
+  // of children (bindings of free variables) must not keep the probe from ever ending.
+  auto probe = [&](std::uint64_t nodes) -> std::optional<PlanningResult> {
+    for (std::uint64_t probed = 0; probed < nodes;) {
+      if (budget.exhausted_now() || out_of_nodes()) return limit_reached("");
+      std::uint64_t before = statistics.expanded + statistics.generated;
+      detail::StepResult step = lifted->run(turn(std::min(slice, nodes - probed)));
+      if (step == detail::StepResult::Solved) return solved(*lifted);
+      if (step == detail::StepResult::Exhausted) {
+        lifted_exhausted = true;
+        return std::nullopt;
+      }
+      probed += std::max<std::uint64_t>(least_probe_turn, statistics.expanded + statistics.generated - before);
+    }
+    return std::nullopt;
+  };
+  if (options.strategy == SearchStrategy::Portfolio) {
+    if (auto done = probe(quick_probe)) return std::move(*done);
+  }
+
   bool grounded_small = false;
   if (options.strategy != SearchStrategy::Lifted) {
     Grounded grounded =
@@ -188,33 +218,15 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
       return finish(PlanningStatus::LimitReached);
     }
   }
-  if (options.strategy == SearchStrategy::Lifted ||
-      (options.strategy == SearchStrategy::Portfolio && !grounded_small)) {
-    auto lifted = std::make_unique<LiftedEngine>(factored.domain, factored.problem, statistics, visited_bytes);
-    bool exhausted = false;
-    if (options.strategy == SearchStrategy::Portfolio) {
-      // Generated nodes count too: a node with millions of children (bindings of free variables) must not
-      // keep the probe from ever ending.
-      for (std::uint64_t probed = 0; probed < lifted_probe;) {
-        if (budget.exhausted_now() || out_of_nodes()) return limit_reached("");
-        std::uint64_t before = statistics.expanded + statistics.generated;
-        detail::StepResult step = lifted->run(turn(std::min(slice, lifted_probe - probed)));
-        if (step == detail::StepResult::Solved) return solved(*lifted);
-        if (step == detail::StepResult::Exhausted) {
-          exhausted = true;
-          break;
-        }
-        probed += std::max<std::uint64_t>(least_probe_turn, statistics.expanded + statistics.generated - before);
-      }
-      Grounded grounded = try_grounding(max_ground_instances);
-      if (auto done = after_grounding(grounded)) return std::move(*done);
-      statistics.grounding_abandoned = grounded == Grounded::TooLarge;
+  if (options.strategy == SearchStrategy::Portfolio && !grounded_small) {
+    if (!lifted_exhausted) {
+      if (auto done = probe(lifted_probe)) return std::move(*done);
     }
-    if (!exhausted) engines.insert(engines.begin(), std::move(lifted));
-  } else if (options.strategy == SearchStrategy::Portfolio) {
-    engines.insert(engines.begin(),
-                   std::make_unique<LiftedEngine>(factored.domain, factored.problem, statistics, visited_bytes));
+    Grounded grounded = try_grounding(max_ground_instances);
+    if (auto done = after_grounding(grounded)) return std::move(*done);
+    statistics.grounding_abandoned = grounded == Grounded::TooLarge;
   }
+  if (lifted && !lifted_exhausted) engines.insert(engines.begin(), std::move(lifted));
 
   // With a memory limit, the engines together may hold this share of it; beyond, the largest is dropped
   // while another remains, so that the ones that need little memory go on instead of all stopping.

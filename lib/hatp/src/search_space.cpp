@@ -164,7 +164,7 @@ bool goal_unreachable(const SearchModel& model, const TaskLists& lists, std::uin
   return false;
 }
 
-VisitedSet::VisitedSet(std::size_t max_bytes) : slots_(1 << 16) {
+VisitedSet::VisitedSet(std::size_t max_bytes) : slots_(1 << 10) {  // small: most searches are short
   if (max_bytes > 0) max_slots_ = std::max<std::size_t>(slots_.size(), max_bytes / sizeof(Slot));
 }
 
