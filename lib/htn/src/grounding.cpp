@@ -26,6 +26,7 @@ struct Relation {
   std::uint32_t size = 0;
   std::vector<std::vector<std::uint32_t>> by_position;  // [position * object_count + object] -> tuples
   std::vector<std::vector<std::uint32_t>> open;         // [position] -> tuples open there
+  std::uint32_t open_tuples = 0;                        // tuples open somewhere
 
   const ObjectId* tuple(std::uint32_t i) const { return data.data() + std::size_t(i) * arity; }
 };
@@ -49,9 +50,12 @@ class TupleStore {
     std::uint32_t i = r.size++;
     position_.push_back(i);
     r.data.insert(r.data.end(), arguments.begin(), arguments.end());
+    bool open = false;
     for (std::uint32_t p = 0; p < r.arity; ++p) {
+      open = open || arguments[p] == none;
       (arguments[p] == none ? r.open[p] : r.by_position[p * object_count_ + arguments[p]]).push_back(i);
     }
+    r.open_tuples += open ? 1 : 0;
     return {i, true};
   }
 
@@ -468,6 +472,12 @@ class Grounder {
     }
     const JoinLiteral& literal = schema.literals[order[depth]];
     const Relation& relation = store_.relation(literal.relation);
+    // Every argument known and no pattern to match: one lookup instead of a scan.
+    if (relation.open_tuples == 0 && exact_lookup(literal)) {
+      join(schema_index, order, depth + 1);
+      return;
+    }
+    if (relation.open_tuples == 0 && lookup_arguments_.size() == literal.arguments.size()) return;
     // The most selective bound argument chooses the candidate tuples: those with its value there, and those
     // open there.
     const std::vector<std::uint32_t>* candidates = nullptr;
@@ -498,6 +508,19 @@ class Grounder {
       if (filters_hold(schema)) join(schema_index, order, depth + 1);
       unbind(newly);
     }
+  }
+
+  // Whether the literal, every argument of which is known, is a tuple of its relation; lookup_arguments_ holds
+  // the arguments known (all of them, or fewer when some is unbound and nothing was looked up).
+  bool exact_lookup(const JoinLiteral& literal) {
+    lookup_arguments_.clear();
+    for (const Term& t : literal.arguments) {
+      ObjectId value;
+      if (!term_value(t, value)) return false;
+      lookup_arguments_.push_back(value);
+    }
+    check_budget();
+    return store_.find(literal.relation, lookup_arguments_).has_value();
   }
 
   void enumerate_free(std::uint32_t schema_index, std::uint32_t variable) {
@@ -1099,6 +1122,7 @@ class Grounder {
   std::deque<std::pair<std::uint32_t, std::uint32_t>> events_;  // (relation, tuple)
   std::vector<ObjectId> binding_;
   std::vector<ObjectId> scratch_;
+  std::vector<ObjectId> lookup_arguments_;
   core::SequenceSet seen_instances_;
   core::SequenceSet ground_actions_;  // action, arguments
   std::vector<Instance> instances_;
