@@ -1,14 +1,17 @@
 #pragma once
 /// Grounding: the lifted model instantiated over the problem's objects, with reachability pruning.
 ///
-/// First bottom-up, as a Datalog fixpoint over the delete relaxation: a ground action exists when the positive
-/// atoms of its precondition are reachable facts. Then top-down: methods are grounded only for the task
-/// instances that the initial task network demands (their task's arguments bound, the other variables bound
-/// by reachable precondition atoms and ground actions, the rest ranging over their type), and the compound
-/// subtasks of each new method demand their own. Grounding every method bottom-up for every reachable task
-/// instance instead produced up to 30 times more methods on the IPC benchmarks, nearly all unreachable.
-/// Last, it drops methods with a subtask that cannot be refined, keeps what the root reaches, evaluates
-/// static predicates and equality away, and numbers what is left densely:
+/// Three phases. Bottom-up, as a Datalog fixpoint over the delete relaxation: an action is reachable when the
+/// positive atoms of its precondition are reachable facts; a parameter that no such atom binds stays open (an
+/// action pattern), and a ground action is made only when a method uses it. Top-down, demand: the initial task
+/// network asks for task instances, and each method of a demanded task passes demand to its compound subtasks,
+/// as patterns in which what the method does not bind (through its task, its precondition and its primitive
+/// subtasks) stays open rather than ranging over its type. Bottom-up again, refinement: a ground method exists
+/// when all its subtasks are refinable (reachable actions, or tasks with a ground method) and its task instance
+/// matches a demand pattern. Demand alone enumerated products of free variables (millions of Woodworking
+/// methods); refinement alone grounded for task instances nobody asks for (up to 30 times more methods).
+/// Last, it keeps what the root reaches, evaluates static predicates and equality away, and numbers what is
+/// left densely. Run it on htn::factor_private_parameters' output to keep independent choices from multiplying.
 ///
 ///     htn::GroundModel model = htn::ground(domain, problem);
 ///     // model.tasks[model.root].methods: ways to refine the initial task network
