@@ -172,14 +172,16 @@ bool VisitedSet::insert(std::uint64_t state_hash, std::uint64_t list_hash) {
   // (0, 0) marks an empty slot; a real key that happens to be (0, 0) is moved aside.
   std::uint64_t a = state_hash;
   std::uint64_t b = list_hash == 0 && a == 0 ? 1 : list_hash;
-  if ((size_ + 1) * 10 > slots_.size() * 7) {
-    if (max_slots_ > 0 && slots_.size() * 2 > max_slots_) return true;  // full: remember nothing more
+  bool full = (size_ + 1) * 10 > slots_.size() * 7;
+  if (full && (max_slots_ == 0 || slots_.size() * 2 <= max_slots_)) {
     grow();
+    full = false;
   }
   std::size_t mask = slots_.size() - 1;
   for (std::size_t i = mix(a, b) & mask;; i = (i + 1) & mask) {
     Slot& slot = slots_[i];
     if (slot.a == 0 && slot.b == 0) {
+      if (full) return true;  // at its limit: the keys it has are still found, new ones are not kept
       slot = {a, b};
       ++size_;
       return true;
