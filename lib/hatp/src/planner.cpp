@@ -17,6 +17,9 @@ namespace {
 // in nodes, never in time, so that the same inputs always give the same plan.
 constexpr std::uint64_t slice = 512;
 
+// Nodes the lifted search gets before anything is ground.
+constexpr std::uint64_t quick_probe = 2 * 1024;
+
 // The lifted search runs alone for this many nodes (expanded plus generated) before grounding starts: it
 // solves the easy problems of domains whose ground model is large without paying for grounding.
 constexpr std::uint64_t lifted_probe = 60'000;
@@ -27,9 +30,6 @@ constexpr std::uint64_t least_probe_turn = 4 * slice;
 // Ground actions and methods (before pruning) beyond which grounding is abandoned for the lifted search: about
 // 1 GiB of grounder memory on the competition domains.
 constexpr std::size_t max_ground_instances = 1'500'000;
-
-// Nodes the lifted search gets before anything is ground.
-constexpr std::uint64_t quick_probe = 2 * 1024;
 
 // A first grounding stops at this size, cheap enough to try on every problem: small problems then get the
 // reachability verdict at once, and only larger ones pay for the lifted probe before grounding in full.

@@ -386,23 +386,26 @@ class Grounder {
     if (is_new) events_.emplace_back(relation, index);
   }
 
-  bool term_value(const Term& t, ObjectId& value) const {
+  static bool term_value(const Term& t, const std::vector<ObjectId>& binding, ObjectId& value) {
     if (!t.is_variable()) {
       value = t.index;
       return true;
     }
-    value = binding_[t.index];
+    value = binding[t.index];
     return value != none;
   }
+  bool term_value(const Term& t, ObjectId& value) const { return term_value(t, binding_, value); }
 
-  bool filters_hold(const Schema& schema) {
+  bool filters_hold(const Schema& schema) { return filters_hold(schema, binding_); }
+  // Filters whose terms are all bound in `binding`; the others wait.
+  bool filters_hold(const Schema& schema, const std::vector<ObjectId>& binding) {
     for (const Filter& filter : schema.filters) {
       if (filter.kind == Filter::Kind::NotStatic) {
         scratch_.clear();
         bool complete = true;
         for (const Term& t : filter.arguments) {
           ObjectId v;
-          if (!term_value(t, v)) {
+          if (!term_value(t, binding, v)) {
             complete = false;
             break;
           }
@@ -412,7 +415,7 @@ class Grounder {
         continue;
       }
       ObjectId a, b;
-      if (!term_value(filter.left, a) || !term_value(filter.right, b)) continue;
+      if (!term_value(filter.left, binding, a) || !term_value(filter.right, binding, b)) continue;
       if ((filter.kind == Filter::Kind::Equal) != (a == b)) return false;
     }
     return true;
@@ -473,11 +476,11 @@ class Grounder {
     const JoinLiteral& literal = schema.literals[order[depth]];
     const Relation& relation = store_.relation(literal.relation);
     // Every argument known and no pattern to match: one lookup instead of a scan.
-    if (relation.open_tuples == 0 && exact_lookup(literal)) {
-      join(schema_index, order, depth + 1);
-      return;
+    if (relation.open_tuples == 0) {
+      Lookup lookup = exact_lookup(literal);
+      if (lookup == Lookup::Found) join(schema_index, order, depth + 1);
+      if (lookup != Lookup::Unbound) return;
     }
-    if (relation.open_tuples == 0 && lookup_arguments_.size() == literal.arguments.size()) return;
     // The most selective bound argument chooses the candidate tuples: those with its value there, and those
     // open there.
     const std::vector<std::uint32_t>* candidates = nullptr;
@@ -510,17 +513,18 @@ class Grounder {
     }
   }
 
-  // Whether the literal, every argument of which is known, is a tuple of its relation; lookup_arguments_ holds
-  // the arguments known (all of them, or fewer when some is unbound and nothing was looked up).
-  bool exact_lookup(const JoinLiteral& literal) {
+  enum class Lookup { Found, Absent, Unbound };
+
+  // Whether the literal is a tuple of its relation, when every argument of it is known.
+  Lookup exact_lookup(const JoinLiteral& literal) {
     lookup_arguments_.clear();
     for (const Term& t : literal.arguments) {
       ObjectId value;
-      if (!term_value(t, value)) return false;
+      if (!term_value(t, value)) return Lookup::Unbound;
       lookup_arguments_.push_back(value);
     }
     check_budget();
-    return store_.find(literal.relation, lookup_arguments_).has_value();
+    return store_.find(literal.relation, lookup_arguments_) ? Lookup::Found : Lookup::Absent;
   }
 
   void enumerate_free(std::uint32_t schema_index, std::uint32_t variable) {
@@ -613,11 +617,7 @@ class Grounder {
     for (VariableIndex v = 0; v < lifted.parameter_count; ++v) {
       if (!type_members_[lifted.variables[v].type][arguments[v]]) return false;
     }
-    std::vector<ObjectId> saved = std::move(binding_);
-    binding_ = arguments;
-    bool possible = filters_hold(schemas_[action_schema(action)]);
-    binding_ = std::move(saved);
-    return possible;
+    return filters_hold(schemas_[action_schema(action)], arguments);
   }
 
   void emit(std::uint32_t schema_index) {
