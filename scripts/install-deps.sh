@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config git clang-format
-  libcli11-dev libfmt-dev libtomlplusplus-dev libeigen3-dev nlohmann-json3-dev
+  libcli11-dev libfmt-dev libmimalloc-dev libtomlplusplus-dev libeigen3-dev nlohmann-json3-dev
   swi-prolog-core swi-prolog-core-packages
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libgtest-dev libgmock-dev libbenchmark-dev

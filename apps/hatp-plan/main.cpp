@@ -6,10 +6,12 @@
 #include "saphari/core/budget.hpp"
 #include "saphari/core/exit_code.hpp"
 #include "saphari/core/file_header.hpp"
+#include "saphari/core/memory.hpp"
 #include "saphari/hatp/command.hpp"
 
 int main(int argc, char** argv) {
   using namespace saphari;
+  core::configure_allocator();
   hatp::CommandOptions options;
   CLI::App app{"hatp-plan: plans HDDL problems by hierarchical task decomposition (see man hatp-plan)"};
   app.set_version_flag("--version", std::string("hatp-plan ") + std::string(core::saphari_version()));

@@ -1,12 +1,8 @@
 #include "saphari/core/budget.hpp"
 
-#if defined(__GLIBC__)
-#include <malloc.h>
-#endif
-
 #include <csignal>
-#include <cstdio>
-#include <cstring>
+
+#include "saphari/core/memory.hpp"
 
 namespace saphari::core {
 namespace {
@@ -14,23 +10,6 @@ namespace {
 volatile std::sig_atomic_t stop_flag = 0;
 
 extern "C" void handle_stop_signal(int) { stop_flag = 1; }
-
-// Reads one "Name: N kB" field of /proc/self/status.
-std::size_t read_status_kilobytes(const char* field) {
-  std::FILE* status = std::fopen("/proc/self/status", "r");
-  if (status == nullptr) return 0;
-  char line[256];
-  std::size_t kilobytes = 0;
-  std::size_t length = std::strlen(field);
-  while (std::fgets(line, sizeof line, status) != nullptr) {
-    if (std::strncmp(line, field, length) == 0) {
-      kilobytes = std::strtoull(line + length, nullptr, 10);
-      break;
-    }
-  }
-  std::fclose(status);
-  return kilobytes * 1024;
-}
 
 // How many exhausted() calls pass between two looks at the clock and the memory.
 constexpr std::uint32_t check_interval = 1024;
@@ -72,15 +51,6 @@ bool Budget::exhausted_now() {
     reason_ = StopReason::Memory;
   }
   return reason_ != StopReason::None;
-}
-
-std::size_t current_rss_bytes() { return read_status_kilobytes("VmRSS:"); }
-std::size_t peak_rss_bytes() { return read_status_kilobytes("VmHWM:"); }
-
-void release_free_memory() {
-#if defined(__GLIBC__)
-  malloc_trim(0);
-#endif
 }
 
 void request_stop() noexcept { stop_flag = 1; }

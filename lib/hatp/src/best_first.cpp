@@ -114,9 +114,14 @@ std::vector<Decision> BestFirstSearch::solution() const {
   return decisions;
 }
 
-std::size_t BestFirstSearch::memory_bytes() const {
-  return states_.memory_bytes() + lists_.memory_bytes() + nodes_.capacity() * sizeof(Node) +
-         open_.size() * sizeof(Entry) + visited_.memory_bytes();
+MemoryUse BestFirstSearch::memory_use() const {
+  MemoryUse use;
+  use.add(states_.memory_use());
+  use.add(lists_.memory_use());
+  use.add_vector(nodes_.capacity() * sizeof(Node));
+  use.add_vector(open_.capacity() * sizeof(Entry));
+  use.add(visited_.memory_use());
+  return use;
 }
 
 }  // namespace saphari::hatp::detail

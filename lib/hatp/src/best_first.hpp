@@ -17,8 +17,12 @@ class StateStore {
   std::uint32_t intern(const State& state, std::uint64_t hash);
   void load(std::uint32_t id, State& into) const;
   std::uint64_t hash(std::uint32_t id) const { return hashes_[id]; }
-  std::size_t memory_bytes() const {
-    return arena_.capacity() * 4 + starts_.capacity() * 8 + hashes_.capacity() * 8 + index_.size() * 32;
+  MemoryUse memory_use() const {
+    MemoryUse use;
+    use.add_vector(arena_.capacity() * 4);
+    use.add_vector(starts_.capacity() * 8 + hashes_.capacity() * 8);  // they grow together
+    use.add_vector(index_.size() * 32 + index_.bucket_count() * 8);
+    return use;
   }
 
  private:
@@ -36,7 +40,7 @@ class BestFirstSearch {
   BestFirstSearch(const SearchModel& model, SearchStatistics& statistics, std::size_t visited_bytes);
   StepResult run(std::uint64_t node_budget);
   std::vector<Decision> solution() const;
-  std::size_t memory_bytes() const;
+  MemoryUse memory_use() const;
 
  private:
   struct Node {
@@ -61,7 +65,11 @@ class BestFirstSearch {
   StateStore states_;
   TaskLists lists_;
   std::vector<Node> nodes_;
-  std::priority_queue<Entry> open_;
+  // The standard queue, with the capacity of its vector in sight: its memory is counted from it.
+  struct OpenList : std::priority_queue<Entry> {
+    std::size_t capacity() const { return c.capacity(); }
+  };
+  OpenList open_;
   VisitedSet visited_;
   std::uint32_t order_ = 0;
   std::uint32_t solution_ = htn::none;

@@ -133,9 +133,13 @@ std::vector<Decision> DepthFirstSearch::solution() const {
   return decisions;
 }
 
-std::size_t DepthFirstSearch::memory_bytes() const {
-  return visited_.memory_bytes() + lists_.memory_bytes() + stack_.capacity() * sizeof(Frame) +
-         records_.capacity() * sizeof(Record);
+MemoryUse DepthFirstSearch::memory_use() const {
+  MemoryUse use;
+  use.add(visited_.memory_use());
+  use.add(lists_.memory_use());
+  use.add_vector(stack_.capacity() * sizeof(Frame));
+  use.add_vector(records_.capacity() * sizeof(Record));
+  return use;
 }
 
 }  // namespace saphari::hatp::detail

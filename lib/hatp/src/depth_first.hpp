@@ -13,7 +13,7 @@ class DepthFirstSearch {
   StepResult run(std::uint64_t node_budget);
   /// The decisions from the root to the solution, after run() returned Solved.
   std::vector<Decision> solution() const;
-  std::size_t memory_bytes() const;
+  MemoryUse memory_use() const;
 
  private:
   struct Frame {

@@ -843,11 +843,18 @@ struct LiftedSearch::Impl {
     return StepResult::Continue;
   }
 
-  std::size_t memory_bytes() const {
-    return visited.memory_bytes() + atoms.memory_bytes() + instances.memory_bytes() + cells.capacity() * sizeof(Cell) +
-           records.capacity() * sizeof(Record) +
-           (instance_bits.capacity() + cell_bits.capacity() + truth.capacity()) * 8 + undo.capacity() * 4 +
-           stack.capacity() * sizeof(Frame);
+  MemoryUse memory_use() const {
+    MemoryUse use;
+    use.add(visited.memory_use());
+    use.add_vector(atoms.memory_bytes());
+    use.add_vector(instances.memory_bytes());
+    use.add_vector(cells.capacity() * sizeof(Cell) + cell_bits.capacity() * 8);  // they grow together
+    use.add_vector(records.capacity() * sizeof(Record));
+    use.add_vector(instance_bits.capacity() * 8);
+    use.add_vector(truth.capacity() * 8);
+    use.add_vector(undo.capacity() * 4);
+    use.add_vector(stack.capacity() * sizeof(Frame));
+    return use;
   }
 
   plan::Plan solution() const {
@@ -892,6 +899,6 @@ StepResult LiftedSearch::run(std::uint64_t node_budget) { return impl_->run(node
 
 plan::Plan LiftedSearch::solution() const { return impl_->solution(); }
 
-std::size_t LiftedSearch::memory_bytes() const { return impl_->memory_bytes(); }
+MemoryUse LiftedSearch::memory_use() const { return impl_->memory_use(); }
 
 }  // namespace saphari::hatp::detail

@@ -24,7 +24,7 @@ class LiftedSearch {
   StepResult run(std::uint64_t node_budget);
   plan::Plan solution() const;
   /// What the search's own structures hold (visited set, task lists, interned atoms and instances).
-  std::size_t memory_bytes() const;
+  MemoryUse memory_use() const;
 
  private:
   struct Impl;

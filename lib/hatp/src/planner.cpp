@@ -6,6 +6,7 @@
 #include "best_first.hpp"
 #include "depth_first.hpp"
 #include "lifted_search.hpp"
+#include "saphari/core/memory.hpp"
 #include "saphari/htn/factoring.hpp"
 #include "saphari/htn/grounding.hpp"
 
@@ -17,14 +18,16 @@ namespace {
 // in nodes, never in time, so that the same inputs always give the same plan.
 constexpr std::uint64_t slice = 512;
 
-// Nodes the lifted search gets before anything is ground.
-constexpr std::uint64_t quick_probe = 2 * 1024;
+// Nodes (expanded plus generated) the lifted search gets before anything is ground: most problems whose
+// plan it finds at all, it finds within this many (87 of the 193 it solves among the competition's within
+// 1,024, 149 within 8,192), and a failed look costs a few milliseconds.
+constexpr std::uint64_t quick_probe = 8 * 1024;
 
 // The lifted search runs alone for this many nodes (expanded plus generated) before grounding starts: it
 // solves the easy problems of domains whose ground model is large without paying for grounding.
 constexpr std::uint64_t lifted_probe = 60'000;
-// What a turn of the probe counts for at least: a turn that paused in a long enumeration of bindings has
-// spent its work without creating nodes.
+// What a turn of the long probe counts for at least: a turn that paused in a long enumeration of bindings
+// has spent its work without creating nodes.
 constexpr std::uint64_t least_probe_turn = 4 * slice;
 
 // Ground actions and methods (before pruning) beyond which grounding is abandoned for the lifted search: about
@@ -44,9 +47,9 @@ class Engine {
   virtual const char* name() const = 0;
   /// Whether running out of nodes proves that no plan exists (no pruning that could lose plans).
   virtual bool complete() const = 0;
-  /// What its own structures hold, counted from their sizes: the same inputs give the same figure, so that
-  /// shedding an engine on it keeps the output deterministic (the resident size would not).
-  virtual std::size_t memory_bytes() const = 0;
+  /// What its own structures hold (see MemoryUse: counted, not measured, so that shedding an engine on it
+  /// keeps the output deterministic, which the resident size would not).
+  virtual detail::MemoryUse memory_use() const = 0;
 };
 
 class LiftedEngine : public Engine {
@@ -58,7 +61,7 @@ class LiftedEngine : public Engine {
   plan::Plan solution() const override { return search_.solution(); }
   const char* name() const override { return "lifted depth-first"; }
   bool complete() const override { return false; }
-  std::size_t memory_bytes() const override { return search_.memory_bytes(); }
+  detail::MemoryUse memory_use() const override { return search_.memory_use(); }
 
  private:
   detail::LiftedSearch search_;
@@ -75,7 +78,7 @@ class GroundEngine : public Engine {
   plan::Plan solution() const override { return detail::extract_plan(model_, search_.solution()); }
   const char* name() const override { return name_; }
   bool complete() const override { return complete_; }
-  std::size_t memory_bytes() const override { return search_.memory_bytes(); }
+  detail::MemoryUse memory_use() const override { return search_.memory_use(); }
 
  private:
   const detail::SearchModel& model_;
@@ -188,7 +191,7 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
   }
   // Runs the lifted search alone for about `nodes` nodes. Generated nodes count too: a node with millions
   // of children (bindings of free variables) must not keep the probe from ever ending.
-  auto probe = [&](std::uint64_t nodes) -> std::optional<PlanningResult> {
+  auto probe = [&](std::uint64_t nodes, std::uint64_t least_turn) -> std::optional<PlanningResult> {
     for (std::uint64_t probed = 0; probed < nodes;) {
       if (budget.exhausted_now() || out_of_nodes()) return limit_reached("");
       std::uint64_t before = statistics.expanded + statistics.generated;
@@ -198,12 +201,12 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
         lifted_exhausted = true;
         return std::nullopt;
       }
-      probed += std::max<std::uint64_t>(least_probe_turn, statistics.expanded + statistics.generated - before);
+      probed += std::max<std::uint64_t>(least_turn, statistics.expanded + statistics.generated - before);
     }
     return std::nullopt;
   };
   if (options.strategy == SearchStrategy::Portfolio) {
-    if (auto done = probe(quick_probe)) return std::move(*done);
+    if (auto done = probe(quick_probe, slice)) return std::move(*done);
   }
 
   bool grounded_small = false;
@@ -220,7 +223,7 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
   }
   if (options.strategy == SearchStrategy::Portfolio && !grounded_small) {
     if (!lifted_exhausted) {
-      if (auto done = probe(lifted_probe)) return std::move(*done);
+      if (auto done = probe(lifted_probe, least_probe_turn)) return std::move(*done);
     }
     Grounded grounded = try_grounding(max_ground_instances);
     if (auto done = after_grounding(grounded)) return std::move(*done);
@@ -233,19 +236,19 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
   auto shed_memory = [&] {
     if (options.memory_bytes == 0) return;
     // What the ground and search models leave of the limit (measured: about 1.5 times the ground model's
-    // own count once the grounder's memory is released), less an eighth for everything else; at least a
-    // quarter of it.
-    std::size_t reserved = options.memory_bytes / 8 + ground_bytes * 3 / 2;
+    // own count once the grounder's memory is released), less a sixth for everything else (measured on
+    // Woodworking 25: the process held 250 MiB beyond what the searches count); at least a quarter of it.
+    std::size_t reserved = options.memory_bytes / 6 + ground_bytes * 3 / 2;
     std::size_t allowed =
         reserved < options.memory_bytes * 3 / 4 ? options.memory_bytes - reserved : options.memory_bytes / 4;
     while (engines.size() > 1) {
-      std::size_t total = 0;
+      detail::MemoryUse total;
       std::size_t largest = 0;
       for (std::size_t i = 0; i < engines.size(); ++i) {
-        total += engines[i]->memory_bytes();
-        if (engines[i]->memory_bytes() > engines[largest]->memory_bytes()) largest = i;
+        total.add(engines[i]->memory_use());
+        if (engines[i]->memory_use().held > engines[largest]->memory_use().held) largest = i;
       }
-      if (total <= allowed) return;
+      if (total.peak() <= allowed) return;
       statistics.shed.push_back(engines[largest]->name());
       engines.erase(engines.begin() + std::ptrdiff_t(largest));
     }

@@ -144,12 +144,10 @@ std::uint32_t TaskLists::push(const SearchModel& model, GroundTaskId task, std::
   cell.record = record;
   cell.min_actions = model.min_actions[task] + min_actions(next);
   cell.hash = mix(task, hash(next));
-  cells_.push_back(cell);
-  // Grown first: `rest` points into the same vector, and a reallocation in the middle would leave it dangling.
-  goal_bits_.resize(goal_bits_.size() + goal_words_);
+  *cells_.append() = cell;
   const std::uint64_t* own = model.goal_achievers.data() + std::size_t(task) * goal_words_;
   const std::uint64_t* rest = goal_bits(next);
-  std::uint64_t* bits = goal_bits_.data() + (cells_.size() - 1) * goal_words_;
+  std::uint64_t* bits = goal_bits_.append();
   for (std::size_t w = 0; w < goal_words_; ++w) bits[w] = own[w] | (rest != nullptr ? rest[w] : 0);
   return static_cast<std::uint32_t>(cells_.size() - 1);
 }

@@ -2,7 +2,9 @@
 // The progression search space shared by the searches: compiled conditions, states as bitsets with Zobrist
 // hashes, task lists as cons cells with shared tails, loop-detection records and a visited set.
 
+#include <algorithm>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "saphari/hatp/planner.hpp"
@@ -72,28 +74,84 @@ struct Cell {
   std::uint64_t hash = 0;          ///< of the whole list's contents, not of the cells
 };
 
+/// What a search's structures hold, counted from their capacities (the same inputs give the same figures, so
+/// that decisions taken on them keep the output deterministic), and the most that growing one of them may add
+/// at once: a vector that reallocates touches a copy of its contents before freeing the old buffer (its size
+/// again; vectors that grow in step count as one); a hash table that doubles touches all of its new table
+/// (twice its size).
+struct MemoryUse {
+  std::size_t held = 0;
+  std::size_t largest_growth = 0;
+  void add_vector(std::size_t bytes) { add(bytes, bytes); }
+  void add_table(std::size_t bytes, bool can_grow) { add(bytes, can_grow ? 2 * bytes : 0); }
+  void add_blocks(std::size_t bytes, std::size_t block_bytes) { add(bytes, block_bytes); }
+  void add(const MemoryUse& part) { add(part.held, part.largest_growth); }
+  /// The most held while the structure that would add most grows.
+  std::size_t peak() const { return held + largest_growth; }
+
+ private:
+  void add(std::size_t bytes, std::size_t growth) {
+    held += bytes;
+    largest_growth = std::max(largest_growth, growth);
+  }
+};
+
+/// An array of fixed-size elements (`group` values each) that grows by blocks instead of by reallocation:
+/// growing never copies, so a structure of hundreds of MiB never holds two copies of itself for a moment
+/// (Transport 38's task lists went from 256 to 512 MiB at once that way). Truncating keeps the blocks.
+template <typename T>
+class BlockArray {
+ public:
+  explicit BlockArray(std::size_t group = 1) : group_(group) {}
+  /// Appends an element, its values left as they were (the caller writes them all); returns its first value.
+  T* append() {
+    if (size_ == blocks_.size() * block_elements)
+      blocks_.push_back(std::make_unique_for_overwrite<T[]>(block_elements * group_));
+    return element(size_++);
+  }
+  T* element(std::size_t i) { return blocks_[i >> block_shift].get() + (i & (block_elements - 1)) * group_; }
+  const T* element(std::size_t i) const {
+    return blocks_[i >> block_shift].get() + (i & (block_elements - 1)) * group_;
+  }
+  std::size_t size() const { return size_; }
+  void truncate(std::size_t size) { size_ = std::min(size_, size); }
+  std::size_t memory_bytes() const { return blocks_.size() * block_bytes() + blocks_.capacity() * sizeof(void*); }
+  std::size_t block_bytes() const { return block_elements * group_ * sizeof(T); }
+
+ private:
+  static constexpr std::size_t block_shift = 15;
+  static constexpr std::size_t block_elements = std::size_t{1} << block_shift;
+  std::size_t group_;
+  std::size_t size_ = 0;
+  std::vector<std::unique_ptr<T[]>> blocks_;
+};
+
 class TaskLists {
  public:
-  explicit TaskLists(const SearchModel& model) : goal_words_(model.goal_words) {}
+  explicit TaskLists(const SearchModel& model) : goal_words_(model.goal_words), goal_bits_(model.goal_words) {}
   std::uint32_t push(const SearchModel& model, GroundTaskId task, std::uint32_t next, std::uint32_t record);
-  const Cell& operator[](std::uint32_t cell) const { return cells_[cell]; }
-  std::uint64_t hash(std::uint32_t list) const { return list == no_cell ? 0x51ed270b27a4b4e1ULL : cells_[list].hash; }
-  std::uint32_t min_actions(std::uint32_t list) const { return list == no_cell ? 0 : cells_[list].min_actions; }
+  const Cell& operator[](std::uint32_t cell) const { return *cells_.element(cell); }
+  std::uint64_t hash(std::uint32_t list) const { return list == no_cell ? 0x51ed270b27a4b4e1ULL : (*this)[list].hash; }
+  std::uint32_t min_actions(std::uint32_t list) const { return list == no_cell ? 0 : (*this)[list].min_actions; }
   std::uint32_t size() const { return static_cast<std::uint32_t>(cells_.size()); }
   void truncate(std::uint32_t size) {
-    cells_.resize(size);
-    goal_bits_.resize(std::size_t(size) * goal_words_);
+    cells_.truncate(size);
+    goal_bits_.truncate(size);
   }
-  std::size_t memory_bytes() const { return cells_.capacity() * sizeof(Cell) + goal_bits_.capacity() * 8; }
+  MemoryUse memory_use() const {
+    MemoryUse use;
+    use.add_blocks(cells_.memory_bytes() + goal_bits_.memory_bytes(), cells_.block_bytes() + goal_bits_.block_bytes());
+    return use;
+  }
   /// Which goal literals some task of the list can make true (goal_words words; null for the empty list).
   const std::uint64_t* goal_bits(std::uint32_t list) const {
-    return list == no_cell ? nullptr : goal_bits_.data() + std::size_t(list) * goal_words_;
+    return list == no_cell ? nullptr : goal_bits_.element(list);
   }
 
  private:
   std::size_t goal_words_;
-  std::vector<Cell> cells_;
-  std::vector<std::uint64_t> goal_bits_;
+  BlockArray<Cell> cells_;
+  BlockArray<std::uint64_t> goal_bits_;  // goal_words_ per cell
 };
 
 /// Whether some goal literal is false in `state` and no task of `list` can make it true.
@@ -107,7 +165,11 @@ class VisitedSet {
   /// False when the key was already there.
   bool insert(std::uint64_t state_hash, std::uint64_t list_hash);
   std::size_t size() const { return size_; }
-  std::size_t memory_bytes() const { return slots_.capacity() * sizeof(Slot); }
+  MemoryUse memory_use() const {
+    MemoryUse use;
+    use.add_table(slots_.capacity() * sizeof(Slot), max_slots_ == 0 || slots_.size() < max_slots_);
+    return use;
+  }
 
  private:
   struct Slot {

@@ -43,13 +43,6 @@ class Budget {
   StopReason reason_ = StopReason::None;
 };
 
-/// Resident memory of this process, and its peak, in bytes (0 where /proc is missing).
-std::size_t current_rss_bytes();
-std::size_t peak_rss_bytes();
-/// Returns the heap's free memory to the system: after a phase that freed many small blocks (grounding), the
-/// allocator keeps them resident, and the memory limit counts resident memory.
-void release_free_memory();
-
 /// Asks every Budget of the process to stop at its next check; safe to call from a signal handler.
 void request_stop() noexcept;
 /// Forgets a stop request (for a process that goes on with new work, and for tests).
