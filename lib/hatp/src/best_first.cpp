@@ -118,7 +118,7 @@ MemoryUse BestFirstSearch::memory_use() const {
   MemoryUse use;
   use.add(states_.memory_use());
   use.add(lists_.memory_use());
-  use.add_vector(nodes_.capacity() * sizeof(Node));
+  use.add_vector(nodes_.size() * sizeof(Node));
   use.add_vector(open_.capacity() * sizeof(Entry));
   use.add(visited_.memory_use());
   return use;

@@ -19,8 +19,8 @@ class StateStore {
   std::uint64_t hash(std::uint32_t id) const { return hashes_[id]; }
   MemoryUse memory_use() const {
     MemoryUse use;
-    use.add_vector(arena_.capacity() * 4);
-    use.add_vector(starts_.capacity() * 8 + hashes_.capacity() * 8);  // they grow together
+    use.add_vector(arena_.size() * 4);
+    use.add_vector(starts_.size() * 8 + hashes_.size() * 8);  // they grow together
     use.add_vector(index_.size() * 32 + index_.bucket_count() * 8);
     return use;
   }

@@ -50,20 +50,33 @@ class Engine {
   /// What its own structures hold (see MemoryUse: counted, not measured, so that shedding an engine on it
   /// keeps the output deterministic, which the resident size would not).
   virtual detail::MemoryUse memory_use() const = 0;
+  /// The same search from its start (searches are deterministic: it will retrace the same nodes).
+  virtual std::unique_ptr<Engine> restarted() const = 0;
 };
 
 class LiftedEngine : public Engine {
  public:
   LiftedEngine(const htn::Domain& domain, const htn::Problem& problem, SearchStatistics& statistics,
                std::size_t visited_bytes)
-      : search_(domain, problem, statistics, visited_bytes) {}
+      : domain_(domain),
+        problem_(problem),
+        statistics_(statistics),
+        visited_bytes_(visited_bytes),
+        search_(domain, problem, statistics, visited_bytes) {}
   detail::StepResult run(std::uint64_t nodes) override { return search_.run(nodes); }
   plan::Plan solution() const override { return search_.solution(); }
   const char* name() const override { return "lifted depth-first"; }
   bool complete() const override { return false; }
   detail::MemoryUse memory_use() const override { return search_.memory_use(); }
+  std::unique_ptr<Engine> restarted() const override {
+    return std::make_unique<LiftedEngine>(domain_, problem_, statistics_, visited_bytes_);
+  }
 
  private:
+  const htn::Domain& domain_;
+  const htn::Problem& problem_;
+  SearchStatistics& statistics_;
+  std::size_t visited_bytes_;
   detail::LiftedSearch search_;
 };
 
@@ -73,15 +86,25 @@ class GroundEngine : public Engine {
  public:
   GroundEngine(const detail::SearchModel& model, SearchStatistics& statistics, std::size_t visited_bytes,
                const char* name, bool complete)
-      : model_(model), search_(model, statistics, visited_bytes), name_(name), complete_(complete) {}
+      : model_(model),
+        statistics_(statistics),
+        visited_bytes_(visited_bytes),
+        search_(model, statistics, visited_bytes),
+        name_(name),
+        complete_(complete) {}
   detail::StepResult run(std::uint64_t nodes) override { return search_.run(nodes); }
   plan::Plan solution() const override { return detail::extract_plan(model_, search_.solution()); }
   const char* name() const override { return name_; }
   bool complete() const override { return complete_; }
   detail::MemoryUse memory_use() const override { return search_.memory_use(); }
+  std::unique_ptr<Engine> restarted() const override {
+    return std::make_unique<GroundEngine>(model_, statistics_, visited_bytes_, name_, complete_);
+  }
 
  private:
   const detail::SearchModel& model_;
+  SearchStatistics& statistics_;
+  std::size_t visited_bytes_;
   Search search_;
   const char* name_;
   bool complete_;
@@ -231,31 +254,53 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
   }
   if (lifted && !lifted_exhausted) engines.insert(engines.begin(), std::move(lifted));
 
-  // With a memory limit, the engines together may hold this share of it; beyond, the largest is dropped
-  // while another remains, so that the ones that need little memory go on instead of all stopping.
-  auto shed_memory = [&] {
-    if (options.memory_bytes == 0) return;
+  // With a memory limit, the engines together may hold this share of it. Beyond, the incomplete searches are
+  // dropped first, the largest first, so that the complete one goes on (Transport 39 and 40 are solved by
+  // best first within 900 MiB, and were lost when it made way for depth-first searches that never ended).
+  // When the complete one alone outgrows it, it is dropped and the others start again from scratch, which
+  // costs their nodes once more but needs little memory (Entertainment 6 is solved by depth first after the
+  // best-first search has failed in 700 MiB). Returns false when a search alone outgrows the limit: stopping
+  // then, on the counts, keeps the process within the limit, where a vector doubling would have passed it.
+  std::vector<std::unique_ptr<Engine>> waiting;  // dropped incomplete searches, from their start
+  auto shed_memory = [&]() -> bool {
+    if (options.memory_bytes == 0) return true;
     // What the ground and search models leave of the limit (measured: about 1.5 times the ground model's
     // own count once the grounder's memory is released), less a sixth for everything else (measured on
     // Woodworking 25: the process held 250 MiB beyond what the searches count); at least a quarter of it.
     std::size_t reserved = options.memory_bytes / 6 + ground_bytes * 3 / 2;
     std::size_t allowed =
         reserved < options.memory_bytes * 3 / 4 ? options.memory_bytes - reserved : options.memory_bytes / 4;
-    while (engines.size() > 1) {
+    for (;;) {
       detail::MemoryUse total;
-      std::size_t largest = 0;
-      for (std::size_t i = 0; i < engines.size(); ++i) {
-        total.add(engines[i]->memory_use());
-        if (engines[i]->memory_use().held > engines[largest]->memory_use().held) largest = i;
+      for (const auto& engine : engines) total.add(engine->memory_use());
+      if (total.peak() <= allowed) return true;
+      if (engines.size() == 1 && (!engines[0]->complete() || waiting.empty())) return false;
+      if (engines.size() == 1) {
+        statistics.shed.push_back(engines[0]->name());
+        engines = std::move(waiting);
+        waiting.clear();
+        continue;
       }
-      if (total.peak() <= allowed) return;
-      statistics.shed.push_back(engines[largest]->name());
-      engines.erase(engines.begin() + std::ptrdiff_t(largest));
+      auto sheds_before = [](const Engine& a, const Engine& b) {
+        if (a.complete() != b.complete()) return !a.complete();
+        return a.memory_use().held > b.memory_use().held;
+      };
+      std::size_t dropped = 0;
+      for (std::size_t i = 1; i < engines.size(); ++i) {
+        if (sheds_before(*engines[i], *engines[dropped])) dropped = i;
+      }
+      statistics.shed.push_back(engines[dropped]->name());
+      if (!engines[dropped]->complete()) waiting.push_back(engines[dropped]->restarted());
+      engines.erase(engines.begin() + std::ptrdiff_t(dropped));
     }
   };
 
   while (!engines.empty()) {
-    shed_memory();
+    if (!shed_memory()) {
+      result.stop_reason = core::StopReason::Memory;
+      result.explanation = stop_explanation(result.stop_reason, "");
+      return finish(PlanningStatus::LimitReached);
+    }
     for (std::size_t i = 0; i < engines.size();) {
       if (budget.exhausted_now() || out_of_nodes()) return limit_reached("");
       detail::StepResult step = engines[i]->run(turn(slice));

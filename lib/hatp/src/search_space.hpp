@@ -74,11 +74,12 @@ struct Cell {
   std::uint64_t hash = 0;          ///< of the whole list's contents, not of the cells
 };
 
-/// What a search's structures hold, counted from their capacities (the same inputs give the same figures, so
-/// that decisions taken on them keep the output deterministic), and the most that growing one of them may add
-/// at once: a vector that reallocates touches a copy of its contents before freeing the old buffer (its size
-/// again; vectors that grow in step count as one); a hash table that doubles touches all of its new table
-/// (twice its size).
+/// What a search's structures hold, counted from their sizes (the same inputs give the same figures, so that
+/// decisions taken on them keep the output deterministic): what has been touched, which is what is resident
+/// (an append-only vector's size, a truncated one's capacity, a hash table's whole table); and the most that
+/// growing one of them may add at once: a vector that reallocates touches a copy of its contents before
+/// freeing the old buffer (its size again; vectors that grow in step count as one); a hash table that doubles
+/// touches all of its new table (twice its size).
 struct MemoryUse {
   std::size_t held = 0;
   std::size_t largest_growth = 0;
