@@ -1,3 +1,4 @@
+configure_file(saphari_version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/saphari_version.hpp @ONLY)
 saphari_module(core
   SOURCES src/diagnostic.cpp src/atomic_file.cpp src/interner.cpp src/file_header.cpp src/budget.cpp src/memory.cpp
   DEPENDS fmt::fmt)
