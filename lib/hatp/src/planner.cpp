@@ -255,21 +255,21 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
   if (lifted && !lifted_exhausted) engines.insert(engines.begin(), std::move(lifted));
 
   // With a memory limit, the engines together may hold this share of it. Beyond, the incomplete searches are
-  // dropped first, the largest first, so that the complete one goes on (Transport 39 and 40 are solved by
-  // best first within 900 MiB, and were lost when it made way for depth-first searches that never ended).
+  // dropped first, the largest first, so that the complete one goes on (Transport 39 is solved by best
+  // first within 920 MiB, and was lost when it made way for depth-first searches that never ended).
   // When the complete one alone outgrows it, it is dropped and the others start again from scratch, which
   // costs their nodes once more but needs little memory (Entertainment 6 is solved by depth first after the
   // best-first search has failed in 700 MiB). Returns false when a search alone outgrows the limit: stopping
   // then, on the counts, keeps the process within the limit, where a vector doubling would have passed it.
   std::vector<std::unique_ptr<Engine>> waiting;  // dropped incomplete searches, from their start
+  // What the ground and search models leave of the limit (measured: about 1.5 times the ground model's own
+  // count once the grounder's memory is released), less a sixth for everything else (measured on Woodworking
+  // 25: the process held 250 MiB beyond what the searches count); at least a quarter of it.
+  const std::size_t reserved = options.memory_bytes / 6 + ground_bytes * 3 / 2;
+  const std::size_t allowed =
+      reserved < options.memory_bytes * 3 / 4 ? options.memory_bytes - reserved : options.memory_bytes / 4;
   auto shed_memory = [&]() -> bool {
     if (options.memory_bytes == 0) return true;
-    // What the ground and search models leave of the limit (measured: about 1.5 times the ground model's
-    // own count once the grounder's memory is released), less a sixth for everything else (measured on
-    // Woodworking 25: the process held 250 MiB beyond what the searches count); at least a quarter of it.
-    std::size_t reserved = options.memory_bytes / 6 + ground_bytes * 3 / 2;
-    std::size_t allowed =
-        reserved < options.memory_bytes * 3 / 4 ? options.memory_bytes - reserved : options.memory_bytes / 4;
     for (;;) {
       detail::MemoryUse total;
       for (const auto& engine : engines) total.add(engine->memory_use());
