@@ -51,7 +51,8 @@ void BestFirstSearch::add_child(std::uint32_t parent, Decision decision, const S
     ++statistics_.duplicates;
     return;
   }
-  if (goal_unreachable(model_, lists_, list, state)) {
+  if (goal_unreachable(model_, lists_, list, state) ||
+      model_.goal_support.unreachable(lists_, list, state, support_scratch_)) {
     ++statistics_.dead_ends;
     return;
   }

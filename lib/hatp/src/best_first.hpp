@@ -71,6 +71,7 @@ class BestFirstSearch {
   };
   OpenList open_;
   VisitedSet visited_;
+  std::vector<std::uint64_t> support_scratch_;
   std::uint32_t order_ = 0;
   std::uint32_t solution_ = htn::none;
   State scratch_;

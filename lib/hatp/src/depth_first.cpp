@@ -61,7 +61,8 @@ StepResult DepthFirstSearch::run(std::uint64_t node_budget) {
         pop();
         continue;
       }
-      if (goal_unreachable(model_, lists_, frame.list, state_)) {
+      if (goal_unreachable(model_, lists_, frame.list, state_) ||
+          model_.goal_support.unreachable(lists_, frame.list, state_, support_scratch_)) {
         ++statistics_.dead_ends;
         pop();
         continue;

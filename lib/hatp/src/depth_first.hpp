@@ -48,6 +48,7 @@ class DepthFirstSearch {
   std::vector<FactId> undo_;
   std::vector<FactId> changed_;
   VisitedSet visited_;
+  std::vector<std::uint64_t> support_scratch_;
 };
 
 }  // namespace saphari::hatp::detail

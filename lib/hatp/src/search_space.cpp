@@ -61,7 +61,8 @@ void SearchModel::goal_literals_and_achievers(const htn::GroundModel& model) {
   }
 }
 
-SearchModel::SearchModel(const htn::GroundModel& model) : ground(model) {
+SearchModel::SearchModel(const htn::GroundModel& model)
+    : ground(model), goal_support(model, std::max<std::size_t>(std::size_t{16} << 20, model.memory_bytes() / 2)) {
   state_words = (model.facts.size() + 63) / 64;
   zobrist.resize(model.facts.size());
   for (FactId f = 0; f < model.facts.size(); ++f) zobrist[f] = core::splitmix64(0x5a9ba41ULL + f);
@@ -158,6 +159,90 @@ bool goal_unreachable(const SearchModel& model, const TaskLists& lists, std::uin
     auto [fact, positive] = model.goal_literals[i];
     if (holds(state, fact) == positive) continue;
     if (achievable == nullptr || ((achievable[i >> 6] >> (i & 63)) & 1U) == 0) return true;
+  }
+  return false;
+}
+
+GoalSupport::GoalSupport(const htn::GroundModel& model, std::size_t max_bytes) : model_(model) {
+  const std::vector<FactId>& goal = model.goal.positive;
+  if (goal.empty()) return;
+  std::vector<std::uint32_t> goal_index(model.facts.size(), htn::none);
+  for (std::uint32_t i = 0; i < goal.size(); ++i) goal_index[goal[i]] = i;
+  achievers_.resize(goal.size());
+  support_index_.assign(model.facts.size(), htn::none);
+  std::uint32_t supports = 0;
+  auto achieves = [&](htn::GroundActionId a, FactId f) {
+    if (goal_index[f] == htn::none) return;
+    std::vector<htn::GroundActionId>& list = achievers_[goal_index[f]];
+    if (!list.empty() && list.back() == a) return;
+    list.push_back(a);
+    for (FactId p : model.actions[a].precondition.positive) {
+      if (support_index_[p] == htn::none) support_index_[p] = supports++;
+    }
+  };
+  for (htn::GroundActionId a = 0; a < model.actions.size(); ++a) {
+    for (FactId f : model.actions[a].add) achieves(a, f);
+    for (const htn::ConditionalEffect& effect : model.actions[a].conditional) {
+      if (effect.add) achieves(a, effect.fact);
+    }
+  }
+  words_ = (supports + 63) / 64;
+  if (words_ == 0 || model.tasks.size() * words_ * 8 > max_bytes) return;
+  enabled_ = true;
+  task_bits_.assign(model.tasks.size() * words_, 0);
+  auto bits = [&](GroundTaskId t) { return task_bits_.data() + std::size_t(t) * words_; };
+  auto mark = [&](GroundTaskId t, FactId f) {
+    if (support_index_[f] != htn::none) bits(t)[support_index_[f] >> 6] |= std::uint64_t{1} << (support_index_[f] & 63);
+  };
+  for (GroundTaskId t = 0; t < model.tasks.size(); ++t) {
+    if (!model.tasks[t].primitive) continue;
+    const htn::GroundAction& action = model.actions[model.tasks[t].action];
+    for (FactId f : action.add) mark(t, f);
+    for (const htn::ConditionalEffect& effect : action.conditional) {
+      if (effect.add) mark(t, effect.fact);
+    }
+  }
+  for (bool changed = true; changed;) {  // a union over the decomposition graph, to a fixpoint
+    changed = false;
+    for (const htn::GroundMethod& method : model.methods) {
+      std::uint64_t* into = bits(method.task);
+      for (GroundTaskId s : method.subtasks) {
+        const std::uint64_t* from = bits(s);
+        for (std::size_t w = 0; w < words_; ++w) {
+          if ((from[w] & ~into[w]) != 0) {
+            into[w] |= from[w];
+            changed = true;
+          }
+        }
+      }
+    }
+  }
+}
+
+bool GoalSupport::unreachable(const TaskLists& lists, std::uint32_t list, const State& state,
+                              std::vector<std::uint64_t>& scratch) const {
+  if (!enabled_) return false;
+  const std::vector<FactId>& goal = model_.goal.positive;
+  bool united = false;
+  for (std::size_t i = 0; i < goal.size(); ++i) {
+    if (holds(state, goal[i])) continue;
+    if (!united) {  // the supports the list can add, once per node and only when a goal fact is false
+      scratch.assign(words_, 0);
+      for (std::uint32_t c = list; c != no_cell; c = lists[c].next) {
+        const std::uint64_t* from = task_bits_.data() + std::size_t(lists[c].task) * words_;
+        for (std::size_t w = 0; w < words_; ++w) scratch[w] |= from[w];
+      }
+      united = true;
+    }
+    auto possible = [&](FactId p) {
+      std::uint32_t bit = support_index_[p];
+      return holds(state, p) || ((scratch[bit >> 6] >> (bit & 63)) & 1U) != 0;
+    };
+    bool supported = std::any_of(achievers_[i].begin(), achievers_[i].end(), [&](htn::GroundActionId a) {
+      const std::vector<FactId>& pre = model_.actions[a].precondition.positive;
+      return std::all_of(pre.begin(), pre.end(), possible);
+    });
+    if (!supported) return true;
   }
   return false;
 }

@@ -23,6 +23,40 @@ struct Decision {
   std::uint32_t id = 0;
 };
 
+using State = std::vector<std::uint64_t>;
+
+inline bool holds(const State& state, FactId fact) { return (state[fact >> 6] >> (fact & 63)) & 1U; }
+
+class TaskLists;
+
+/// A stronger dead-end test than goal_unreachable, for goals with positive facts. A positive goal fact false
+/// in the state needs an action that adds it, and that action needs its positive preconditions: each must be
+/// true now or added by some action below a task of the list (all later actions come from refining the list).
+/// When every achiever of the fact lacks one, the node is a dead end. Woodworking needs it: a method of one
+/// part's task may colour any part, so the achievers alone say that a part glazed the wrong colour can still
+/// be recoloured, although only its own task can make it untreated again, which glazing requires.
+///
+/// Only the facts that are preconditions of some goal fact's achiever are followed (the supports), so the
+/// per-task table is small; a model whose table would outgrow `max_bytes` goes without the test.
+class GoalSupport {
+ public:
+  GoalSupport(const htn::GroundModel& model, std::size_t max_bytes);
+  bool enabled() const { return enabled_; }
+  /// Whether some positive goal fact false in `state` has no achiever whose preconditions can all hold.
+  /// `scratch` is the caller's, so that searches can share one GoalSupport.
+  bool unreachable(const TaskLists& lists, std::uint32_t list, const State& state,
+                   std::vector<std::uint64_t>& scratch) const;
+  std::size_t memory_bytes() const { return task_bits_.capacity() * 8 + support_index_.capacity() * 4; }
+
+ private:
+  const htn::GroundModel& model_;
+  bool enabled_ = false;
+  std::vector<std::vector<htn::GroundActionId>> achievers_;  // per positive goal fact
+  std::vector<std::uint32_t> support_index_;                 // per fact: its bit, or none
+  std::size_t words_ = 0;
+  std::vector<std::uint64_t> task_bits_;  // per task, words_ words: the supports an action below it adds
+};
+
 /// The ground model compiled for successor generation.
 class SearchModel {
  public:
@@ -45,14 +79,11 @@ class SearchModel {
   std::vector<std::pair<FactId, bool>> goal_literals;
   std::size_t goal_words = 0;
   std::vector<std::uint64_t> goal_achievers;  ///< task t's bits at [t * goal_words, (t + 1) * goal_words)
+  GoalSupport goal_support;
 
  private:
   void goal_literals_and_achievers(const htn::GroundModel& model);
 };
-
-using State = std::vector<std::uint64_t>;
-
-inline bool holds(const State& state, FactId fact) { return (state[fact >> 6] >> (fact & 63)) & 1U; }
 
 bool satisfied(const SearchModel& model, const htn::GroundCondition& condition, const State& state);
 

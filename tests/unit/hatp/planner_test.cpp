@@ -172,6 +172,21 @@ TEST(LiftedSearch, JoinsEveryLiteralOfAMethodSoThatBindingCostsOneScanPerParamet
   EXPECT_LE(result.statistics.candidates, 2U * (40 * 41 / 2) + 40);
 }
 
+TEST(Planner, PrunesAPartPaintedTheWrongColourAsSoonAsItsPrimerIsUsedUp) {
+  Instance instance = load("tests/data/hatp/coating-domain.hddl", "tests/data/hatp/coating-p10.hddl");
+  for (SearchStrategy strategy : {SearchStrategy::DepthFirst, SearchStrategy::BestFirst}) {
+    PlannerOptions options;
+    options.strategy = strategy;
+    // Six colours tried per part: about 6 x 10 wrong coats of 4 nodes each when each is pruned at once; a
+    // search that notices only at the end of the plan needs millions of nodes.
+    options.max_nodes = 1000;
+    PlanningResult result = plan(instance.domain, instance.problem, options);
+    ASSERT_EQ(result.status, PlanningStatus::Solved) << result.explanation;
+    EXPECT_EQ(validation_errors(instance, *result.plan), "");
+    EXPECT_EQ(result.plan->actions.size(), 20u);
+  }
+}
+
 TEST(Planner, ShowsNoAuxiliaryTaskOfTheFactoredDomainInItsPlans) {
   Instance instance = load("tests/data/hatp/workshop-domain.hddl", "tests/data/hatp/workshop-p1.hddl");
   for (SearchStrategy strategy : {SearchStrategy::DepthFirst, SearchStrategy::BestFirst}) {
