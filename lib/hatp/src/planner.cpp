@@ -6,6 +6,7 @@
 #include "best_first.hpp"
 #include "depth_first.hpp"
 #include "lifted_search.hpp"
+#include "portfolio.hpp"
 #include "saphari/core/memory.hpp"
 #include "saphari/htn/factoring.hpp"
 #include "saphari/htn/grounding.hpp"
@@ -38,21 +39,7 @@ constexpr std::size_t max_ground_instances = 1'500'000;
 // reachability verdict at once, and only larger ones pay for the lifted probe before grounding in full.
 constexpr std::size_t small_ground_instances = 100'000;
 
-// One search of the portfolio, resumable.
-class Engine {
- public:
-  virtual ~Engine() = default;
-  virtual detail::StepResult run(std::uint64_t nodes) = 0;
-  virtual plan::Plan solution() const = 0;
-  virtual const char* name() const = 0;
-  /// Whether running out of nodes proves that no plan exists (no pruning that could lose plans).
-  virtual bool complete() const = 0;
-  /// What its own structures hold (see MemoryUse: counted, not measured, so that shedding an engine on it
-  /// keeps the output deterministic, which the resident size would not).
-  virtual detail::MemoryUse memory_use() const = 0;
-  /// The same search from its start (searches are deterministic: it will retrace the same nodes).
-  virtual std::unique_ptr<Engine> restarted() const = 0;
-};
+using detail::Engine;
 
 class LiftedEngine : public Engine {
  public:
@@ -254,49 +241,14 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
   }
   if (lifted && !lifted_exhausted) engines.insert(engines.begin(), std::move(lifted));
 
-  // With a memory limit, the engines together may hold this share of it. Beyond, the incomplete searches are
-  // dropped first, the largest first, so that the complete one goes on (Transport 39 is solved by best
-  // first within 920 MiB, and was lost when it made way for depth-first searches that never ended).
-  // When the complete one alone outgrows it, it is dropped and the others start again from scratch, which
-  // costs their nodes once more but needs little memory (Entertainment 6 is solved by depth first after the
-  // best-first search has failed in 700 MiB). Returns false when a search alone outgrows the limit: stopping
-  // then, on the counts, keeps the process within the limit, where a vector doubling would have passed it.
-  std::vector<std::unique_ptr<Engine>> waiting;  // dropped incomplete searches, from their start
-  // What the ground and search models leave of the limit (measured: about 1.5 times the ground model's own
-  // count once the grounder's memory is released), less a sixth for everything else (measured on Woodworking
-  // 25: the process held 250 MiB beyond what the searches count); at least a quarter of it.
+  // What the ground and search models leave of the memory limit (measured: about 1.5 times the ground
+  // model's own count once the grounder's memory is released), less a sixth for everything else (measured on
+  // Woodworking 25: the process held 250 MiB beyond what the searches count); at least a quarter of it.
   const std::size_t reserved = options.memory_bytes / 6 + ground_bytes * 3 / 2;
-  const std::size_t allowed =
-      reserved < options.memory_bytes * 3 / 4 ? options.memory_bytes - reserved : options.memory_bytes / 4;
-  auto shed_memory = [&]() -> bool {
-    if (options.memory_bytes == 0) return true;
-    for (;;) {
-      detail::MemoryUse total;
-      for (const auto& engine : engines) total.add(engine->memory_use());
-      if (total.peak() <= allowed) return true;
-      if (engines.size() == 1 && (!engines[0]->complete() || waiting.empty())) return false;
-      if (engines.size() == 1) {
-        statistics.shed.push_back(engines[0]->name());
-        engines = std::move(waiting);
-        waiting.clear();
-        continue;
-      }
-      auto sheds_before = [](const Engine& a, const Engine& b) {
-        if (a.complete() != b.complete()) return !a.complete();
-        return a.memory_use().held > b.memory_use().held;
-      };
-      std::size_t dropped = 0;
-      for (std::size_t i = 1; i < engines.size(); ++i) {
-        if (sheds_before(*engines[i], *engines[dropped])) dropped = i;
-      }
-      statistics.shed.push_back(engines[dropped]->name());
-      if (!engines[dropped]->complete()) waiting.push_back(engines[dropped]->restarted());
-      engines.erase(engines.begin() + std::ptrdiff_t(dropped));
-    }
-  };
-
+  detail::MemoryShedding shedding(reserved < options.memory_bytes * 3 / 4 ? options.memory_bytes - reserved
+                                                                          : options.memory_bytes / 4);
   while (!engines.empty()) {
-    if (!shed_memory()) {
+    if (!shedding.fit(engines, statistics.shed)) {
       result.stop_reason = core::StopReason::Memory;
       result.explanation = stop_explanation(result.stop_reason, "");
       return finish(PlanningStatus::LimitReached);
