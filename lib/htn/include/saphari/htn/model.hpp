@@ -31,6 +31,8 @@ using TaskId = std::uint32_t;
 using ActionId = std::uint32_t;
 using MethodId = std::uint32_t;
 using VariableIndex = std::uint32_t;
+using FunctionId = std::uint32_t;
+using RuleId = std::uint32_t;
 
 inline constexpr std::uint32_t none = UINT32_MAX;
 
@@ -85,6 +87,26 @@ struct Formula {
   core::SourceLocation location;
 };
 
+/// A numeric function of the domain (`:functions`). Static: its values are given in the problem's `:init` as
+/// `(= (f a b) 3.5)` and no action changes them. `total-cost` is not one: actions name it only to say their
+/// cost (`(increase (total-cost) EXPR)`).
+struct Function {
+  std::string name;
+  std::vector<TypeId> parameter_types;
+  core::SourceLocation location;
+};
+
+/// A numeric expression over an action's parameters: a number, a function term, or an arithmetic operation.
+struct Expression {
+  enum class Kind : std::uint8_t { Number, Function, Add, Subtract, Multiply, Divide };
+  Kind kind = Kind::Number;
+  double number = 0;                 ///< Kind::Number
+  FunctionId function = 0;           ///< Kind::Function
+  std::vector<Term> arguments;       ///< Kind::Function
+  std::vector<Expression> children;  ///< the operands: Add and Multiply 2 or more, Subtract 1 (negation) or 2, Divide 2
+  core::SourceLocation location;
+};
+
 /// One literal of a normalised effect: `forall (bound) (when condition (not)? atom)`.
 struct Effect {
   std::vector<VariableIndex> bound;  ///< universally quantified variables, empty for a plain literal
@@ -110,6 +132,11 @@ struct Action {
   std::uint32_t parameter_count = 0;
   Formula precondition;
   std::vector<Effect> effects;
+  /// The agents doing it (HATP): the parameters of `:actors (?a ?b)` when given (a joint action such as a
+  /// handover names two), else the first parameter of an agent type; empty in a domain without agents.
+  std::vector<VariableIndex> actors;
+  std::optional<Expression> cost;      ///< `(increase (total-cost) EXPR)` in the effect; none: the default cost
+  std::optional<Expression> duration;  ///< `:duration EXPR`; none: 1
   core::SourceLocation location;
 };
 
@@ -142,6 +169,32 @@ struct Method {
   core::SourceLocation location;
 };
 
+/// A social rule (HATP): a pattern over the whole plan whose violations cost `penalty` each, added to the
+/// plan's cost: Cost(P) = sum of the action costs + sum of the rules' penalties.
+struct SocialRule {
+  enum class Kind : std::uint8_t {
+    WastedTime,         ///< penalty x the time agents wait idle for another agent's action (earliest schedule)
+    UndesiredSequence,  ///< penalty x the bindings of `parameters` for which `sequence` occurs in this order
+    EffortBalance,      ///< penalty x (the largest minus the smallest total action cost of the agents)
+    CrossedLinks,       ///< penalty x the number of cross-stream links (after transitive reduction)
+  };
+  std::string name;
+  Kind kind = Kind::WastedTime;
+  double penalty = 0;
+  /// UndesiredSequence: the rule's typed variables, and the actions that make the pattern, each an action name
+  /// with terms over those variables (or constants), in plan order, not necessarily consecutive.
+  std::vector<Variable> parameters;
+  struct Step {
+    ActionId action = 0;
+    std::vector<Term> arguments;
+    core::SourceLocation location;
+  };
+  std::vector<Step> sequence;
+  /// WastedTime and EffortBalance: the agent types whose agents count (empty: every agent).
+  std::vector<TypeId> agent_types;
+  core::SourceLocation location;
+};
+
 struct Domain {
   std::string name;
   std::string file;
@@ -152,6 +205,12 @@ struct Domain {
   std::vector<Task> tasks;
   std::vector<Action> actions;
   std::vector<Method> methods;
+  std::vector<Function> functions;  ///< static numeric functions (`total-cost` is not among them)
+  std::vector<SocialRule> rules;
+  /// The type `agent` when declared (HATP): objects of it or of a subtype are agents, each with its stream.
+  std::optional<TypeId> agent_type;
+  /// Whether the domain declares `:action-costs`: an action without a cost then costs 0, otherwise 1.
+  bool action_costs = false;
   core::SourceLocation location;
 
   std::optional<TypeId> find_type(std::string_view wanted) const;
@@ -166,6 +225,15 @@ struct Domain {
   std::unordered_map<std::string, PredicateId> predicate_index;
   std::unordered_map<std::string, TaskId> task_index;
   std::unordered_map<std::string, MethodId> method_index;
+  std::unordered_map<std::string, FunctionId> function_index;
+};
+
+/// A function's value for given arguments, from the problem's `:init`.
+struct FunctionValue {
+  FunctionId function = 0;
+  std::vector<ObjectId> arguments;
+  double value = 0;
+  core::SourceLocation location;
 };
 
 struct GroundAtom {
@@ -180,6 +248,7 @@ struct Problem {
   std::string domain_name;
   std::vector<Object> objects;  ///< the domain's constants first, then the problem's objects
   std::vector<GroundAtom> init;
+  std::vector<FunctionValue> function_values;  ///< `(= (f a b) 3.5)` in :init
   std::optional<TaskNetwork> initial_network;  ///< absent when the problem has no :htn
   Formula goal;                                ///< Kind::True when there is no :goal
   std::vector<Variable> goal_variables;        ///< variables bound by quantifiers in the goal
