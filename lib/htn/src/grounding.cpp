@@ -10,6 +10,7 @@
 #include <unordered_set>
 
 #include "saphari/core/sequence_set.hpp"
+#include "saphari/htn/expression.hpp"
 
 namespace saphari::htn {
 namespace {
@@ -922,6 +923,14 @@ class Grounder {
     model.statistics.actions_before_pruning = actions.size();
     model.statistics.methods_before_pruning = methods.size();
     prune(model, std::move(tasks), std::move(actions), std::move(methods), root);
+    FunctionTable functions(domain_, problem_);
+    for (GroundAction& action : model.actions) {
+      const Action& lifted = domain_.actions[action.lifted];
+      action.cost = action_cost(functions, lifted, action.arguments);
+      action.duration = action_duration(functions, lifted, action.arguments);
+      action.actors = action_actors(lifted, action.arguments);
+    }
+    model.agents = agents_of(domain_, problem_);
     return model;
   }
 

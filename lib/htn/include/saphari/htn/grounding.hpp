@@ -65,6 +65,9 @@ struct GroundAction {
   std::vector<FactId> add;
   std::vector<FactId> del;
   std::vector<ConditionalEffect> conditional;
+  std::vector<ObjectId> actors;  ///< the agents doing it (HATP); empty in a domain without agents
+  double cost = 1;               ///< never negative
+  double duration = 1;           ///< never negative
 };
 
 struct GroundMethod {
@@ -101,6 +104,7 @@ struct GroundModel {
   std::vector<GroundFormula> formulas;
   GroundTaskId root = 0;  ///< the artificial task whose methods are the initial task networks
   GroundCondition goal;
+  std::vector<ObjectId> agents;  ///< every agent of the problem, in id order (HATP); empty without agents
   bool goal_unsatisfiable = false;  ///< the goal is false whatever the state (e.g. an unreachable fact)
   GroundingStatistics statistics;
 
