@@ -18,6 +18,9 @@ std::optional<PredicateId> Domain::find_predicate(std::string_view wanted) const
 }
 std::optional<TaskId> Domain::find_task(std::string_view wanted) const { return find_in(task_index, wanted); }
 std::optional<MethodId> Domain::find_method(std::string_view wanted) const { return find_in(method_index, wanted); }
+std::optional<FunctionId> Domain::find_function(std::string_view wanted) const {
+  return find_in(function_index, wanted);
+}
 std::optional<ObjectId> Problem::find_object(std::string_view wanted) const { return find_in(object_index, wanted); }
 
 bool Domain::is_subtype(TypeId type, TypeId ancestor) const {

@@ -182,14 +182,19 @@ struct SocialRule {
   Kind kind = Kind::WastedTime;
   double penalty = 0;
   /// UndesiredSequence: the rule's typed variables, and the actions that make the pattern, each an action name
-  /// with terms over those variables (or constants), in plan order, not necessarily consecutive.
+  /// with terms over those variables (or constants), in plan order, not necessarily consecutive. `parameters`
+  /// holds the parameters first, then the variables bound by quantifiers in `condition`, as Action::variables.
   std::vector<Variable> parameters;
+  std::uint32_t parameter_count = 0;
   struct Step {
     ActionId action = 0;
     std::vector<Term> arguments;
     core::SourceLocation location;
   };
   std::vector<Step> sequence;
+  /// UndesiredSequence: what must hold, for a binding of the parameters, in the state just before the first
+  /// step for the occurrence to count; Kind::True when the rule has no `:condition`.
+  Formula condition;
   /// WastedTime and EffortBalance: the agent types whose agents count (empty: every agent).
   std::vector<TypeId> agent_types;
   core::SourceLocation location;
@@ -217,6 +222,7 @@ struct Domain {
   std::optional<PredicateId> find_predicate(std::string_view wanted) const;
   std::optional<TaskId> find_task(std::string_view wanted) const;
   std::optional<MethodId> find_method(std::string_view wanted) const;
+  std::optional<FunctionId> find_function(std::string_view wanted) const;
   /// Whether `type` is `ancestor` or one of its (transitive) subtypes.
   bool is_subtype(TypeId type, TypeId ancestor) const;
 
