@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <functional>
+#include <map>
 #include <set>
+#include <tuple>
 
 #include "saphari/core/atomic_file.hpp"
 #include "saphari/htn/hddl.hpp"
@@ -53,6 +56,21 @@ std::string suggestion(const Map& names, std::string_view wanted) {
   return best.empty() ? std::string() : fmt::format(" (did you mean '{}'?)", best);
 }
 
+// A decimal number as PDDL writes it: `3`, `2.5`, `-1`, `3.`; no exponent, no leading '+' or '.'.
+bool is_number_text(std::string_view text) {
+  std::size_t i = text.starts_with('-') ? 1 : 0;
+  std::size_t digits = i;
+  while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) ++i;
+  if (i == digits) return false;
+  if (i < text.size() && text[i] == '.') {
+    ++i;
+    while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) ++i;
+  }
+  return i == text.size();
+}
+
+const char* const rule_kinds = "'wasted-time', 'undesired-sequence', 'effort-balance' or 'crossed-links'";
+
 // The state shared by the domain and problem readers: the file name for diagnostics and helpers to check
 // the shape of expressions.
 class Reader {
@@ -76,6 +94,18 @@ class Reader {
       fail(e, fmt::format("expected {}, found '{}'", what, e.text));
     }
     return e.text;
+  }
+
+  // The value of a number literal; none when `e` is not one. Throws for a number too large for a double.
+  std::optional<double> number(const SExpr& e) const {
+    if (e.is_list || !is_number_text(e.text)) return std::nullopt;
+    double value = 0;
+    // from_chars, unlike strtod, ignores the locale: "2.5" is read the same everywhere.
+    auto [end, error] = std::from_chars(e.text.data(), e.text.data() + e.text.size(), value);
+    if (error != std::errc() || end != e.text.data() + e.text.size()) {
+      fail(e, fmt::format("number '{}' is out of range", e.text));
+    }
+    return value;
   }
 
   // The position just after the last element of a list, for "missing ..." errors.
@@ -117,7 +147,7 @@ class DomainReader : public Reader {
     add_type("object", where(define));
 
     // Declarations first, so that a section may use names declared further down.
-    std::vector<const SExpr*> tasks, actions, methods, types;
+    std::vector<const SExpr*> tasks, actions, methods, types, functions, rules;
     for (std::size_t i = 2; i < define.items.size(); ++i) {
       const SExpr& section = define.items[i];
       if (!section.is_list || section.items.empty() || !section.items[0].is_atom()) {
@@ -128,6 +158,10 @@ class DomainReader : public Reader {
         read_requirements(section);
       } else if (keyword == ":types") {
         types.push_back(&section);
+      } else if (keyword == ":functions") {
+        functions.push_back(&section);
+      } else if (keyword == ":social-rule") {
+        rules.push_back(&section);
       } else if (keyword == ":constants" || keyword == ":predicates" || keyword == ":task" || keyword == ":action" ||
                  keyword == ":method") {
         if (keyword == ":constants") constants_.push_back(&section);
@@ -141,12 +175,15 @@ class DomainReader : public Reader {
     }
     for (const SExpr* section : types) read_types(*section);
     check_type_cycles();
+    domain_.agent_type = domain_.find_type("agent");
     for (const SExpr* section : constants_) read_constants(*section);
     for (const SExpr* section : predicates_) read_predicates(*section);
+    for (const SExpr* section : functions) read_functions(*section);
     for (const SExpr* section : tasks) declare_task(*section);
     for (const SExpr* section : actions) declare_action(*section);
     for (std::size_t i = 0; i < actions.size(); ++i) read_action_body(*actions[i], static_cast<ActionId>(i));
     for (const SExpr* section : methods) read_method(*section);
+    for (const SExpr* section : rules) read_rule(*section);
   }
 
   // ---- shared with the problem reader -------------------------------------------------------------
@@ -221,6 +258,7 @@ class DomainReader : public Reader {
         fail(item, fmt::format("unknown requirement '{}'", item.is_list ? "(...)" : std::string(item.text)));
       }
       domain_.requirements.push_back(lowercase(item.text));
+      if (domain_.requirements.back() == ":action-costs") domain_.action_costs = true;
     }
   }
 
@@ -354,6 +392,52 @@ class DomainReader : public Reader {
     }
   }
 
+  // `(:functions (distance ?a ?b - place) (total-cost) - number ...)`: each declaration optionally followed by
+  // `- number`, which may also close several declarations at once, as in a typed list.
+  void read_functions(const SExpr& section) {
+    bool after_declaration = false;
+    for (std::size_t i = 1; i < section.items.size(); ++i) {
+      const SExpr& item = section.items[i];
+      if (item.is_atom() && item.text == "-") {
+        if (!after_declaration) fail(item, "'-' must follow a function declaration");
+        if (i + 1 >= section.items.size()) fail(item, "expected 'number' after '-'");
+        const SExpr& type = section.items[i + 1];
+        if (!is_keyword(type, "number")) {
+          fail(type, fmt::format("expected 'number' after '-', found '{}': functions are numeric",
+                                 type.is_list ? std::string("(...)") : std::string(type.text)));
+        }
+        after_declaration = false;
+        ++i;
+        continue;
+      }
+      const SExpr& declaration = expect_list(item, "a function declaration '(name ?x - type ...)'");
+      if (declaration.items.empty()) fail(declaration, "empty function declaration");
+      std::string name(expect_name(declaration.items[0], "a function name"));
+      after_declaration = true;
+      if (is_keyword(declaration.items[0], "total-cost")) {
+        if (declaration.items.size() != 1) fail(declaration.items[1], "'total-cost' takes no parameters");
+        if (total_cost_declared_) {
+          throw core::InputError(core::Diagnostic{where(declaration.items[0]),
+                                                  "function 'total-cost' is declared twice",
+                                                  {{*total_cost_declared_, "first declared here"}}});
+        }
+        total_cost_declared_ = where(declaration.items[0]);
+        continue;
+      }
+      if (auto first = domain_.find_function(name)) {
+        throw core::InputError(core::Diagnostic{where(declaration.items[0]),
+                                                fmt::format("function '{}' is declared twice", name),
+                                                {{domain_.functions[*first].location, "first declared here"}}});
+      }
+      SExpr parameters = declaration;
+      parameters.items.erase(parameters.items.begin());
+      Function function{name, {}, where(declaration.items[0])};
+      for (TypedName& typed : typed_list(parameters, true)) function.parameter_types.push_back(typed.types[0]);
+      domain_.function_index.emplace(name, static_cast<FunctionId>(domain_.functions.size()));
+      domain_.functions.push_back(std::move(function));
+    }
+  }
+
   // Reads `:key value` pairs of a task, action or method; `allowed` lists the keys it may have.
   std::unordered_map<std::string, const SExpr*> keyed_fields(const SExpr& section, std::size_t first,
                                                              const std::set<std::string>& allowed,
@@ -421,7 +505,7 @@ class DomainReader : public Reader {
 
   void declare_action(const SExpr& section) {
     if (section.items.size() < 2) fail(section, "expected an action name after ':action'");
-    auto fields = keyed_fields(section, 2, {":parameters", ":precondition", ":effect"}, "an action");
+    auto fields = keyed_fields(section, 2, action_keys, "an action");
     Action action;
     action.name = std::string(expect_name(section.items[1], "an action name"));
     action.location = where(section.items[1]);
@@ -433,6 +517,9 @@ class DomainReader : public Reader {
     action.task = add_task(section.items[1], std::move(types), true, id);
     domain_.actions.push_back(std::move(action));
   }
+
+  inline static const std::set<std::string> action_keys = {":parameters", ":precondition", ":effect", ":actors",
+                                                           ":duration"};
 
   // ---- formulas ------------------------------------------------------------------------------------
 
@@ -482,6 +569,110 @@ class DomainReader : public Reader {
     }
     Atom result{*predicate, {}};
     for (std::size_t i = 1; i < e.items.size(); ++i) result.arguments.push_back(term(scope, e.items[i]));
+    return result;
+  }
+
+  // ---- types, function terms and numeric expressions -----------------------------------------------
+
+  // Whether every object of type t is of type p. `(either a b)` is a supertype of a and b, so it lies within
+  // p when each of its members does, although it is not a subtype of p.
+  bool within(TypeId t, TypeId p) const {
+    if (domain_.is_subtype(t, p)) return true;
+    if (!domain_.types[t].name.starts_with("(either")) return false;
+    bool any = false;
+    for (TypeId member = 0; member < domain_.types.size(); ++member) {
+      const std::vector<TypeId>& parents = domain_.types[member].parents;
+      if (std::find(parents.begin(), parents.end(), t) == parents.end()) continue;
+      if (!within(member, p)) return false;
+      any = true;
+    }
+    return any;
+  }
+
+  bool is_agent_type(TypeId t) const { return domain_.agent_type && within(t, *domain_.agent_type); }
+
+  const std::string& type_name(TypeId t) const { return domain_.types[t].name; }
+
+  // The objects that object terms index: the domain's constants, or the problem's objects while reading one.
+  const std::vector<Object>& objects() const { return object_list_ != nullptr ? *object_list_ : domain_.constants; }
+
+  // `(f arg...)`: a declared function with as many arguments as parameters, each of the parameter's type.
+  std::pair<FunctionId, std::vector<Term>> function_term(const Scope& scope, const SExpr& e) const {
+    std::string_view name = expect_name(e.items[0], "a function name");
+    auto function = domain_.find_function(name);
+    if (!function) {
+      fail(e.items[0], fmt::format("undeclared function '{}'{}", name, suggestion(domain_.function_index, name)));
+    }
+    const Function& declared = domain_.functions[*function];
+    if (e.items.size() - 1 != declared.parameter_types.size()) {
+      throw core::InputError(core::Diagnostic{
+          where(e.items[0]),
+          fmt::format("function '{}' takes {} argument{}, given {}", name, declared.parameter_types.size(),
+                      declared.parameter_types.size() == 1 ? "" : "s", e.items.size() - 1),
+          {{declared.location, "declared here"}}});
+    }
+    std::vector<Term> arguments;
+    for (std::size_t i = 1; i < e.items.size(); ++i) {
+      Term t = term(scope, e.items[i]);
+      TypeId wanted = declared.parameter_types[i - 1];
+      std::vector<TypeId> have =
+          t.is_variable() ? std::vector<TypeId>{(*scope.variables)[t.index].type} : objects()[t.index].types;
+      if (std::none_of(have.begin(), have.end(), [&](TypeId h) { return within(h, wanted); })) {
+        fail(e.items[i], fmt::format("argument '{}' of function '{}' must be of type '{}', not '{}'", e.items[i].text,
+                                     name, type_name(wanted), type_name(have[0])));
+      }
+      arguments.push_back(t);
+    }
+    return {*function, std::move(arguments)};
+  }
+
+  // A number, a function term, or `(+ E E...)`, `(* E E...)`, `(- E)`, `(- E E)`, `(/ E E)`.
+  Expression expression(const Scope& scope, const SExpr& e, std::size_t depth = 0) const {
+    if (depth > detail::max_nesting) fail(e, "expression nested too deeply");
+    Expression result;
+    result.location = where(e);
+    if (e.is_atom()) {
+      auto value = number(e);
+      if (!value) {
+        fail(e,
+             fmt::format("expected a number or a numeric expression such as '(distance ?a ?b)', found '{}'", e.text));
+      }
+      result.number = *value;
+      return result;
+    }
+    if (e.items.empty() || e.items[0].is_list) {
+      fail(e, "expected a number or a numeric expression such as '(distance ?a ?b)' or '(+ 1 2)'");
+    }
+    const SExpr& head = e.items[0];
+    std::size_t operands = e.items.size() - 1;
+    if (head.text == "+" || head.text == "*" || head.text == "-" || head.text == "/") {
+      char op = head.text[0];
+      bool fits = op == '-' ? operands == 1 || operands == 2 : op == '/' ? operands == 2 : operands >= 2;
+      if (!fits) {
+        fail(e, fmt::format("'{}' takes {}, given {}", head.text,
+                            op == '-'   ? "1 or 2 operands"
+                            : op == '/' ? "2 operands"
+                                        : "2 or more operands",
+                            operands));
+      }
+      result.kind = op == '+'   ? Expression::Kind::Add
+                    : op == '-' ? Expression::Kind::Subtract
+                    : op == '*' ? Expression::Kind::Multiply
+                                : Expression::Kind::Divide;
+      for (std::size_t i = 1; i < e.items.size(); ++i)
+        result.children.push_back(expression(scope, e.items[i], depth + 1));
+      return result;
+    }
+    if (is_keyword(head, "total-cost")) {
+      fail(head, "'total-cost' cannot be used in an expression: it is the plan's cost, which actions only increase");
+    }
+    if (head.text == "=") {
+      fail(head,
+           "expected a numeric expression, found '(= ...)': a duration is written ':duration EXPR', e.g. "
+           "':duration 5'");
+    }
+    result.kind = Expression::Kind::Function;
+    std::tie(result.function, result.arguments) = function_term(scope, e);
     return result;
   }
 
@@ -552,15 +743,25 @@ class DomainReader : public Reader {
     return f;
   }
 
+  // The action whose effect is being read, and where its `(increase (total-cost) ...)` was first seen.
+  struct EffectSink {
+    Action& action;
+    std::optional<core::SourceLocation> cost_at;
+  };
+
+  // `under` names the innermost 'forall' or 'when' around e, empty at the top of the effect (and its 'and's).
   void effects(Scope& scope, const SExpr& e, std::vector<VariableIndex> bound, const Formula& condition,
-               std::vector<Effect>& out, std::size_t depth = 0) {
+               EffectSink& sink, std::string_view under = {}, std::size_t depth = 0) {
     if (depth > detail::max_nesting) fail(e, "effect nested too deeply");
     expect_list(e, "an effect in parentheses");
     if (e.items.empty()) return;
     if (e.items[0].is_list) fail(e.items[0], "expected a predicate or 'and', 'not', 'forall', 'when'");
     std::string head = lowercase(e.items[0].text);
+    std::vector<Effect>& out = sink.action.effects;
     if (head == "and") {
-      for (std::size_t i = 1; i < e.items.size(); ++i) effects(scope, e.items[i], bound, condition, out, depth + 1);
+      for (std::size_t i = 1; i < e.items.size(); ++i) {
+        effects(scope, e.items[i], bound, condition, sink, under, depth + 1);
+      }
     } else if (head == "not") {
       if (e.items.size() != 2) fail(e, "'not' takes 1 argument");
       const SExpr& inner = expect_list(e.items[1], "an atom after 'not'");
@@ -570,7 +771,7 @@ class DomainReader : public Reader {
       if (e.items.size() != 3) fail(e, "'forall' takes 2 arguments");
       std::size_t visible = scope.visible.size();
       for (VariableIndex v : bind(scope, e.items[1])) bound.push_back(v);
-      effects(scope, e.items[2], bound, condition, out, depth + 1);
+      effects(scope, e.items[2], bound, condition, sink, "forall", depth + 1);
       scope.visible.resize(visible);
     } else if (head == "when") {
       if (e.items.size() != 3) fail(e, "'when' takes 2 arguments");
@@ -582,12 +783,44 @@ class DomainReader : public Reader {
         both.children = {condition, std::move(inner)};
         inner = std::move(both);
       }
-      effects(scope, e.items[2], bound, inner, out, depth + 1);
+      effects(scope, e.items[2], bound, inner, sink, "when", depth + 1);
+    } else if (head == "increase" && e.items.size() == 3 && e.items[1].is_list && !e.items[1].items.empty() &&
+               e.items[1].items[0].is_atom()) {
+      if (!is_keyword(e.items[1].items[0], "total-cost")) {
+        fail(e.items[0], fmt::format("numeric effect 'increase' of '{}' is not supported: functions are static, only "
+                                     "'(increase (total-cost) EXPR)' is read, as the action's cost",
+                                     e.items[1].items[0].text));
+      }
+      cost(scope, e, sink, under);
     } else if (head == "increase" || head == "decrease" || head == "assign") {
       fail(e.items[0], fmt::format("numeric effect '{}' is not supported", e.items[0].text));
     } else {
       out.push_back({bound, condition, atom(scope, e), false});
     }
+  }
+
+  // `(increase (total-cost) EXPR)`: the action's cost.
+  void cost(const Scope& scope, const SExpr& e, EffectSink& sink, std::string_view under) {
+    const SExpr& target = e.items[1];
+    if (target.items.size() != 1) fail(target.items[1], "'total-cost' takes no arguments");
+    if (!under.empty()) {
+      fail(e.items[0], fmt::format("an action's cost cannot be under '{}': '(increase (total-cost) EXPR)' must be "
+                                   "a conjunct of the effect itself",
+                                   under));
+    }
+    if (!domain_.action_costs) fail(e.items[0], "'(increase (total-cost) ...)' needs the requirement ':action-costs'");
+    if (sink.cost_at) {
+      throw core::InputError(
+          core::Diagnostic{where(e.items[0]),
+                           fmt::format("action '{}' increases 'total-cost' twice: it has one cost", sink.action.name),
+                           {{*sink.cost_at, "first increased here"}}});
+    }
+    sink.cost_at = where(e.items[0]);
+    Expression value = expression(scope, e.items[2]);
+    if (value.kind == Expression::Kind::Number && value.number < 0) {
+      fail(e.items[2], fmt::format("the cost of action '{}' is negative", sink.action.name));
+    }
+    sink.action.cost = std::move(value);
   }
 
   Scope scope_for(std::vector<Variable>& variables) {
@@ -598,11 +831,62 @@ class DomainReader : public Reader {
 
  private:
   void read_action_body(const SExpr& section, ActionId id) {
-    auto fields = keyed_fields(section, 2, {":parameters", ":precondition", ":effect"}, "an action");
+    auto fields = keyed_fields(section, 2, action_keys, "an action");
     Action& action = domain_.actions[id];
     Scope scope = scope_for(action.variables);
+    read_actors(section, fields, action);
     if (fields.contains(":precondition")) action.precondition = formula(scope, *fields[":precondition"]);
-    if (fields.contains(":effect")) effects(scope, *fields[":effect"], {}, Formula{}, action.effects);
+    if (fields.contains(":effect")) {
+      EffectSink sink{action, std::nullopt};
+      effects(scope, *fields[":effect"], {}, Formula{}, sink);
+    }
+    if (fields.contains(":duration")) {
+      Expression duration = expression(scope, *fields[":duration"]);
+      if (duration.kind == Expression::Kind::Number && duration.number < 0) {
+        fail(*fields[":duration"], fmt::format("the duration of action '{}' is negative", action.name));
+      }
+      action.duration = std::move(duration);
+    }
+  }
+
+  // `:actors (?a ?b)` when given, else the first parameter of an agent type; none in a domain without agents.
+  void read_actors(const SExpr& section, const std::unordered_map<std::string, const SExpr*>& fields, Action& action) {
+    auto given = fields.find(":actors");
+    if (given != fields.end()) {
+      const SExpr& key = *(given->second - 1);  // keyed_fields points at the value just after its key
+      if (!domain_.agent_type) fail(key, "':actors' needs agents, but the domain declares no type 'agent'");
+      const SExpr& list = expect_list(*given->second, "a list of the action's parameters '(?a ?b)'");
+      if (list.items.empty()) fail(list, "':actors' names no parameter");
+      for (const SExpr& item : list.items) {
+        if (item.is_list || item.text[0] != '?') {
+          fail(item, fmt::format("expected a parameter of the action such as '?a', found '{}'",
+                                 item.is_list ? std::string("(...)") : std::string(item.text)));
+        }
+        VariableIndex v = 0;
+        while (v < action.parameter_count && action.variables[v].name != item.text) ++v;
+        if (v == action.parameter_count) {
+          fail(item, fmt::format("'{}' is not a parameter of action '{}'", item.text, action.name));
+        }
+        if (std::find(action.actors.begin(), action.actors.end(), v) != action.actors.end()) {
+          fail(item, fmt::format("actor '{}' is named twice", item.text));
+        }
+        if (!is_agent_type(action.variables[v].type)) {
+          fail(item, fmt::format("actor '{}' is of type '{}', which is not an agent type ('agent' or a subtype)",
+                                 item.text, type_name(action.variables[v].type)));
+        }
+        action.actors.push_back(v);
+      }
+      return;
+    }
+    if (!domain_.agent_type) return;
+    for (VariableIndex v = 0; v < action.parameter_count; ++v) {
+      if (is_agent_type(action.variables[v].type)) {
+        action.actors.push_back(v);
+        return;
+      }
+    }
+    fail(section.items[1],
+         fmt::format("action '{}' has no actor: give it a parameter of an agent type or ':actors'", action.name));
   }
 
  public:
@@ -780,13 +1064,155 @@ class DomainReader : public Reader {
     domain_.methods.push_back(std::move(method));
   }
 
+  // `(:social-rule NAME :kind KIND :penalty NUMBER ...)`; which other keywords a rule takes depends on its kind.
+  void read_rule(const SExpr& section) {
+    if (section.items.size() < 2) fail(section, "expected a social rule name after ':social-rule'");
+    auto fields = keyed_fields(section, 2, {":kind", ":penalty", ":agents", ":parameters", ":sequence", ":condition"},
+                               "a social rule");
+    SocialRule rule;
+    rule.name = std::string(expect_name(section.items[1], "a social rule name"));
+    rule.location = where(section.items[1]);
+    if (auto first = rule_index_.find(rule.name); first != rule_index_.end()) {
+      throw core::InputError(core::Diagnostic{where(section.items[1]),
+                                              fmt::format("social rule '{}' is declared twice", rule.name),
+                                              {{domain_.rules[first->second].location, "first declared here"}}});
+    }
+    if (!fields.contains(":kind")) {
+      fail(section.items[1], fmt::format("social rule '{}' has no ':kind': expected {}", rule.name, rule_kinds));
+    }
+    static const std::map<std::string, SocialRule::Kind> kinds = {
+        {"wasted-time", SocialRule::Kind::WastedTime},
+        {"undesired-sequence", SocialRule::Kind::UndesiredSequence},
+        {"effort-balance", SocialRule::Kind::EffortBalance},
+        {"crossed-links", SocialRule::Kind::CrossedLinks}};
+    const SExpr& kind = *fields[":kind"];
+    auto known = kind.is_atom() ? kinds.find(lowercase(kind.text)) : kinds.end();
+    if (known == kinds.end()) {
+      fail(kind, fmt::format("unknown kind '{}' of social rule '{}': expected {}",
+                             kind.is_list ? std::string("(...)") : std::string(kind.text), rule.name, rule_kinds));
+    }
+    rule.kind = known->second;
+    std::set<std::string> belongs = {":kind", ":penalty"};
+    if (rule.kind == SocialRule::Kind::WastedTime || rule.kind == SocialRule::Kind::EffortBalance) {
+      belongs.insert(":agents");
+    } else if (rule.kind == SocialRule::Kind::UndesiredSequence) {
+      belongs.insert({":parameters", ":sequence", ":condition"});
+    }
+    for (std::size_t i = 2; i < section.items.size(); i += 2) {  // in the order written, for a stable report
+      if (!belongs.contains(lowercase(section.items[i].text))) {
+        fail(section.items[i], fmt::format("'{}' does not belong to a '{}' rule", section.items[i].text, known->first));
+      }
+    }
+    if (!fields.contains(":penalty"))
+      fail(section.items[1], fmt::format("social rule '{}' has no ':penalty'", rule.name));
+    const SExpr& penalty = *fields[":penalty"];
+    auto value = number(penalty);
+    if (!value) {
+      fail(penalty, fmt::format("expected a number after ':penalty', found '{}'",
+                                penalty.is_list ? std::string("(...)") : std::string(penalty.text)));
+    }
+    if (*value < 0) fail(penalty, fmt::format("the penalty of social rule '{}' is negative", rule.name));
+    rule.penalty = *value;
+    if (fields.contains(":agents")) rule.agent_types = rule_agents(*fields[":agents"], rule.name);
+    if (rule.kind == SocialRule::Kind::UndesiredSequence) read_sequence(section, fields, rule);
+    rule_index_.emplace(rule.name, static_cast<RuleId>(domain_.rules.size()));
+    domain_.rules.push_back(std::move(rule));
+  }
+
+  std::vector<TypeId> rule_agents(const SExpr& e, const std::string& rule) {
+    std::vector<TypeId> types;
+    for (const SExpr& item : expect_list(e, "a list of agent types '(human robot)'").items) {
+      TypeId t = resolve_type(item);
+      if (!is_agent_type(t)) {
+        fail(item,
+             fmt::format("type '{}' in ':agents' of social rule '{}' is not an agent type{}", type_name(t), rule,
+                         domain_.agent_type ? " ('agent' or a subtype)" : ": the domain declares no type 'agent'"));
+      }
+      if (std::find(types.begin(), types.end(), t) != types.end()) {
+        fail(item, fmt::format("type '{}' is named twice in ':agents'", type_name(t)));
+      }
+      types.push_back(t);
+    }
+    return types;
+  }
+
+  // An undesired sequence's parameters, steps and condition.
+  void read_sequence(const SExpr& section, std::unordered_map<std::string, const SExpr*>& fields, SocialRule& rule) {
+    const SExpr* parameters = fields.contains(":parameters") ? fields[":parameters"] : nullptr;
+    rule.parameters = parameters_of(parameters);
+    rule.parameter_count = static_cast<std::uint32_t>(rule.parameters.size());
+    if (!fields.contains(":sequence")) {
+      fail(section.items[1], fmt::format("social rule '{}' has no ':sequence': an undesired sequence names 2 or more "
+                                         "actions",
+                                         rule.name));
+    }
+    const SExpr& sequence = expect_list(*fields[":sequence"], "a list of steps '((action ?x ...) ...)'");
+    Scope scope = scope_for(rule.parameters);
+    for (const SExpr& step : sequence.items) rule.sequence.push_back(rule_step(scope, step, rule.name));
+    if (rule.sequence.size() < 2) {
+      fail(sequence, fmt::format("the ':sequence' of social rule '{}' has {} step{}; it needs 2 or more", rule.name,
+                                 rule.sequence.size(), rule.sequence.size() == 1 ? "" : "s"));
+    }
+    // A parameter no step names would count every occurrence once per value it can take.
+    std::vector<bool> named(rule.parameter_count, false);
+    for (const SocialRule::Step& step : rule.sequence) {
+      for (const Term& t : step.arguments) {
+        if (t.is_variable()) named[t.index] = true;
+      }
+    }
+    for (VariableIndex v = 0; v < rule.parameter_count; ++v) {
+      if (named[v]) continue;
+      const SExpr* declared = parameters;
+      for (const SExpr& item : parameters->items) {
+        if (item.is_atom() && item.text == rule.parameters[v].name) declared = &item;
+      }
+      fail(*declared, fmt::format("parameter '{}' of social rule '{}' is named by no step of ':sequence' (a variable "
+                                  "only the condition needs goes under 'exists')",
+                                  rule.parameters[v].name, rule.name));
+    }
+    if (fields.contains(":condition")) {
+      Scope condition_scope = scope_for(rule.parameters);
+      rule.condition = formula(condition_scope, *fields[":condition"]);
+    }
+  }
+
+  SocialRule::Step rule_step(const Scope& scope, const SExpr& e, const std::string& rule) const {
+    expect_list(e, "a step '(action ?x ...)'");
+    if (e.items.empty()) fail(e, "expected a step '(action ?x ...)'");
+    std::string_view name = expect_name(e.items[0], "an action name");
+    auto task = domain_.find_task(name);
+    if (task && !domain_.tasks[*task].primitive) {
+      fail(e.items[0],
+           fmt::format("'{}' in social rule '{}' is a compound task, but a sequence names actions", name, rule));
+    }
+    if (!task) {
+      std::map<std::string, ActionId> actions;
+      for (ActionId a = 0; a < domain_.actions.size(); ++a) actions.emplace(domain_.actions[a].name, a);
+      fail(e.items[0], fmt::format("unknown action '{}' in social rule '{}'{}", name, rule, suggestion(actions, name)));
+    }
+    const Action& action = domain_.actions[domain_.tasks[*task].action];
+    if (e.items.size() - 1 != action.parameter_count) {
+      throw core::InputError(
+          core::Diagnostic{where(e.items[0]),
+                           fmt::format("action '{}' takes {} argument{}, given {}", name, action.parameter_count,
+                                       action.parameter_count == 1 ? "" : "s", e.items.size() - 1),
+                           {{action.location, "declared here"}}});
+    }
+    SocialRule::Step step{domain_.tasks[*task].action, {}, where(e)};
+    for (std::size_t i = 1; i < e.items.size(); ++i) step.arguments.push_back(term(scope, e.items[i]));
+    return step;
+  }
+
   Domain& domain_;
   std::vector<const SExpr*> constants_, predicates_;
   std::unordered_map<std::string, ObjectId> constant_index_;
+  std::unordered_map<std::string, RuleId> rule_index_;
+  std::optional<core::SourceLocation> total_cost_declared_;
 
  public:
   // Set while reading a problem, so that terms may name the problem's objects.
   const std::unordered_map<std::string, ObjectId>* problem_objects_ = nullptr;
+  const std::vector<Object>* object_list_ = nullptr;
   void index_constants() {
     for (ObjectId i = 0; i < domain_.constants.size(); ++i) constant_index_.emplace(domain_.constants[i].name, i);
   }

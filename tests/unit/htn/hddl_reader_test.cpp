@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -560,6 +561,246 @@ TEST(HddlReader, RecordsWhereEachDeclarationIs) {
   EXPECT_EQ(any.network.subtasks[1].location.line, 13u);
   EXPECT_EQ(any.network.subtasks[1].location.column, 37u);
   EXPECT_EQ(action(domain, "gather").location.line, 35u);
+}
+
+// ---- the HATP extensions ------------------------------------------------------------------------------------
+
+Domain table_setting() { return read_domain_file(test::source_path("tests/data/htn/table-setting-domain.hddl")); }
+
+// Writes an expression back in HDDL syntax, numbers as the shortest text that reads back the same.
+std::string expression_text(const Domain& domain, const std::vector<Variable>& variables,
+                            const std::vector<Object>& objects, const Expression& e) {
+  auto operation = [&](const std::string& op) {
+    std::string text = "(" + op;
+    for (const Expression& child : e.children) text += " " + expression_text(domain, variables, objects, child);
+    return text + ")";
+  };
+  switch (e.kind) {
+    case Expression::Kind::Number: {
+      std::ostringstream number;
+      number << e.number;
+      return number.str();
+    }
+    case Expression::Kind::Function: {
+      std::string text = "(" + domain.functions.at(e.function).name;
+      for (const Term& t : e.arguments) {
+        text += " " + (t.is_variable() ? variables.at(t.index).name : objects.at(t.index).name);
+      }
+      return text + ")";
+    }
+    case Expression::Kind::Add: return operation("+");
+    case Expression::Kind::Subtract: return operation("-");
+    case Expression::Kind::Multiply: return operation("*");
+    case Expression::Kind::Divide: return operation("/");
+  }
+  return "?";
+}
+
+std::string cost_text(const Domain& domain, const Action& a) {
+  return a.cost ? expression_text(domain, a.variables, domain.constants, *a.cost) : "none";
+}
+
+std::string duration_text(const Domain& domain, const Action& a) {
+  return a.duration ? expression_text(domain, a.variables, domain.constants, *a.duration) : "none";
+}
+
+std::vector<std::string> actor_names(const Action& a) {
+  std::vector<std::string> names;
+  for (VariableIndex v : a.actors) names.push_back(a.variables.at(v).name);
+  return names;
+}
+
+TEST(HddlReader, ReadsAPlainDomainWithoutAnyHatpExtension) {
+  Domain domain = read_domain(features_domain, "features.hddl");
+  EXPECT_FALSE(domain.action_costs);
+  EXPECT_FALSE(domain.agent_type);
+  EXPECT_TRUE(domain.functions.empty());
+  EXPECT_TRUE(domain.function_index.empty());
+  EXPECT_TRUE(domain.rules.empty());
+  for (const Action& a : domain.actions) {
+    EXPECT_TRUE(a.actors.empty()) << a.name;
+    EXPECT_FALSE(a.cost) << a.name;
+    EXPECT_FALSE(a.duration) << a.name;
+  }
+  Domain transport = project_domain("transport-mini");
+  EXPECT_TRUE(project_problem("transport-mini", "p01", transport).function_values.empty());
+}
+
+TEST(HddlReader, SetsActionCostsFromTheRequirement) {
+  EXPECT_TRUE(table_setting().action_costs);
+  EXPECT_FALSE(project_domain("airbus").action_costs);
+}
+
+TEST(HddlReader, DeclaresFunctionsWithTypedParametersButNotTotalCost) {
+  Domain domain = table_setting();
+  ASSERT_EQ(domain.functions.size(), 2u);
+  EXPECT_EQ(domain.functions[0].name, "distance");
+  EXPECT_EQ(type_names(domain, domain.functions[0].parameter_types), (std::vector<std::string>{"place", "place"}));
+  EXPECT_EQ(domain.functions[0].location.line, 10u);
+  EXPECT_EQ(domain.functions[0].location.column, 16u);
+  EXPECT_EQ(domain.functions[1].name, "weight");  // `- number` may be left out
+  EXPECT_EQ(type_names(domain, domain.functions[1].parameter_types), std::vector<std::string>{"item"});
+  EXPECT_EQ(domain.find_function("weight"), FunctionId{1});
+  EXPECT_FALSE(domain.find_function("total-cost"));
+}
+
+TEST(HddlReader, RecognisesTheAgentTypeAndItsSubtypes) {
+  Domain domain = table_setting();
+  EXPECT_EQ(domain.agent_type, type(domain, "agent"));
+  EXPECT_TRUE(domain.is_subtype(type(domain, "human"), *domain.agent_type));
+  Domain airbus = project_domain("airbus");
+  EXPECT_EQ(airbus.agent_type, type(airbus, "agent"));
+}
+
+TEST(HddlReader, TakesTheFirstParameterOfAnAgentTypeAsTheActor) {
+  Domain domain = table_setting();
+  EXPECT_EQ(actor_names(action(domain, "move")), std::vector<std::string>{"?a"});
+  EXPECT_EQ(action(domain, "move").actors, std::vector<VariableIndex>{0});
+  EXPECT_EQ(action(domain, "wait").actors, std::vector<VariableIndex>{1});  // the first parameter is a place
+  Domain airbus = project_domain("airbus");
+  for (const Action& a : airbus.actions) EXPECT_EQ(actor_names(a), std::vector<std::string>{"?a"}) << a.name;
+}
+
+TEST(HddlReader, ReadsTheActorsOfAJointAction) {
+  Domain domain = table_setting();
+  EXPECT_EQ(action(domain, "handover").actors, (std::vector<VariableIndex>{0, 2}));
+  EXPECT_EQ(actor_names(action(domain, "handover")), (std::vector<std::string>{"?giver", "?receiver"}));
+}
+
+TEST(HddlReader, AcceptsActorsOfAnEitherTypeOfAgents) {
+  Domain domain = read_domain(R"((define (domain either-actors)
+      (:requirements :typing)
+      (:types robot human - agent item)
+      (:predicates (near ?x ?y - object))
+      (:action greet :parameters (?i - item ?x - (either robot human) ?y - agent) :actors (?x ?y)
+        :effect (near ?x ?y))))",
+                              "either.hddl");
+  EXPECT_EQ(action(domain, "greet").actors, (std::vector<VariableIndex>{1, 2}));
+}
+
+TEST(HddlReader, ReadsCostExpressionsAsTrees) {
+  Domain domain = table_setting();
+  EXPECT_EQ(cost_text(domain, action(domain, "move")), "(distance ?from ?to)");
+  EXPECT_EQ(cost_text(domain, action(domain, "take")), "(+ 1 (* 2 (weight ?i)))");
+  EXPECT_EQ(cost_text(domain, action(domain, "place")), "1");
+  EXPECT_EQ(cost_text(domain, action(domain, "handover")), "(- 3 (/ (weight ?i) 2))");
+  const Expression& take = *action(domain, "take").cost;
+  ASSERT_EQ(take.kind, Expression::Kind::Add);
+  ASSERT_EQ(take.children.size(), 2u);
+  EXPECT_EQ(take.children[0].kind, Expression::Kind::Number);
+  EXPECT_EQ(take.children[0].number, 1.0);
+  const Expression& weight = take.children[1].children.at(1);
+  EXPECT_EQ(weight.kind, Expression::Kind::Function);
+  EXPECT_EQ(weight.function, found(domain.find_function("weight"), "weight"));
+  EXPECT_EQ(weight.arguments, std::vector<Term>{Term::variable(1)});
+  EXPECT_EQ(take.location.line, 43u);
+  EXPECT_EQ(take.location.column, 41u);
+  // The cost is not an effect on the state.
+  EXPECT_EQ(printer(domain, action(domain, "place")).effects(action(domain, "place").effects),
+            (std::vector<std::string>{"(not (holding ?a ?i))", "(hand-empty ?a)", "(at ?i ?p)"}));
+}
+
+TEST(HddlReader, LeavesTheCostOfAnActionWithoutIncreaseEmpty) {
+  Domain domain = table_setting();
+  EXPECT_EQ(cost_text(domain, action(domain, "wait")), "none");
+  Domain airbus = project_domain("airbus");
+  for (const Action& a : airbus.actions) EXPECT_FALSE(a.cost) << a.name;
+}
+
+TEST(HddlReader, ReadsDurations) {
+  Domain domain = table_setting();
+  EXPECT_EQ(duration_text(domain, action(domain, "move")), "(/ (distance ?from ?to) 2)");
+  EXPECT_EQ(duration_text(domain, action(domain, "place")), "2.5");
+  EXPECT_EQ(duration_text(domain, action(domain, "wait")), "(- (distance ?p table))");  // negation, a constant
+  EXPECT_EQ(action(domain, "wait").duration->children.size(), 1u);
+  EXPECT_EQ(duration_text(domain, action(domain, "take")), "none");
+}
+
+TEST(HddlReader, ReadsEveryArithmeticOperation) {
+  Domain domain = read_domain(R"((define (domain arithmetic)
+      (:requirements :typing :action-costs)
+      (:types place)
+      (:constants depot - place)
+      (:predicates (at ?p - place))
+      (:functions (distance ?a ?b - place) (toll) - number)
+      (:action go :parameters (?from ?to - place)
+        :effect (and (at ?to) (increase (total-cost) (+ (* (distance ?from depot) 1.5 2) (- (toll)) (/ 7 2) (- 3 1) 3.)))
+        :duration 0)))",
+                              "arithmetic.hddl");
+  EXPECT_EQ(cost_text(domain, action(domain, "go")),
+            "(+ (* (distance ?from depot) 1.5 2) (- (toll)) (/ 7 2) (- 3 1) 3)");
+  EXPECT_EQ(duration_text(domain, action(domain, "go")), "0");
+  EXPECT_TRUE(domain.functions.at(1).parameter_types.empty());
+}
+
+TEST(HddlReader, ReadsAnUndesiredSequenceRule) {
+  Domain domain = table_setting();
+  ASSERT_EQ(domain.rules.size(), 4u);
+  const SocialRule& rule = domain.rules[0];  // declared first, before the actions it names
+  EXPECT_EQ(rule.name, "robot-places-human-takes");
+  EXPECT_EQ(rule.kind, SocialRule::Kind::UndesiredSequence);
+  EXPECT_EQ(rule.penalty, 10.0);
+  EXPECT_EQ(rule.location.line, 16u);
+  EXPECT_EQ(rule.location.column, 17u);
+  ASSERT_EQ(rule.parameter_count, 4u);
+  ASSERT_EQ(rule.parameters.size(), 4u);
+  std::vector<std::string> parameters;
+  for (const Variable& v : rule.parameters) parameters.push_back(v.name + " - " + domain.types[v.type].name);
+  EXPECT_EQ(parameters, (std::vector<std::string>{"?r - robot", "?h - human", "?i - item", "?p - place"}));
+  ASSERT_EQ(rule.sequence.size(), 2u);
+  EXPECT_EQ(domain.actions[rule.sequence[0].action].name, "place");
+  EXPECT_EQ(rule.sequence[0].arguments, (std::vector<Term>{Term::variable(0), Term::variable(2), Term::variable(3)}));
+  EXPECT_EQ(domain.actions[rule.sequence[1].action].name, "take");
+  EXPECT_EQ(rule.sequence[1].arguments, (std::vector<Term>{Term::variable(1), Term::variable(2), Term::variable(3)}));
+  EXPECT_EQ(rule.sequence[1].location.line, 20u);
+  EXPECT_EQ(rule.sequence[1].location.column, 33u);
+  EXPECT_EQ(Printer(domain, rule.parameters, domain.constants).formula(rule.condition), "(not (fragile ?i))");
+  EXPECT_TRUE(rule.agent_types.empty());
+}
+
+TEST(HddlReader, KeepsQuantifiedVariablesOfARuleConditionAfterItsParameters) {
+  Domain domain = read_domain(R"((define (domain quantified-rule)
+      (:requirements :typing :existential-preconditions)
+      (:types robot human - agent item)
+      (:predicates (holding ?a - agent ?i - item) (watching ?h - human ?r - robot))
+      (:action give :parameters (?a - agent ?i - item ?b - agent) :actors (?a ?b) :effect (holding ?b ?i))
+      (:action drop :parameters (?a - agent ?i - item) :effect (not (holding ?a ?i)))
+      (:social-rule drop-what-was-given
+        :KIND Undesired-Sequence
+        :penalty 3
+        :parameters (?r - robot ?h - human ?i - item)
+        :sequence ((give ?r ?i ?h) (drop ?h ?i))
+        :condition (exists (?w - human) (watching ?w ?r)))))",
+                              "quantified.hddl");
+  const SocialRule& rule = domain.rules.at(0);
+  EXPECT_EQ(rule.kind, SocialRule::Kind::UndesiredSequence);
+  EXPECT_EQ(rule.parameter_count, 3u);
+  ASSERT_EQ(rule.parameters.size(), 4u);
+  EXPECT_EQ(rule.parameters[3].name, "?w");
+  EXPECT_EQ(Printer(domain, rule.parameters, domain.constants).formula(rule.condition),
+            "(exists (?w - human) (watching ?w ?r))");
+}
+
+TEST(HddlReader, ReadsWastedTimeEffortBalanceAndCrossedLinksRules) {
+  Domain domain = table_setting();
+  ASSERT_EQ(domain.rules.size(), 4u);
+  const SocialRule& waits = domain.rules[1];
+  EXPECT_EQ(waits.name, "human-waits");
+  EXPECT_EQ(waits.kind, SocialRule::Kind::WastedTime);
+  EXPECT_EQ(waits.penalty, 0.5);
+  EXPECT_EQ(type_names(domain, waits.agent_types), std::vector<std::string>{"human"});
+  const SocialRule& balance = domain.rules[2];
+  EXPECT_EQ(balance.kind, SocialRule::Kind::EffortBalance);
+  EXPECT_EQ(balance.penalty, 2.0);
+  EXPECT_TRUE(balance.agent_types.empty());  // every agent
+  const SocialRule& links = domain.rules[3];
+  EXPECT_EQ(links.kind, SocialRule::Kind::CrossedLinks);
+  EXPECT_EQ(links.penalty, 1.0);
+  for (const SocialRule* rule : {&waits, &balance, &links}) {
+    EXPECT_TRUE(rule->parameters.empty()) << rule->name;
+    EXPECT_TRUE(rule->sequence.empty()) << rule->name;
+    EXPECT_EQ(rule->condition.kind, Formula::Kind::True) << rule->name;
+  }
 }
 
 // ---- the IPC benchmarks -------------------------------------------------------------------------------------
