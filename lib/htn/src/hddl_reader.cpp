@@ -1291,6 +1291,7 @@ class ProblemReader : public Reader {
     }
     if (!has_domain) fail(define.items[1], "the problem does not name its domain: expected '(:domain NAME)'");
     terms_.problem_objects_ = &problem_.object_index;
+    terms_.object_list_ = &problem_.objects;
     if (init != nullptr) read_init(*init);
     if (htn != nullptr) read_htn(*htn);
     if (goal != nullptr) {
@@ -1335,7 +1336,10 @@ class ProblemReader : public Reader {
     for (std::size_t i = 1; i < section.items.size(); ++i) {
       const SExpr& fact = expect_list(section.items[i], "a fact '(predicate objects...)'");
       if (fact.items.empty()) fail(fact, "expected a fact '(predicate objects...)'");
-      if (is_keyword(fact.items[0], "=")) fail(fact.items[0], "numeric fluents in ':init' are not supported");
+      if (is_keyword(fact.items[0], "=")) {
+        function_value(scope, fact);
+        continue;
+      }
       if (is_keyword(fact.items[0], "not")) {
         fail(fact.items[0],
              "':init' lists only the facts that hold: leave out '(not ...)', a fact not listed is false");
@@ -1345,6 +1349,44 @@ class ProblemReader : public Reader {
       for (const Term& t : a.arguments) ground.arguments.push_back(t.index);
       problem_.init.push_back(std::move(ground));
     }
+  }
+
+  // `(= (f a b) 3.5)` in :init; `(= (total-cost) 0)` is accepted and ignored, every plan's cost starting at 0.
+  void function_value(const auto& scope, const SExpr& fact) {
+    if (fact.items.size() != 3 || !fact.items[1].is_list || fact.items[1].items.empty()) {
+      fail(fact, "expected a function value '(= (function objects...) NUMBER)'");
+    }
+    const SExpr& target = fact.items[1];
+    const SExpr& value = fact.items[2];
+    bool total_cost = is_keyword(target.items[0], "total-cost");
+    if (total_cost && target.items.size() != 1) fail(target.items[1], "'total-cost' takes no arguments");
+    std::optional<std::pair<FunctionId, std::vector<Term>>> term;
+    if (!total_cost) term = terms_.function_term(scope, target);
+    std::optional<double> amount = number(value);
+    if (!amount) {
+      fail(value, fmt::format("expected a number as the value of '{}', found '{}'", text_of(target),
+                              value.is_list ? std::string("(...)") : std::string(value.text)));
+    }
+    if (total_cost) return;
+    FunctionValue result{term->first, {}, *amount, where(fact)};
+    for (const Term& t : term->second) result.arguments.push_back(t.index);
+    auto [first, is_new] =
+        value_index_.emplace(std::make_pair(result.function, result.arguments), problem_.function_values.size());
+    if (!is_new) {
+      throw core::InputError(
+          core::Diagnostic{where(fact),
+                           fmt::format("the value of '{}' is given twice", text_of(target)),
+                           {{problem_.function_values[first->second].location, "first given here"}}});
+    }
+    problem_.function_values.push_back(std::move(result));
+  }
+
+  // `(f a b)` as written, for messages.
+  static std::string text_of(const SExpr& e) {
+    if (e.is_atom()) return std::string(e.text);
+    std::string text = "(";
+    for (std::size_t i = 0; i < e.items.size(); ++i) text += (i == 0 ? "" : " ") + text_of(e.items[i]);
+    return text + ")";
   }
 
   void read_htn(const SExpr& section) {
@@ -1374,6 +1416,7 @@ class ProblemReader : public Reader {
   const Domain& domain_;
   Problem& problem_;
   DomainReader terms_;
+  std::map<std::pair<FunctionId, std::vector<ObjectId>>, std::size_t> value_index_;
 };
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -801,6 +802,30 @@ TEST(HddlReader, ReadsWastedTimeEffortBalanceAndCrossedLinksRules) {
     EXPECT_TRUE(rule->sequence.empty()) << rule->name;
     EXPECT_EQ(rule->condition.kind, Formula::Kind::True) << rule->name;
   }
+}
+
+TEST(HddlReader, ReadsFunctionValuesAndIgnoresTheInitialTotalCost) {
+  Domain domain = table_setting();
+  Problem problem = read_problem_file(test::source_path("tests/data/htn/table-setting-p1.hddl"), domain);
+  FunctionId distance = found(domain.find_function("distance"), "distance");
+  FunctionId weight = found(domain.find_function("weight"), "weight");
+  ObjectId kitchen = found(problem.find_object("kitchen"), "kitchen");
+  ObjectId table = found(problem.find_object("table"), "table");  // a domain constant
+  ObjectId cup = found(problem.find_object("cup"), "cup");
+  ObjectId plate = found(problem.find_object("plate"), "plate");
+  ASSERT_EQ(problem.function_values.size(), 4u);
+  auto value = [&](std::size_t i) {
+    const FunctionValue& v = problem.function_values[i];
+    return std::make_tuple(v.function, v.arguments, v.value);
+  };
+  using Value = std::tuple<FunctionId, std::vector<ObjectId>, double>;
+  EXPECT_EQ(value(0), (Value{distance, {kitchen, table}, 4.5}));
+  EXPECT_EQ(value(1), (Value{distance, {table, kitchen}, 4.5}));
+  EXPECT_EQ(value(2), (Value{weight, {cup}, 0.25}));
+  EXPECT_EQ(value(3), (Value{weight, {plate}, 1.0}));
+  EXPECT_EQ(problem.function_values[2].location.line, 9u);
+  EXPECT_EQ(problem.function_values[2].location.column, 10u);
+  EXPECT_EQ(problem.init.size(), 7u);  // the values are not facts
 }
 
 // ---- the IPC benchmarks -------------------------------------------------------------------------------------

@@ -7,9 +7,9 @@
 /// `:subtasks`/`:tasks` with `:ordering`, the `:htn` section and an optional `:goal`. Keywords are matched
 /// without regard to case; names are kept exactly as written.
 ///
-/// It also reads the HATP extensions (man/saphari-formats.5): `:action-costs`, static `:functions`, the type
-/// `agent` and an action's `:actors`, `(increase (total-cost) EXPR)` as an action's cost, `:duration EXPR`, and
-/// `(:social-rule ...)` sections.
+/// It also reads the HATP extensions (man/saphari-formats.5): `:action-costs`, static `:functions` and their
+/// values `(= (f a b) 3.5)` in `:init`, the type `agent` and an action's `:actors`, `(increase (total-cost) EXPR)`
+/// as an action's cost, `:duration EXPR`, and `(:social-rule ...)` sections.
 ///
 /// Every error throws core::InputError with the file, line and column of the offending token, e.g.
 /// `p01.hddl:12:5: error: unknown object 'truck9'`.
