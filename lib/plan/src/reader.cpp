@@ -7,6 +7,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "saphari/core/atomic_file.hpp"
 #include "saphari/core/file_header.hpp"
@@ -105,6 +106,25 @@ std::optional<StepId> parse_id(std::string_view text) {
   return static_cast<StepId>(value);
 }
 
+// A decimal number as the plan files write it ("2.5", "-1", "3"); no exponents, no inf or nan.
+std::optional<double> parse_number(std::string_view text) {
+  if (text.empty() || text.size() > 40) return std::nullopt;
+  std::size_t digits = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    char c = text[i];
+    if (c >= '0' && c <= '9') {
+      ++digits;
+    } else if (!(c == '.' || (c == '-' && i == 0))) {
+      return std::nullopt;
+    }
+  }
+  if (digits == 0) return std::nullopt;
+  double value = 0;
+  auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size()) return std::nullopt;
+  return value;
+}
+
 // Shows a word of the input in a message; bytes that would garble a terminal are escaped.
 std::string shown(std::string_view text) {
   std::string result;
@@ -180,6 +200,7 @@ class LineReader {
       core::FileHeader parsed =
           core::parse_header_line(lines_[0].text, plan_format, plan_format_version, where(lines_[0], 1));
       plan_.seed = parsed.seed;
+      version_ = parsed.format_version;
       header = 0;
     }
     if (header) {
@@ -222,13 +243,119 @@ class LineReader {
 
   // A name in a version 1 line; a `key=value` word is an attribute of a later version.
   std::string name(const Line& line, const Word& word, std::string_view what) const {
-    if (native_ && word.text.find('=') != std::string_view::npos && word.text.front() != '=') {
+    if (native_ && version_ < 2 && word.text.find('=') != std::string_view::npos && word.text.front() != '=') {
       std::string_view key = word.text.substr(0, word.text.find('='));
       fail(where(line, word),
            fmt::format("unknown {} attribute '{}': a version 1 plan has no attributes", what, shown(key)));
     }
     if (!is_plan_name(word.text)) fail(where(line, word), fmt::format("expected a name, found '{}'", shown(word.text)));
     return std::string(word.text);
+  }
+
+  bool is_attribute(const Word& word) const {
+    return native_ && version_ >= 2 && word.text.find('=') != std::string_view::npos;
+  }
+
+  double number(const Line& line, const Word& word, std::string_view text) const {
+    std::optional<double> value = parse_number(text);
+    if (!value) fail(where(line, word), fmt::format("expected a number, found '{}'", shown(text)));
+    return *value;
+  }
+
+  // `actors=a,b cost=1 duration=2 start=0 end=2 after=3,4`, each at most once.
+  void read_attribute(const Line& line, const Word& word, Action& action) {
+    std::size_t equals = word.text.find('=');
+    if (equals == std::string_view::npos) {
+      fail(where(line, word),
+           fmt::format("expected 'key=value' after an action's attributes, found '{}'", shown(word.text)));
+    }
+    std::string_view key = word.text.substr(0, equals);
+    std::string_view value = word.text.substr(equals + 1);
+    auto items = [&] {
+      std::vector<std::string_view> parts;
+      for (std::size_t from = 0;;) {
+        std::size_t comma = value.find(',', from);
+        parts.push_back(value.substr(from, comma == std::string_view::npos ? value.npos : comma - from));
+        if (comma == std::string_view::npos) return parts;
+        from = comma + 1;
+      }
+    };
+    plan_.annotated = true;
+    if (key == "actors") {
+      for (std::string_view part : items()) {
+        if (!is_plan_name(part))
+          fail(where(line, word), fmt::format("expected an agent name, found '{}'", shown(part)));
+        action.actors.emplace_back(part);
+      }
+    } else if (key == "after") {
+      for (std::string_view part : items()) {
+        std::optional<StepId> id = parse_id(part);
+        if (!id) fail(where(line, word), fmt::format("{}, found '{}'", id_expected, shown(part)));
+        action.after.push_back(*id);
+        links_.push_back({*id, where(line, word)});
+      }
+    } else if (key == "cost") {
+      action.cost = number(line, word, value);
+    } else if (key == "duration") {
+      action.duration = number(line, word, value);
+    } else if (key == "start") {
+      action.start = number(line, word, value);
+    } else if (key == "end") {
+      action.end = number(line, word, value);
+    } else {
+      fail(where(line, word), fmt::format("unknown action attribute '{}' (expected actors, cost, duration, start, "
+                                          "end or after)",
+                                          shown(key)));
+    }
+  }
+
+  // The version 2 lines of an annotated plan: `cost`, `action-cost`, `penalty`, `makespan`, `optimality`,
+  // `stream`. False for another keyword.
+  bool read_annotation(const Line& line, const std::vector<Word>& words) {
+    std::string_view keyword = words[0].text;
+    if (version_ < 2) return false;
+    auto one_number = [&](double& into) {
+      if (words.size() != 2)
+        fail(words.size() < 2 ? end_of(line) : where(line, words[2]), fmt::format("expected '{} NUMBER'", keyword));
+      into = number(line, words[1], words[1].text);
+    };
+    if (keyword == "cost") {
+      one_number(plan_.cost);
+    } else if (keyword == "action-cost") {
+      one_number(plan_.action_cost);
+    } else if (keyword == "makespan") {
+      one_number(plan_.makespan);
+    } else if (keyword == "penalty") {
+      if (words.size() != 3)
+        fail(words.size() < 3 ? end_of(line) : where(line, words[3]), "expected 'penalty RULE NUMBER'");
+      plan_.penalties.push_back({name(line, words[1], "penalty"), number(line, words[2], words[2].text)});
+    } else if (keyword == "optimality") {
+      if (words.size() < 2) fail(end_of(line), "expected 'optimality proven' or why it is not");
+      std::string_view text = trim(line.text);
+      plan_.optimality = std::string(trim(text.substr(std::string_view("optimality").size())));
+    } else if (keyword == "stream") {
+      if (words.size() < 2) fail(end_of(line), "expected 'stream AGENT IDS...'");
+      Stream stream;
+      stream.agent = name(line, words[1], "stream");
+      for (std::size_t i = 2; i < words.size(); ++i) {
+        stream.actions.push_back(id(line, words[i]));
+        links_.push_back({stream.actions.back(), where(line, words[i])});
+      }
+      plan_.streams.push_back(std::move(stream));
+    } else {
+      return false;
+    }
+    plan_.annotated = true;
+    return true;
+  }
+
+  // Every id named by a stream or a link is an action of the plan.
+  void check_annotation_ids() const {
+    std::unordered_set<StepId> actions;
+    for (const Action& a : plan_.actions) actions.insert(a.id);
+    for (const auto& [id, location] : links_) {
+      if (!actions.contains(id)) fail(location, fmt::format("{} is not the id of an action of the plan", id));
+    }
   }
 
   void read_root(const Line& line, const std::vector<Word>& words) {
@@ -251,7 +378,9 @@ class LineReader {
     action.id = id(line, words[first]);
     action.location = where(line, words[0]);
     action.name = name(line, words[first + 1], "action");
-    for (std::size_t i = first + 2; i < words.size(); ++i) action.arguments.push_back(name(line, words[i], "action"));
+    std::size_t i = first + 2;
+    for (; i < words.size() && !is_attribute(words[i]); ++i) action.arguments.push_back(name(line, words[i], "action"));
+    for (; i < words.size(); ++i) read_attribute(line, words[i], action);
     ids_.define(action.id, where(line, words[first]));
     plan_.actions.push_back(std::move(action));
   }
@@ -319,13 +448,14 @@ class LineReader {
           fail(where(line, words[1]), fmt::format("expected a number of actions, found '{}'", shown(words[1].text)));
         length = *value;
         length_word = words[1];
-      } else {
+      } else if (!read_annotation(line, words)) {
         fail(where(line, words[0]), fmt::format("expected 'action', 'task' or 'root' (or 'domain', 'problem', "
                                                 "'length'), found '{}'",
                                                 shown(keyword)));
       }
     }
     if (root_line_ == nullptr) fail(end_of_text(), "the plan has no 'root' line");
+    check_annotation_ids();
     if (length_line != nullptr && length != plan_.actions.size()) {
       fail(where(*length_line, length_word), fmt::format("length {} does not match the {} action line{}", length,
                                                          plan_.actions.size(), plan_.actions.size() == 1 ? "" : "s"));
@@ -379,6 +509,8 @@ class LineReader {
   IdRegistry ids_;
   const Line* root_line_ = nullptr;
   bool native_ = false;
+  int version_ = 1;
+  std::vector<std::pair<StepId, core::SourceLocation>> links_;  // ids named by streams and `after`
 };
 
 // ---- JSON ---------------------------------------------------------------------------------------------
@@ -520,6 +652,7 @@ class JsonReader {
     }
     top.check_keys({"format", "version", "tool", "tool_version", "seed", "domain", "problem", "actions", "root",
                     "decompositions"});
+    top.allow_keys({"cost", "action_cost", "penalties", "makespan", "optimality", "streams"});
     top.check_unknown_keys();
     if (!top.get("tool").is_string()) fail(top.place("tool"), "'tool' must be a string");
     if (!top.get("tool_version").is_string()) fail(top.place("tool_version"), "'tool_version' must be a string");
@@ -538,11 +671,18 @@ class JsonReader {
       if (!actions[i].is_object()) fail(place.value, "an action must be an object {\"id\", \"name\", \"arguments\"}");
       Object entry(*this, actions[i], place);
       entry.check_keys({"id", "name", "arguments"});
+      entry.allow_keys({"actors", "cost", "duration", "start", "end", "after"});
       entry.check_unknown_keys();
       Action action;
       action.id = id(entry.get("id"), entry.place("id"));
       action.name = name(entry.get("name"), entry.place("name"));
       action.arguments = names(entry.get("arguments"), entry.place_of("arguments"));
+      if (entry.has("actors")) action.actors = names(entry.get("actors"), entry.place_of("actors"));
+      for (auto [key, field] : {std::pair{"cost", &Action::cost}, std::pair{"duration", &Action::duration},
+                                std::pair{"start", &Action::start}, std::pair{"end", &Action::end}}) {
+        if (entry.has(key)) action.*field = number(entry.get(key), entry.place(key));
+      }
+      if (entry.has("after")) action.after = plain_ids(entry.get("after"), entry.place_of("after"));
       action.location = where(place.value);
       ids.define(action.id, where(entry.place("id")));
       plan.actions.push_back(std::move(action));
@@ -575,11 +715,86 @@ class JsonReader {
       plan.decompositions.push_back(std::move(d));
     }
     ids.check_uses();
+    read_annotations(top, plan);
     return plan;
   }
 
  private:
   using Json = nlohmann::ordered_json;
+
+  double number(const Json& value, std::size_t place) const {
+    if (!value.is_number()) fail(place, "expected a number");
+    return value.get<double>();
+  }
+
+  std::vector<StepId> plain_ids(const Json& value, const JsonPlace& place) const {
+    if (!value.is_array()) fail(place.value, "expected an array of ids");
+    std::vector<StepId> result;
+    for (std::size_t i = 0; i < value.size(); ++i) result.push_back(id(value[i], item(place, i).value));
+    return result;
+  }
+
+  template <typename Object>
+  void read_annotations(const Object& top, Plan& plan) const {
+    bool any = false;
+    for (auto [key, field] : {std::pair{"cost", &Plan::cost}, std::pair{"action_cost", &Plan::action_cost},
+                              std::pair{"makespan", &Plan::makespan}}) {
+      if (!top.has(key)) continue;
+      plan.*field = number(top.get(key), top.place(key));
+      any = true;
+    }
+    if (top.has("optimality")) {
+      if (!top.get("optimality").is_string()) fail(top.place("optimality"), "'optimality' must be a string");
+      plan.optimality = top.get("optimality").template get<std::string>();
+      any = true;
+    }
+    if (top.has("penalties")) {
+      const Json& list = top.get("penalties");
+      const JsonPlace& place = top.place_of("penalties");
+      if (!list.is_array()) fail(place.value, "'penalties' must be an array");
+      for (std::size_t i = 0; i < list.size(); ++i) {
+        if (!list[i].is_object()) fail(item(place, i).value, "a penalty must be an object {\"rule\", \"penalty\"}");
+        Object entry(*this, list[i], item(place, i));
+        entry.check_keys({"rule", "penalty"});
+        entry.check_unknown_keys();
+        plan.penalties.push_back(
+            {name(entry.get("rule"), entry.place("rule")), number(entry.get("penalty"), entry.place("penalty"))});
+      }
+      any = true;
+    }
+    std::unordered_set<StepId> actions;
+    for (const Action& a : plan.actions) actions.insert(a.id);
+    if (top.has("streams")) {
+      const Json& list = top.get("streams");
+      const JsonPlace& place = top.place_of("streams");
+      if (!list.is_array()) fail(place.value, "'streams' must be an array");
+      for (std::size_t i = 0; i < list.size(); ++i) {
+        if (!list[i].is_object()) fail(item(place, i).value, "a stream must be an object {\"agent\", \"actions\"}");
+        Object entry(*this, list[i], item(place, i));
+        entry.check_keys({"agent", "actions"});
+        entry.check_unknown_keys();
+        Stream stream{name(entry.get("agent"), entry.place("agent")),
+                      plain_ids(entry.get("actions"), entry.place_of("actions"))};
+        for (std::size_t k = 0; k < stream.actions.size(); ++k) {
+          if (!actions.contains(stream.actions[k])) {
+            fail(item(entry.place_of("actions"), k).value,
+                 fmt::format("{} is not the id of an action of the plan", stream.actions[k]));
+          }
+        }
+        plan.streams.push_back(std::move(stream));
+      }
+      any = true;
+    }
+    for (const Action& a : plan.actions) {
+      for (StepId id : a.after) {
+        if (!actions.contains(id)) {
+          throw core::InputError(a.location,
+                                 fmt::format("action {} waits for {}, which is not an action of the plan", a.id, id));
+        }
+      }
+    }
+    plan.annotated = any;
+  }
 
   // An object with the places of its members, checked for duplicate, missing and unknown keys.
   class Object {
@@ -604,6 +819,10 @@ class JsonReader {
         if (!value_.contains(std::string(key))) reader_.fail(place_.value, fmt::format("missing key '{}'", key));
       }
     }
+
+    /// Keys that may be there (the version 2 annotations); `has` tells whether one is.
+    void allow_keys(std::initializer_list<std::string_view> keys) { known_.insert(known_.end(), keys); }
+    bool has(std::string_view key) const { return value_.contains(std::string(key)); }
 
     void check_unknown_keys() const {
       for (const JsonPlace& member : place_.items) {

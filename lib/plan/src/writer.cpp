@@ -29,7 +29,9 @@ void check_names(const Plan& plan) {
   for (const Action& action : plan.actions) {
     check_name(action.name, "action name");
     for (const std::string& argument : action.arguments) check_name(argument, "argument");
+    for (const std::string& actor : action.actors) check_name(actor, "actor");
   }
+  for (const RulePenalty& p : plan.penalties) check_name(p.rule, "rule name");
   for (const Decomposition& d : plan.decompositions) {
     check_name(d.task, "task name");
     check_name(d.method, "method name");
@@ -54,6 +56,27 @@ std::string action_body(const Action& action) {
   return line;
 }
 
+std::string joined(const std::vector<std::string>& words) {
+  std::string text;
+  for (const std::string& w : words) text += (text.empty() ? "" : ",") + w;
+  return text;
+}
+
+std::string joined(const std::vector<StepId>& ids) {
+  std::string text;
+  for (StepId id : ids) text += fmt::format("{}{}", text.empty() ? "" : ",", id);
+  return text;
+}
+
+std::string annotated_action(const Action& action) {
+  std::string line = action_body(action);
+  if (!action.actors.empty()) line += " actors=" + joined(action.actors);
+  line += fmt::format(" cost={} duration={} start={} end={}", format_number(action.cost),
+                      format_number(action.duration), format_number(action.start), format_number(action.end));
+  if (!action.after.empty()) line += " after=" + joined(action.after);
+  return line;
+}
+
 std::string decomposition_body(const Decomposition& d) {
   std::string line = fmt::format("{} {}", d.id, d.task);
   append_words(line, d.arguments);
@@ -74,7 +97,21 @@ void write_native(std::ostream& out, const Plan& plan) {
   if (!plan.domain.empty()) text += "domain " + plan.domain + '\n';
   if (!plan.problem.empty()) text += "problem " + plan.problem + '\n';
   text += fmt::format("length {}\n", plan.actions.size());
-  for (const Action& action : plan.actions) text += "action " + action_body(action) + '\n';
+  if (plan.annotated) {
+    text += "cost " + format_number(plan.cost) + '\n';
+    text += "action-cost " + format_number(plan.action_cost) + '\n';
+    for (const RulePenalty& p : plan.penalties) text += "penalty " + p.rule + ' ' + format_number(p.penalty) + '\n';
+    text += "makespan " + format_number(plan.makespan) + '\n';
+    if (!plan.optimality.empty()) text += "optimality " + plan.optimality + '\n';
+    for (const Stream& stream : plan.streams) {
+      text += "stream " + stream.agent;
+      append_ids(text, stream.actions);
+      text += '\n';
+    }
+  }
+  for (const Action& action : plan.actions) {
+    text += "action " + (plan.annotated ? annotated_action(action) : action_body(action)) + '\n';
+  }
   text += root_line(plan) + '\n';
   for (const Decomposition& d : plan.decompositions) text += "task " + decomposition_body(d) + '\n';
   out << text;
@@ -99,12 +136,32 @@ void write_json(std::ostream& out, const Plan& plan) {
   document["seed"] = plan.seed;
   document["domain"] = plan.domain;
   document["problem"] = plan.problem;
+  if (plan.annotated) {
+    document["cost"] = plan.cost;
+    document["action_cost"] = plan.action_cost;
+    ordered_json penalties = ordered_json::array();
+    for (const RulePenalty& p : plan.penalties) penalties.push_back({{"rule", p.rule}, {"penalty", p.penalty}});
+    document["penalties"] = std::move(penalties);
+    document["makespan"] = plan.makespan;
+    if (!plan.optimality.empty()) document["optimality"] = plan.optimality;
+    ordered_json streams = ordered_json::array();
+    for (const Stream& stream : plan.streams) streams.push_back({{"agent", stream.agent}, {"actions", stream.actions}});
+    document["streams"] = std::move(streams);
+  }
   ordered_json actions = ordered_json::array();
   for (const Action& action : plan.actions) {
     ordered_json entry;
     entry["id"] = action.id;
     entry["name"] = action.name;
     entry["arguments"] = action.arguments;
+    if (plan.annotated) {
+      entry["actors"] = action.actors;
+      entry["cost"] = action.cost;
+      entry["duration"] = action.duration;
+      entry["start"] = action.start;
+      entry["end"] = action.end;
+      entry["after"] = action.after;
+    }
     actions.push_back(std::move(entry));
   }
   document["actions"] = std::move(actions);
@@ -130,6 +187,14 @@ void write_json(std::ostream& out, const Plan& plan) {
 }
 
 }  // namespace
+
+std::string format_number(double value) {
+  if (value == 0) return "0";  // also -0
+  std::string text = fmt::format("{:.6f}", value);
+  while (text.back() == '0') text.pop_back();
+  if (text.back() == '.') text.pop_back();
+  return text == "-0" ? "0" : text;
+}
 
 std::string_view plan_format_name(PlanFormat format) {
   switch (format) {

@@ -82,7 +82,7 @@ TEST_F(HatpPlanCli, WritesAPlanAndExitsWith0) {
   EXPECT_EQ(run.status, 0) << run.err;
   EXPECT_EQ(run.err, "");
   std::string plan = read_file(scratch("p1.plan"));
-  EXPECT_EQ(plan.rfind(";; saphari-plan 1 hatp-plan ", 0), 0u);
+  EXPECT_EQ(plan.rfind(";; saphari-plan 2 hatp-plan ", 0), 0u);
   EXPECT_NE(plan.find("\naction 0 "), std::string::npos);
 }
 

@@ -194,9 +194,9 @@ TEST(PlanReader, RefusesActionAttributesInVersionOne) {
 }
 
 TEST(PlanReader, RefusesANewerVersionAndAnotherFormat) {
-  EXPECT_EQ(error_of(";; saphari-plan 2 hatp-plan 9.0.0 seed=0\nroot\n"),
-            "p.plan:1:1: error: unsupported saphari-plan format version 2 (this saphari " +
-                std::string(core::saphari_version()) + " reads versions 1 to 1)");
+  EXPECT_EQ(error_of(";; saphari-plan 3 hatp-plan 9.0.0 seed=0\nroot\n"),
+            "p.plan:1:1: error: unsupported saphari-plan format version 3 (this saphari " +
+                std::string(core::saphari_version()) + " reads versions 1 to 2)");
   EXPECT_EQ(error_of(";; saphari-trace 1 wm-run 0.1.0 seed=0\n"),
             "p.plan:1:1: error: this is a 'saphari-trace' file, expected 'saphari-plan'");
 }
@@ -292,8 +292,8 @@ TEST(PlanReader, ReportsTheLineAndColumnOfAnUnknownSubtaskIdInJson) {
 TEST(PlanReader, ReportsJsonKeysThatAreMissingUnknownOrTwice) {
   EXPECT_EQ(error_of(json_plan(R"([{"id": 0, "name": "noop"}])"), "p.json"),
             "p.json:9:15: error: missing key 'arguments'");
-  EXPECT_EQ(error_of(json_plan(R"([{"id": 0, "name": "noop", "arguments": [], "cost": 3}])"), "p.json"),
-            "p.json:9:58: error: unknown key 'cost'");
+  EXPECT_EQ(error_of(json_plan(R"([{"id": 0, "name": "noop", "arguments": [], "price": 3}])"), "p.json"),
+            "p.json:9:58: error: unknown key 'price'");
   EXPECT_EQ(error_of(json_plan(R"([{"id": 0, "name": "noop", "name": "x", "arguments": []}])"), "p.json"),
             "p.json:9:41: error: duplicate key 'name'\np.json:9:25: note: first given here");
 }
@@ -311,9 +311,9 @@ TEST(PlanReader, ReportsJsonValuesOfTheWrongKind) {
 
 TEST(PlanReader, RefusesAJsonPlanOfANewerVersion) {
   std::string text = json_plan("[]");
-  text.replace(text.find("\"version\": 1"), 12, "\"version\": 2");
-  EXPECT_EQ(error_of(text, "p.json"), "p.json:3:14: error: unsupported saphari-plan format version 2 (this saphari " +
-                                          std::string(core::saphari_version()) + " reads versions 1 to 1)");
+  text.replace(text.find("\"version\": 1"), 12, "\"version\": 3");
+  EXPECT_EQ(error_of(text, "p.json"), "p.json:3:14: error: unsupported saphari-plan format version 3 (this saphari " +
+                                          std::string(core::saphari_version()) + " reads versions 1 to 2)");
 }
 
 TEST(PlanReader, RefusesJsonOfAnotherFormat) {

@@ -26,7 +26,7 @@ Plan small_plan() {
 }
 
 TEST(PlanWriter, WritesTheNativeFormatLineByLine) {
-  EXPECT_EQ(plan_to_string(small_plan(), PlanFormat::Native), ";; saphari-plan 1 hatp-plan " + version() +
+  EXPECT_EQ(plan_to_string(small_plan(), PlanFormat::Native), ";; saphari-plan 2 hatp-plan " + version() +
                                                                   " seed=42\n"
                                                                   "domain transport\n"
                                                                   "problem p01\n"
@@ -38,7 +38,7 @@ TEST(PlanWriter, WritesTheNativeFormatLineByLine) {
 }
 
 TEST(PlanWriter, WritesTheIpcBlockAfterTheHeader) {
-  EXPECT_EQ(plan_to_string(small_plan(), PlanFormat::Ipc), ";; saphari-plan 1 hatp-plan " + version() +
+  EXPECT_EQ(plan_to_string(small_plan(), PlanFormat::Ipc), ";; saphari-plan 2 hatp-plan " + version() +
                                                                " seed=42\n"
                                                                "==>\n"
                                                                "0 drive truck-0 city-loc-1 city-loc-0\n"
@@ -52,7 +52,7 @@ TEST(PlanWriter, WritesJsonWithTheHeaderFieldsFirstAndKeysInAFixedOrder) {
   EXPECT_EQ(plan_to_string(small_plan(), PlanFormat::Json),
             "{\n"
             "  \"format\": \"saphari-plan\",\n"
-            "  \"version\": 1,\n"
+            "  \"version\": 2,\n"
             "  \"tool\": \"hatp-plan\",\n"
             "  \"tool_version\": \"" +
                 version() +
@@ -104,13 +104,13 @@ TEST(PlanWriter, WritesAnEmptyPlanWithABareRootLine) {
   Plan plan;
   plan.root = {0};
   plan.decompositions = {{0, "task1", {}, "donothing", {}, {}}};
-  EXPECT_EQ(plan_to_string(plan, PlanFormat::Native), ";; saphari-plan 1 hatp-plan " + version() +
+  EXPECT_EQ(plan_to_string(plan, PlanFormat::Native), ";; saphari-plan 2 hatp-plan " + version() +
                                                           " seed=0\n"
                                                           "length 0\n"
                                                           "root 0\n"
                                                           "task 0 task1 -> donothing\n");
   EXPECT_EQ(plan_to_string(Plan{}, PlanFormat::Ipc),
-            ";; saphari-plan 1 hatp-plan " + version() + " seed=0\n==>\nroot\n<==\n");
+            ";; saphari-plan 2 hatp-plan " + version() + " seed=0\n==>\nroot\n<==\n");
 }
 
 TEST(PlanWriter, WritesEmptyNamesAndListsInJson) {

@@ -29,7 +29,26 @@ struct Action {
   StepId id = 0;
   std::string name;
   std::vector<std::string> arguments;
-  core::SourceLocation location;  ///< where the reader found it; empty for a plan built in memory
+  // The HATP annotations (plan/streams.hpp computes them; meaningful when Plan::annotated):
+  std::vector<std::string> actors{};  ///< the agents doing it: its streams (two for a joint action)
+  double cost = 1;
+  double duration = 1;
+  double start = 0;  ///< in the earliest schedule
+  double end = 1;
+  std::vector<StepId> after{};      ///< cross-stream links: the other agents' actions it waits for, by id, ascending
+  core::SourceLocation location{};  ///< where the reader found it; empty for a plan built in memory
+};
+
+/// What one social rule costs the plan.
+struct RulePenalty {
+  std::string rule;
+  double penalty = 0;  ///< the rule's penalty times its measure (violations, waiting time, imbalance, links)
+};
+
+/// One agent's action stream: the ids of the actions it takes part in, in execution order.
+struct Stream {
+  std::string agent;
+  std::vector<StepId> actions;
 };
 
 /// One abstract task of the decomposition and how it was refined.
@@ -49,6 +68,17 @@ struct Plan {
   std::vector<StepId> root;     ///< the initial task network's tasks, in execution order
   std::vector<Decomposition> decompositions;
   std::uint64_t seed = 0;  ///< written in the header
+
+  // The HATP annotations, for a domain with agents, costs, durations or social rules:
+  bool annotated = false;
+  std::vector<Stream> streams;         ///< one per agent of the problem, in the problem's order
+  double action_cost = 0;              ///< the sum of the action costs
+  std::vector<RulePenalty> penalties;  ///< one per social rule of the domain, in its order
+  double cost = 0;                     ///< action_cost plus the penalties
+  double makespan = 0;                 ///< the end of the earliest schedule
+  /// How the search ended: empty when it took the first plan; "proven" when it proved this plan of least cost;
+  /// otherwise why it stopped before (e.g. "stopped by the time limit").
+  std::string optimality;
 
   std::string file;                    ///< the file it was read from; empty for a plan built in memory
   core::SourceLocation root_location;  ///< where the reader found `root`
