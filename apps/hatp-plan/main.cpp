@@ -25,6 +25,9 @@ int main(int argc, char** argv) {
   std::string search = "portfolio";
   app.add_option("--search", search, "search: both interleaved, or one alone")
       ->check(CLI::IsMember({"portfolio", "depth-first", "best-first", "lifted"}));
+  std::string mode = "first";
+  app.add_option("--mode", mode, "first plan, optimal (proven least cost) or anytime (better plans until a limit)")
+      ->check(CLI::IsMember({"first", "optimal", "anytime"}));
   app.add_option("--timeout", options.planner.timeout_seconds, "stop after this many seconds (0: no limit)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--max-nodes", options.planner.max_nodes, "stop after expanding this many nodes (0: no limit)");
@@ -47,6 +50,9 @@ int main(int argc, char** argv) {
                              : search == "best-first" ? hatp::SearchStrategy::BestFirst
                              : search == "lifted"     ? hatp::SearchStrategy::Lifted
                                                       : hatp::SearchStrategy::Portfolio;
+  options.planner.mode = mode == "optimal"   ? hatp::SearchMode::Optimal
+                         : mode == "anytime" ? hatp::SearchMode::Anytime
+                                             : hatp::SearchMode::First;
   options.planner.memory_bytes = static_cast<std::size_t>(memory_mib * 1024 * 1024);
   options.verbosity = quiet ? -1 : verbose ? 1 : 0;
   core::install_stop_signal_handlers();

@@ -54,18 +54,34 @@ core::ExitCode run_command(const CommandOptions& options, std::ostream& err) {
 
     // Opened before planning, so that an output that cannot be written fails at once, not after the search.
     core::AtomicOutput output(options.output_path);
-    PlanningResult result = plan(domain, problem, options.planner);
+    PlannerOptions planner = options.planner;
+    if (planner.mode == SearchMode::Anytime && options.verbosity >= 0) {
+      planner.on_better_plan = [&](const plan::Plan& better) {
+        err << fmt::format("hatp-plan: plan of cost {} ({} actions)\n", plan::format_number(better.cost),
+                           better.actions.size());
+      };
+    }
+    PlanningResult result = plan(domain, problem, planner);
     if (options.verbosity > 0) report_statistics(err, result.statistics);
     const SearchStatistics& s = result.statistics;
     switch (result.status) {
-      case PlanningStatus::Solved:
+      case PlanningStatus::Solved: {
         plan::write_plan(output.stream(), *result.plan, options.format);
         output.commit();
         if (options.verbosity > 0) {
           err << fmt::format("hatp-plan: plan of {} actions found by {} search\n", result.plan->actions.size(),
                              s.solved_by);
         }
-        return core::ExitCode::Success;
+        // --mode optimal promises the least cost: a limit that stopped the proof is a limit reached, although
+        // the best plan found is written.
+        bool unproven = options.planner.mode == SearchMode::Optimal && !result.optimality_proven;
+        if (options.verbosity >= 0 && options.planner.mode != SearchMode::First) {
+          err << fmt::format(
+              "hatp-plan: {}: plan of cost {}, {}\n", options.problem_path, plan::format_number(result.plan->cost),
+              result.optimality_proven ? "proven optimal" : "best found, optimality " + result.plan->optimality);
+        }
+        return unproven ? core::ExitCode::LimitReached : core::ExitCode::Success;
+      }
       case PlanningStatus::Unsolvable:
         if (options.verbosity >= 0)
           err << fmt::format("hatp-plan: {}: no plan: {}\n", options.problem_path, result.explanation);

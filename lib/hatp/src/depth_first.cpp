@@ -2,18 +2,21 @@
 
 namespace saphari::hatp::detail {
 
-DepthFirstSearch::DepthFirstSearch(const SearchModel& model, SearchStatistics& statistics, std::size_t visited_bytes)
+DepthFirstSearch::DepthFirstSearch(const SearchModel& model, SearchStatistics& statistics, std::size_t visited_bytes,
+                                   CostBound cost_bound)
     : model_(model),
       statistics_(statistics),
       state_(initial_state(model, hash_)),
       lists_(model),
-      visited_(visited_bytes) {
-  push(lists_.push(model_, model_.ground.root, no_cell, no_cell));
+      visited_(visited_bytes),
+      cost_bound_(cost_bound) {
+  push(lists_.push(model_, model_.ground.root, no_cell, no_cell), 0);
 }
 
-void DepthFirstSearch::push(std::uint32_t list) {
+void DepthFirstSearch::push(std::uint32_t list, double cost) {
   Frame frame;
   frame.list = list;
+  frame.cost = cost;
   frame.cells_mark = lists_.size();
   frame.records_mark = static_cast<std::uint32_t>(records_.size());
   stack_.push_back(frame);
@@ -44,6 +47,26 @@ bool DepthFirstSearch::on_loop(GroundTaskId task, std::uint32_t record) const {
   return false;
 }
 
+// Costs are sums of a few decimals: a plan whose cost is within this of the bound is no better.
+constexpr double cost_tolerance = 1e-9;
+
+bool DepthFirstSearch::bounded_out(const Frame& frame) {
+  double least = frame.cost;
+  for (std::uint32_t c = frame.list; c != no_cell; c = lists_[c].next) least += model_.min_cost[lists_[c].task];
+  if (least >= bound_ - cost_tolerance) return true;
+  if (!cost_bound_.states_dominate) return false;
+  auto [it, inserted] = cheapest_.try_emplace({hash_, lists_.hash(frame.list)}, frame.cost);
+  if (inserted) return false;
+  if (it->second <= frame.cost + cost_tolerance) return true;
+  it->second = frame.cost;
+  return false;
+}
+
+void DepthFirstSearch::continue_below(double bound) {
+  bound_ = bound;
+  pop();  // the solution's leaf
+}
+
 StepResult DepthFirstSearch::run(std::uint64_t node_budget) {
   const htn::GroundModel& ground = model_.ground;
   for (std::uint64_t spent = 0; spent < node_budget;) {
@@ -51,12 +74,23 @@ StepResult DepthFirstSearch::run(std::uint64_t node_budget) {
     Frame& frame = stack_.back();
     if (!frame.entered) {
       frame.entered = true;
+      if (cost_bound_.enabled && frame.cost >= bound_ - cost_tolerance) {
+        ++statistics_.bounded;
+        pop();
+        continue;
+      }
       if (frame.list == no_cell) {
         if (satisfied(model_, ground.goal, state_)) return StepResult::Solved;
         pop();
         continue;
       }
-      if (!visited_.insert(hash_, lists_.hash(frame.list))) {
+      if (cost_bound_.enabled) {
+        if (bounded_out(frame)) {
+          ++statistics_.bounded;
+          pop();
+          continue;
+        }
+      } else if (!visited_.insert(hash_, lists_.hash(frame.list))) {
         ++statistics_.duplicates;
         pop();
         continue;
@@ -84,8 +118,9 @@ StepResult DepthFirstSearch::run(std::uint64_t node_budget) {
         frame.applied = true;
         undo_.insert(undo_.end(), changed_.begin(), changed_.end());
         std::uint32_t next = cell.next;
+        double cost = frame.cost + action.cost;
         ++statistics_.generated;
-        push(next);
+        push(next, cost);
         continue;
       }
       if (on_loop(cell.task, cell.record)) {
@@ -123,7 +158,7 @@ StepResult DepthFirstSearch::run(std::uint64_t node_budget) {
     std::uint32_t record = frame.record;
     for (std::size_t i = method.subtasks.size(); i-- > 0;) list = lists_.push(model_, method.subtasks[i], list, record);
     ++statistics_.generated;
-    push(list);
+    push(list, frame.cost);
   }
   return StepResult::Continue;
 }
@@ -140,6 +175,7 @@ MemoryUse DepthFirstSearch::memory_use() const {
   use.add(lists_.memory_use());
   use.add_vector(stack_.capacity() * sizeof(Frame));
   use.add_vector(records_.capacity() * sizeof(Record));
+  use.add_table(cheapest_.size() * 48 + cheapest_.bucket_count() * 8, true);
   return use;
 }
 

@@ -1,18 +1,36 @@
 #pragma once
 // Depth-first refinement in SHOP's order, resumable so that the portfolio can interleave it.
 
+#include <limits>
+#include <unordered_map>
+
 #include "search_space.hpp"
 
 namespace saphari::hatp::detail {
 
+/// Branch and bound on the plan's cost (`--mode optimal|anytime`): nodes whose cost so far plus the least
+/// cost the rest of their list needs (SearchModel::min_cost) is not below the bound are pruned; after each
+/// solution the caller lowers the bound and the search goes on. `states_dominate`: a node that reaches a
+/// (state, task list) pair already reached at no higher cost is pruned, which is sound when the cost of the
+/// rest depends on the pair alone (action costs; not social rules, which look at the whole plan).
+struct CostBound {
+  bool enabled = false;
+  bool states_dominate = true;
+};
+
 class DepthFirstSearch {
  public:
   /// visited_bytes: the most the visited set may hold (0: no limit).
-  DepthFirstSearch(const SearchModel& model, SearchStatistics& statistics, std::size_t visited_bytes);
+  DepthFirstSearch(const SearchModel& model, SearchStatistics& statistics, std::size_t visited_bytes,
+                   CostBound cost_bound = {});
   /// Expands up to `node_budget` nodes.
   StepResult run(std::uint64_t node_budget);
   /// The decisions from the root to the solution, after run() returned Solved.
   std::vector<Decision> solution() const;
+  /// The sum of the action costs of the solution run() returned.
+  double solution_cost() const { return stack_.back().cost; }
+  /// With a cost bound: goes on after a solution, looking for plans that cost less than `bound`.
+  void continue_below(double bound);
   MemoryUse memory_use() const;
 
  private:
@@ -27,6 +45,7 @@ class DepthFirstSearch {
     Decision decision;
     bool entered = false;
     bool applied = false;  // an action was applied: pop() undoes it
+    double cost = 0;       // of the actions applied on the way here
   };
   struct Record {
     GroundTaskId task;
@@ -34,7 +53,9 @@ class DepthFirstSearch {
     std::uint32_t parent;
   };
 
-  void push(std::uint32_t list);
+  void push(std::uint32_t list, double cost);
+  // Whether the bound prunes the node on top, or another path reached its (state, list) pair at no more cost.
+  bool bounded_out(const Frame& frame);
   void pop();
   bool on_loop(GroundTaskId task, std::uint32_t record) const;
 
@@ -49,6 +70,14 @@ class DepthFirstSearch {
   std::vector<FactId> changed_;
   VisitedSet visited_;
   std::vector<std::uint64_t> support_scratch_;
+  CostBound cost_bound_;
+  double bound_ = std::numeric_limits<double>::infinity();
+  struct PairHash {
+    std::size_t operator()(const std::pair<std::uint64_t, std::uint64_t>& key) const noexcept {
+      return static_cast<std::size_t>(key.first ^ (key.second * 0x9e3779b97f4a7c15ULL));
+    }
+  };
+  std::unordered_map<std::pair<std::uint64_t, std::uint64_t>, double, PairHash> cheapest_;  // (state, list) -> cost
 };
 
 }  // namespace saphari::hatp::detail

@@ -10,6 +10,7 @@
 #include "saphari/core/memory.hpp"
 #include "saphari/htn/factoring.hpp"
 #include "saphari/htn/grounding.hpp"
+#include "saphari/plan/streams.hpp"
 
 namespace saphari::hatp {
 namespace {
@@ -103,6 +104,62 @@ std::string stop_explanation(core::StopReason reason, const char* while_doing) {
   return text + while_doing;
 }
 
+// Branch and bound: depth first over the ground model, each plan's full cost (its actions' and its social
+// rules' penalties) lowering the bound, until the space is exhausted (proven) or a limit stops it.
+template <typename Finish>
+PlanningResult optimize(detail::SearchModel& model, const htn::Domain& domain, const htn::Problem& problem,
+                        const PlannerOptions& options, core::Budget& budget, PlanningResult& result, Finish& finish) {
+  SearchStatistics& statistics = result.statistics;
+  model.compute_min_cost();
+  // Social rules look at the whole plan: two ways to the same state and task list may then differ in what
+  // the rest costs, so only the action costs' bound prunes.
+  detail::DepthFirstSearch search(model, statistics, options.memory_bytes / 8, {true, domain.rules.empty()});
+  std::optional<plan::Plan> best;
+  double best_cost = 0;
+  auto out_of_nodes = [&] { return options.max_nodes > 0 && statistics.expanded >= options.max_nodes; };
+  for (;;) {
+    if (budget.exhausted_now() || out_of_nodes()) {
+      std::string why = out_of_nodes() ? "stopped by the node limit" : stop_explanation(budget.stop_reason(), "");
+      if (!best) {
+        result.node_limit = out_of_nodes();
+        result.stop_reason = budget.stop_reason();
+        result.explanation = why;
+        return finish(PlanningStatus::LimitReached);
+      }
+      best->optimality = "not proven: " + why;
+      result.node_limit = out_of_nodes();
+      result.stop_reason = budget.stop_reason();
+      result.explanation = why;
+      result.plan = std::move(best);
+      return finish(PlanningStatus::Solved);
+    }
+    std::uint64_t nodes = slice;
+    if (options.max_nodes > 0) nodes = std::min(nodes, options.max_nodes - statistics.expanded);
+    detail::StepResult step = search.run(nodes);
+    if (step == detail::StepResult::Exhausted) break;
+    if (step != detail::StepResult::Solved) continue;
+    ++statistics.plans;
+    plan::Plan found = detail::extract_plan(model, search.solution());
+    found.seed = options.seed;
+    plan::annotate_streams(domain, problem, found);
+    if (!best || found.cost < best_cost - 1e-9) {
+      best_cost = found.cost;
+      best = std::move(found);
+      statistics.solved_by = "branch-and-bound";
+      if (options.on_better_plan) options.on_better_plan(*best);
+    }
+    search.continue_below(best_cost);
+  }
+  if (!best) {
+    result.explanation = "the search space is exhausted: no refinement of the initial task network is executable";
+    return finish(PlanningStatus::Unsolvable);
+  }
+  best->optimality = "proven";
+  result.optimality_proven = true;
+  result.plan = std::move(best);
+  return finish(PlanningStatus::Solved);
+}
+
 }  // namespace
 
 PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, const PlannerOptions& options) {
@@ -119,6 +176,8 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
   auto solved = [&](const Engine& engine) {
     result.plan = engine.solution();
     result.plan->seed = options.seed;
+    ++statistics.plans;
+    if (plan::uses_hatp_extensions(domain)) plan::annotate_streams(domain, problem, *result.plan);
     statistics.solved_by = engine.name();
     return finish(PlanningStatus::Solved);
   };
@@ -191,6 +250,18 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
     if (grounded == Grounded::Stopped) return limit_reached(" while grounding");
     return std::nullopt;
   };
+
+  if (options.mode != SearchMode::First) {
+    Grounded grounded = try_grounding(max_ground_instances);
+    if (auto done = after_grounding(grounded)) return std::move(*done);
+    if (grounded == Grounded::TooLarge) {
+      statistics.grounding_abandoned = true;
+      result.explanation = "the ground model is too large for the cost-bounded search of --mode optimal or anytime";
+      return finish(PlanningStatus::LimitReached);
+    }
+    engines.clear();  // the portfolio's searches are not used: one branch and bound
+    return optimize(*model, domain, problem, options, budget, result, finish);
+  }
 
   // The lifted search, created first: a short probe before any grounding solves at once the problems it
   // finds quickly, for which grounding would cost more than their whole search.

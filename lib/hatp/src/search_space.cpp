@@ -100,6 +100,25 @@ SearchModel::SearchModel(const htn::GroundModel& model)
   }
 }
 
+void SearchModel::compute_min_cost() {
+  min_cost.assign(ground.tasks.size(), std::numeric_limits<double>::infinity());
+  for (GroundTaskId t = 0; t < ground.tasks.size(); ++t) {
+    if (ground.tasks[t].primitive) min_cost[t] = ground.actions[ground.tasks[t].action].cost;
+  }
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (const htn::GroundMethod& method : ground.methods) {
+      double sum = 0;
+      for (GroundTaskId s : method.subtasks) sum += min_cost[s];
+      // Strictly lower by more than rounding, so that zero-cost cycles end.
+      if (sum < min_cost[method.task] - 1e-12) {
+        min_cost[method.task] = sum;
+        changed = true;
+      }
+    }
+  }
+}
+
 bool satisfied(const SearchModel& model, const htn::GroundCondition& condition, const State& state) {
   return htn::satisfied(model.ground, condition, [&](FactId f) { return holds(state, f); });
 }

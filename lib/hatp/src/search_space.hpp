@@ -71,6 +71,10 @@ class SearchModel {
   std::vector<htn::GroundCondition> method_condition;
   /// The fewest actions any refinement of the task needs (from the task decomposition graph, ignoring state).
   std::vector<std::uint32_t> min_actions;
+  /// The least sum of action costs any refinement of the task has (the same fixpoint, with costs); empty
+  /// until compute_min_cost(), which only the cost-bounded searches need.
+  std::vector<double> min_cost;
+  void compute_min_cost();
 
   /// The goal's literals, and for each task which of them some action below it in the task decomposition
   /// graph can make true (adds the fact of a positive literal, deletes that of a negative one), as bitsets

@@ -20,6 +20,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -37,12 +38,19 @@ enum class SearchStrategy {
   Lifted,      ///< lifted depth first only, without grounding
 };
 
+/// What the search looks for: the first plan (the portfolio, fastest), or the least costly one by branch and
+/// bound over the ground model, proven (Optimal) or the best found within the limits (Anytime).
+enum class SearchMode { First, Optimal, Anytime };
+
 struct PlannerOptions {
   double timeout_seconds = 0;    ///< 0: none
   std::uint64_t max_nodes = 0;   ///< expanded search nodes; 0: none
   std::size_t memory_bytes = 0;  ///< resident memory; 0: none
   std::uint64_t seed = 0;        ///< recorded in the plan; the search itself is deterministic
   SearchStrategy strategy = SearchStrategy::Portfolio;
+  SearchMode mode = SearchMode::First;
+  /// Called with each plan that costs less than every earlier one (modes Optimal and Anytime).
+  std::function<void(const plan::Plan&)> on_better_plan;
 };
 
 enum class PlanningStatus {
@@ -57,6 +65,8 @@ struct SearchStatistics {
   std::uint64_t duplicates = 0;  ///< nodes pruned because they had been seen before
   std::uint64_t loops = 0;       ///< refinements pruned by loop detection
   std::uint64_t dead_ends = 0;   ///< nodes pruned because a goal literal could no longer be achieved
+  std::uint64_t bounded = 0;     ///< nodes pruned by the cost bound (modes optimal and anytime)
+  std::uint64_t plans = 0;       ///< plans found (more than one in modes optimal and anytime)
   std::uint64_t max_depth = 0;   ///< the longest refinement path explored
   std::uint64_t candidates = 0;  ///< lifted search: atoms and objects tried while binding method parameters
   double grounding_seconds = 0;
@@ -76,6 +86,8 @@ struct SearchStatistics {
 struct PlanningResult {
   PlanningStatus status = PlanningStatus::Unsolvable;
   std::optional<plan::Plan> plan;
+  /// Modes Optimal and Anytime: the search space was exhausted, so no plan costs less than `plan`.
+  bool optimality_proven = false;
   core::StopReason stop_reason = core::StopReason::None;  ///< when LimitReached and a budget stopped it
   bool node_limit = false;                                ///< when LimitReached by max_nodes
   std::string explanation;                                ///< why there is no plan, in a sentence for the user
