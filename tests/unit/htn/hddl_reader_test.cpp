@@ -245,7 +245,7 @@ TEST(HddlReader, ReadsRequirementsInLowerCase) {
   EXPECT_EQ(domain.requirements,
             (std::vector<std::string>{":hierarchy", ":typing", ":negative-preconditions", ":equality",
                                       ":universal-preconditions", ":existential-preconditions", ":conditional-effects",
-                                      ":method-preconditions"}));
+                                      ":method-preconditions", ":action-costs"}));
 }
 
 TEST(HddlReader, BuildsTheTypeHierarchy) {
@@ -301,8 +301,8 @@ TEST(HddlReader, ReadsEitherTypesAsUnions) {
 
 TEST(HddlReader, MakesEveryActionAPrimitiveTaskOfTheSameName) {
   Domain domain = project_domain("airbus");
-  EXPECT_EQ(domain.actions.size(), 9u);
-  EXPECT_EQ(domain.tasks.size(), 19u);
+  EXPECT_EQ(domain.actions.size(), 8u);
+  EXPECT_EQ(domain.tasks.size(), 18u);
   for (ActionId a = 0; a < domain.actions.size(); ++a) {
     const Action& act = domain.actions[a];
     const Task& task = domain.tasks[act.task];
@@ -372,7 +372,7 @@ TEST(HddlReader, ReadsActionParametersPreconditionsAndEffects) {
 
 TEST(HddlReader, ReadsQuantifiedPreconditions) {
   Domain domain = project_domain("airbus");
-  const Action& give = action(domain, "give");
+  const Action& give = action(domain, "handover");
   EXPECT_EQ(printer(domain, give).formula(give.precondition),
             "(and (holding ?a ?i) (hand-empty ?to) (not (= ?a ?to)) "
             "(exists (?l - location) (and (at ?a ?l) (at ?to ?l))))");
@@ -629,7 +629,7 @@ TEST(HddlReader, ReadsAPlainDomainWithoutAnyHatpExtension) {
 
 TEST(HddlReader, SetsActionCostsFromTheRequirement) {
   EXPECT_TRUE(table_setting().action_costs);
-  EXPECT_FALSE(project_domain("airbus").action_costs);
+  EXPECT_FALSE(project_domain("transport-mini").action_costs);
 }
 
 TEST(HddlReader, DeclaresFunctionsWithTypedParametersButNotTotalCost) {
@@ -659,7 +659,10 @@ TEST(HddlReader, TakesTheFirstParameterOfAnAgentTypeAsTheActor) {
   EXPECT_EQ(action(domain, "move").actors, std::vector<VariableIndex>{0});
   EXPECT_EQ(action(domain, "wait").actors, std::vector<VariableIndex>{1});  // the first parameter is a place
   Domain airbus = project_domain("airbus");
-  for (const Action& a : airbus.actions) EXPECT_EQ(actor_names(a), std::vector<std::string>{"?a"}) << a.name;
+  for (const Action& a : airbus.actions) {
+    if (a.name == "handover") continue;  // a joint action
+    EXPECT_EQ(actor_names(a), std::vector<std::string>{"?a"}) << a.name;
+  }
 }
 
 TEST(HddlReader, ReadsTheActorsOfAJointAction) {
@@ -704,8 +707,8 @@ TEST(HddlReader, ReadsCostExpressionsAsTrees) {
 TEST(HddlReader, LeavesTheCostOfAnActionWithoutIncreaseEmpty) {
   Domain domain = table_setting();
   EXPECT_EQ(cost_text(domain, action(domain, "wait")), "none");
-  Domain airbus = project_domain("airbus");
-  for (const Action& a : airbus.actions) EXPECT_FALSE(a.cost) << a.name;
+  Domain plain = project_domain("transport-mini");
+  for (const Action& a : plain.actions) EXPECT_FALSE(a.cost) << a.name;
 }
 
 TEST(HddlReader, ReadsDurations) {
