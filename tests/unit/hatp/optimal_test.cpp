@@ -77,23 +77,21 @@ TEST_P(OptimalMode, FindsTheLeastCostOfEveryPlanTheRefinementCanProduce) {
   EXPECT_TRUE(plan::validate(instance.domain, instance.problem, *result.plan).valid());
 }
 
-INSTANTIATE_TEST_SUITE_P(SmallProblems, OptimalMode,
-                         ::testing::Values(SmallProblem{"tests/data/plan/workcell-domain.hddl",
-                                                        "tests/data/plan/workcell-p1.hddl"},
-                                           SmallProblem{"domains/airbus/domain.hddl", "problems/airbus/p1.hddl"},
-                                           SmallProblem{"domains/transport-mini/domain.hddl",
-                                                        "problems/transport-mini/p02.hddl"},
-                                           SmallProblem{"domains/transport-mini/domain.hddl",
-                                                        "problems/transport-mini/p03.hddl"},
-                                           SmallProblem{"domains/airbus/domain.hddl", "problems/airbus/p2.hddl"}),
-                         [](const ::testing::TestParamInfo<SmallProblem>& info) {
-                           std::string name = info.param.problem;
-                           name = name.substr(name.find('/') + 1);
-                           for (char& c : name) {
-                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                           }
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    SmallProblems, OptimalMode,
+    ::testing::Values(SmallProblem{"tests/data/plan/workcell-domain.hddl", "tests/data/plan/workcell-p1.hddl"},
+                      SmallProblem{"domains/airbus/domain.hddl", "problems/airbus/p1.hddl"},
+                      SmallProblem{"domains/transport-mini/domain.hddl", "problems/transport-mini/p02.hddl"},
+                      SmallProblem{"domains/transport-mini/domain.hddl", "problems/transport-mini/p03.hddl"},
+                      SmallProblem{"domains/airbus/domain.hddl", "problems/airbus/p2.hddl"}),
+    [](const ::testing::TestParamInfo<SmallProblem>& info) {
+      std::string name = info.param.problem;
+      name = name.substr(name.find('/') + 1);
+      for (char& c : name) {
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+      }
+      return name;
+    });
 
 }  // namespace
 }  // namespace saphari::hatp
