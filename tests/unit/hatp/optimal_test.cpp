@@ -84,8 +84,8 @@ INSTANTIATE_TEST_SUITE_P(
                       SmallProblem{"domains/transport-mini/domain.hddl", "problems/transport-mini/p02.hddl"},
                       SmallProblem{"domains/transport-mini/domain.hddl", "problems/transport-mini/p03.hddl"},
                       SmallProblem{"domains/airbus/domain.hddl", "problems/airbus/p2.hddl"}),
-    [](const ::testing::TestParamInfo<SmallProblem>& info) {
-      std::string name = info.param.problem;
+    [](const ::testing::TestParamInfo<SmallProblem>& param) {
+      std::string name = param.param.problem;
       name = name.substr(name.find('/') + 1);
       for (char& c : name) {
         if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
