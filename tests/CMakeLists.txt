@@ -21,3 +21,21 @@ target_compile_definitions(saphari_test_support INTERFACE
   SAPHARI_BINARY_DIR="${CMAKE_BINARY_DIR}")
 
 add_subdirectory(unit)
+
+# Golden plans, rerun and diffed (tests/golden/plans.cmake lists them).
+include(${CMAKE_CURRENT_SOURCE_DIR}/golden/plans.cmake)
+foreach(entry IN LISTS SAPHARI_GOLDEN_PLANS)
+  string(REPLACE "|" ";" fields "${entry}")
+  list(GET fields 0 name)
+  list(GET fields 1 domain)
+  list(GET fields 2 problem)
+  list(GET fields 3 flags)
+  string(REPLACE " " ";" flags "${flags}")
+  string(REPLACE ";" "\\;" flags "${flags}")
+  add_test(NAME golden-plan/${name}
+           COMMAND ${CMAKE_COMMAND} -DPLANNER=$<TARGET_FILE:hatp-plan> -DSOURCE=${CMAKE_SOURCE_DIR}
+                   -DDOMAIN=${domain} -DPROBLEM=${problem} -DFLAGS=${flags}
+                   -DEXPECTED=${CMAKE_CURRENT_SOURCE_DIR}/golden/plans/${name}.plan
+                   -DACTUAL=${CMAKE_CURRENT_BINARY_DIR}/golden/${name}.plan
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/diff_plan.cmake)
+endforeach()
