@@ -137,6 +137,40 @@ TEST_F(HatpPlanCli, ExitsWith20AtTheNodeLimitSayingWhatWasExploredAndWritesNoPla
   EXPECT_FALSE(fs::exists(scratch("p3.plan")));
 }
 
+TEST_F(HatpPlanCli, ProvesTheOptimumWithModeOptimalAndSaysSoInTheHeader) {
+  ToolRun run = hatp_plan(std::string(airbus) + " --mode optimal -o " + scratch("p1.plan"));
+  EXPECT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(run.err, "hatp-plan: problems/airbus/p1.hddl: plan of cost 23.6, proven optimal\n");
+  EXPECT_NE(read_file(scratch("p1.plan")).find("\noptimality proven\n"), std::string::npos);
+}
+
+TEST_F(HatpPlanCli, WritesTheBestPlanWithExit20WhenALimitStopsTheOptimalSearch) {
+  // The first plan of the 3-slot problem comes within 2,000 nodes; the proof needs over a million.
+  ToolRun run = hatp_plan("domains/airbus/domain.hddl problems/airbus/p3.hddl --mode optimal --max-nodes 2000 -o " +
+                          scratch("p3.plan"));
+  EXPECT_EQ(run.status, 20) << run.err;
+  std::string plan = read_file(scratch("p3.plan"));
+  EXPECT_NE(plan.find("\noptimality not proven: stopped by the node limit\n"), std::string::npos) << plan;
+  EXPECT_NE(run.err.find("best found, optimality not proven: stopped by the node limit"), std::string::npos) << run.err;
+}
+
+TEST_F(HatpPlanCli, PrintsEveryBetterPlanInModeAnytimeAndExits0AtTheLimit) {
+  ToolRun run = hatp_plan("domains/airbus/domain.hddl problems/airbus/p3.hddl --mode anytime --max-nodes 200000 -o " +
+                          scratch("p3.plan"));
+  EXPECT_EQ(run.status, 0) << run.err;
+  std::istringstream lines(run.err);
+  std::vector<double> costs;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.starts_with("hatp-plan: plan of cost ")) costs.push_back(std::stod(line.substr(24)));
+  }
+  ASSERT_GE(costs.size(), 2u) << run.err;
+  for (std::size_t i = 1; i < costs.size(); ++i) EXPECT_LT(costs[i], costs[i - 1]) << "each one better";
+  std::string plan = read_file(scratch("p3.plan"));
+  std::size_t cost = plan.find("\ncost ");
+  ASSERT_NE(cost, std::string::npos);
+  EXPECT_EQ(std::stod(plan.substr(cost + 6)), costs.back()) << "the best one is written";
+}
+
 TEST_F(HatpPlanCli, RefusesUnknownFlagsAndBadValuesWith31) {
   EXPECT_EQ(hatp_plan(std::string(airbus) + " --colour red").status, 31);
   EXPECT_EQ(hatp_plan(std::string(airbus) + " --format xml").status, 31);
