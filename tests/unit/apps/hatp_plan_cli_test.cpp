@@ -171,6 +171,15 @@ TEST_F(HatpPlanCli, PrintsEveryBetterPlanInModeAnytimeAndExits0AtTheLimit) {
   EXPECT_EQ(std::stod(plan.substr(cost + 6)), costs.back()) << "the best one is written";
 }
 
+TEST_F(HatpPlanCli, RefusesACostThatTheProblemsValuesMakeNegativeWith30) {
+  ToolRun run = hatp_plan("tests/data/hatp/refund-domain.hddl tests/data/hatp/refund-p1.hddl -o " + scratch("p.plan"));
+  EXPECT_EQ(run.status, 30);
+  EXPECT_EQ(run.err,
+            "tests/data/hatp/refund-domain.hddl:15:73: error: the cost of (drive r1 a b) is -0.5: it must not be "
+            "negative\n");
+  EXPECT_FALSE(fs::exists(scratch("p.plan")));
+}
+
 TEST_F(HatpPlanCli, RefusesUnknownFlagsAndBadValuesWith31) {
   EXPECT_EQ(hatp_plan(std::string(airbus) + " --colour red").status, 31);
   EXPECT_EQ(hatp_plan(std::string(airbus) + " --format xml").status, 31);
