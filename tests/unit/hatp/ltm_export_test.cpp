@@ -1,0 +1,318 @@
+// The LTM schemata that hatp::write_ltm writes for wm-run.
+#include "saphari/hatp/ltm_export.hpp"
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "saphari/core/file_header.hpp"
+#include "saphari/htn/hddl.hpp"
+#include "test_paths.hpp"
+
+namespace saphari::hatp {
+namespace {
+
+namespace fs = std::filesystem;
+
+::testing::AssertionResult contains(const std::string& text, const std::string& part) {
+  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "expected to find\n" << part << "\nin\n" << text;
+}
+
+::testing::AssertionResult lacks(const std::string& text, const std::string& part) {
+  if (text.find(part) == std::string::npos) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "did not expect to find\n" << part << "\nin\n" << text;
+}
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Names that are not plain Prolog atoms, HDDL variables that map to one Prolog name, a body from free
+// variables only, tests, quantifiers, an auxiliary method (marked below), a partial order and conditional
+// effects.
+const char* const mini_shop = R"(
+(define (domain mini-shop)
+  (:requirements :hierarchy :typing :negative-preconditions :equality :universal-preconditions
+                 :existential-preconditions :conditional-effects :method-preconditions)
+  (:types item place)
+  (:constants Shelf home - place)
+  (:predicates (at ?i - item ?p - place) (near ?p ?q - place) (is-open ?p - place) (Broken ?i - item) (ready))
+  (:task Go :parameters (?i - item ?to - place))
+  (:task clean-slot :parameters (?p - place))
+  (:task restock :parameters ())
+
+  (:method go-direct
+    :parameters (?i - item ?to - place ?from-place - place ?from_place - place ?from-place-2 - place)
+    :task (Go ?i ?to)
+    :precondition (and (not (Broken ?i)) (not (= ?from-place Shelf)) (at ?i ?from-place)
+                       (near ?from-place ?from_place) (near ?from_place ?from-place-2) (= ?from-place-2 ?to)
+                       (not (is-open ?from_place)) (is-open ?to) (ready))
+    :ordered-subtasks (and (carry ?i ?from-place ?from_place) (carry ?i ?from_place ?from-place-2)))
+
+  (:method go-around
+    :parameters (?i - item ?to - place ?via - place ?x2 - item)
+    :task (Go ?i ?to)
+    :precondition (and (forall (?j - item) (not (at ?j ?via))) (or (is-open ?via) (near ?via ?to))
+                       (exists (?r - place) (at ?i ?r)) (imply (ready) (is-open ?to))
+                       (not (= ?x2 ?i)))
+    :subtasks (and (t1 (carry ?i ?via ?to)) (t2 (carry ?x2 ?via ?to)) (t3 (clean-slot ?via)))
+    :ordering (and (< t1 t3) (< t2 t3)))
+
+  (:method clean-done
+    :parameters (?p - place)
+    :task (clean-slot ?p)
+    :precondition (is-open ?p)
+    :ordered-subtasks ())
+
+  (:method clean-near
+    :parameters (?p - place ?q - place)
+    :task (clean-slot ?p)
+    :precondition (near ?p ?q)
+    :ordered-subtasks (wipe ?p))
+
+  (:method clean-helper
+    :parameters (?p - place)
+    :task (clean-slot ?p)
+    :ordered-subtasks (wipe ?p))
+
+  (:method restock-all
+    :parameters ()
+    :task (restock)
+    :ordered-subtasks (and (wipe Shelf) (wipe home) (Wait)))
+
+  (:action carry
+    :parameters (?i - item ?from ?to - place)
+    :precondition (at ?i ?from)
+    :effect (and (not (at ?i ?from)) (at ?i ?to) (forall (?j - item) (when (at ?j ?from) (at ?j ?to)))))
+
+  (:action wipe
+    :parameters (?p - place)
+    :effect (is-open ?p))
+
+  (:action Wait
+    :parameters ()
+    :effect (not (ready))))
+)";
+
+// What follows the header of the mini shop's LTM, clause by clause.
+const char* const mini_shop_ltm =
+    R"(% Schemata: one per method, in the domain's order; the methods of a task are its alternatives.
+
+% method go-direct
+schema('Go'(I,To),[
+    [carry(I,From_place,From_place_3),1,["TRUE"]],
+    [carry(I,From_place_3,From_place_2),1,["TRUE"]]]) :-
+    at(I,From_place),
+    near(From_place,From_place_3),
+    near(From_place_3,From_place_2),
+    From_place \== 'Shelf',
+    From_place_2 == To,
+    \+ 'is-open'(From_place_3).
+
+% method go-around
+% its subtasks are partially ordered: listed in one order that their orderings allow
+% left out of the body: (forall (?j - item) (not (at ?j ?via)))
+% left out of the body: (or (is-open ?via) (near ?via ?to))
+% bound by no goal of the body: Via (place), X2 (item)
+schema('Go'(I,To),[
+    [carry(I,Via,To),1,["TRUE"]],
+    [carry(X2,Via,To),1,["TRUE"]],
+    ['clean-slot'(Via),1,["TRUE"]]]) :-
+    X2 \== I.
+
+% method clean-done
+schema('clean-slot'(_P),[]).
+
+% method clean-near
+schema('clean-slot'(P),[
+    [wipe(P),1,["TRUE"]]]) :-
+    near(P,_Q).
+
+% method restock-all
+schema(restock,[
+    [wipe('Shelf'),1,["TRUE"]],
+    [wipe(home),1,["TRUE"]],
+    ['Wait',1,["TRUE"]]]).
+
+% Primitive behaviours: one per action.
+primitive(carry(_I,_From,_To)).
+primitive(wipe(_P)).
+primitive('Wait').
+
+% Goals: the atoms each action adds, without its conditional and universal effects.
+% left out of the goal list of carry: (forall (?j - item) (when (at ?j ?from) (at ?j ?to)))
+goal(carry(I,_From,To),[at(I,To)]).
+goal(wipe(P),['is-open'(P)]).
+goal('Wait',[]).
+)";
+
+htn::Domain mini_shop_domain() {
+  htn::Domain domain = htn::read_domain(mini_shop, "tests/unit/mini-shop.hddl");
+  // The reader makes no auxiliary method (htn::factor_private_parameters does): mark one as if it had.
+  domain.methods[*domain.find_method("clean-helper")].auxiliary = true;
+  return domain;
+}
+
+std::string ltm_of(const htn::Domain& domain, const LtmOptions& options = {}) {
+  std::ostringstream out;
+  write_ltm(out, domain, options);
+  return out.str();
+}
+
+std::string after_header(const std::string& ltm) { return ltm.substr(ltm.find("% Schemata")); }
+
+class LtmFiles : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    scratch_ = fs::temp_directory_path() /
+               ("saphari-ltm-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(scratch_);
+    fs::create_directories(scratch_);
+  }
+  void TearDown() override { fs::remove_all(scratch_); }
+
+  std::string scratch(const std::string& name) const { return (scratch_ / name).string(); }
+
+  fs::path scratch_;
+};
+
+TEST(LtmExport, WritesEveryMethodAsASchemaAndEveryActionAsAPrimitiveAndItsGoal) {
+  EXPECT_EQ(after_header(ltm_of(mini_shop_domain())), mini_shop_ltm);
+}
+
+TEST(LtmExport, QuotesTheNamesThatAreNotPlainPrologAtoms) {
+  std::string ltm = ltm_of(mini_shop_domain());
+  EXPECT_TRUE(contains(ltm, "schema('Go'(I,To),"));                // a capital
+  EXPECT_TRUE(contains(ltm, "['clean-slot'(Via),1,[\"TRUE\"]]"));  // a hyphen
+  EXPECT_TRUE(contains(ltm, "[wipe('Shelf'),1,[\"TRUE\"]],"));     // a constant
+  EXPECT_TRUE(contains(ltm, "[wipe(home),1,[\"TRUE\"]],"));        // a plain one, as it is
+  EXPECT_TRUE(contains(ltm, "\nprimitive('Wait').\n"));            // no parameters: an atom, not 'Wait'()
+  EXPECT_TRUE(contains(ltm, "\nschema(restock,["));
+}
+
+TEST(LtmExport, EscapesQuotesAndBackslashesInQuotedNamesAndKeepsVariablesToLettersDigitsAndUnderscores) {
+  htn::Domain domain = htn::read_domain(R"(
+(define (domain odd)
+  (:requirements :hierarchy :typing)
+  (:types thing)
+  (:task o'clock :parameters (?x'y - thing ?1st - thing))
+  (:method m :parameters (?x'y - thing ?1st - thing) :task (o'clock ?x'y ?1st)
+    :ordered-subtasks (back\slash ?x'y ?1st))
+  (:action back\slash :parameters (?x'y - thing ?1st - thing)))
+)",
+                                        "odd.hddl");
+  std::string ltm = ltm_of(domain);
+  EXPECT_TRUE(contains(ltm, "schema('o\\'clock'(X_y,V1st),[\n    ['back\\\\slash'(X_y,V1st),1,[\"TRUE\"]]]).\n"));
+}
+
+TEST(LtmExport, NamesVariablesInPrologStyleAndSuffixesTwoThatWouldShareAName) {
+  std::string ltm = ltm_of(mini_shop_domain());
+  // ?from-place, ?from_place and ?from-place-2: the second would be From_place, whose _2 the third already is.
+  EXPECT_TRUE(contains(ltm,
+                       "[carry(I,From_place,From_place_3),1,[\"TRUE\"]],\n"
+                       "    [carry(I,From_place_3,From_place_2),1,[\"TRUE\"]]]"));
+  EXPECT_TRUE(contains(ltm, "[carry(X2,Via,To),1,[\"TRUE\"]]"));
+}
+
+TEST(LtmExport, MarksAVariableThatOccursOnceInAClauseAsASingleton) {
+  std::string ltm = ltm_of(mini_shop_domain());
+  EXPECT_TRUE(contains(ltm, "\nschema('clean-slot'(_P),[]).\n"));
+  EXPECT_TRUE(contains(ltm, "    near(P,_Q).\n"));
+  EXPECT_TRUE(contains(ltm, "\ngoal(carry(I,_From,To),[at(I,To)]).\n"));
+}
+
+TEST(LtmExport, BodyHoldsOnlyThePreconditionPartsThatMentionAVariableTheTaskLeavesFree) {
+  std::string ltm = ltm_of(mini_shop_domain());
+  // (not (Broken ?i)), (is-open ?to) and (ready) name no free variable; nor do go-around's exists and imply.
+  EXPECT_TRUE(lacks(ltm, "'Broken'"));
+  EXPECT_TRUE(lacks(ltm, "'is-open'(To)"));
+  EXPECT_TRUE(lacks(ltm, "ready"));
+  EXPECT_TRUE(lacks(ltm, "exists"));
+  EXPECT_TRUE(lacks(ltm, "imply"));
+  // A method without such parts has no body: the clause ends after its list.
+  EXPECT_TRUE(contains(ltm, "    ['Wait',1,[\"TRUE\"]]]).\n"));
+}
+
+TEST(LtmExport, EqualityInequalityAndNegationBecomePrologTestsAfterTheAtomsThatBind) {
+  std::string ltm = ltm_of(mini_shop_domain());
+  EXPECT_TRUE(contains(ltm,
+                       "    near(From_place_3,From_place_2),\n"
+                       "    From_place \\== 'Shelf',\n"
+                       "    From_place_2 == To,\n"
+                       "    \\+ 'is-open'(From_place_3).\n"));
+}
+
+TEST(LtmExport, NamesTheQuantifiersAndDisjunctionsLeftOutOfABodyInACommentAboveIt) {
+  std::string ltm = ltm_of(mini_shop_domain());
+  EXPECT_TRUE(contains(ltm,
+                       "% method go-around\n"
+                       "% its subtasks are partially ordered: listed in one order that their orderings allow\n"
+                       "% left out of the body: (forall (?j - item) (not (at ?j ?via)))\n"
+                       "% left out of the body: (or (is-open ?via) (near ?via ?to))\n"
+                       "% bound by no goal of the body: Via (place), X2 (item)\n"
+                       "schema('Go'(I,To),[\n"));
+}
+
+TEST(LtmExport, LeavesOutAuxiliaryMethods) {
+  htn::Domain domain = mini_shop_domain();
+  std::string ltm = ltm_of(domain);
+  EXPECT_TRUE(lacks(ltm, "clean-helper"));
+  domain.methods[*domain.find_method("clean-helper")].auxiliary = false;
+  EXPECT_TRUE(contains(ltm_of(domain), "% method clean-helper\n"));
+}
+
+TEST(LtmExport, GoalListsHoldTheUnconditionalAddsAndNameTheConditionalOnesInAComment) {
+  std::string ltm = ltm_of(mini_shop_domain());
+  EXPECT_TRUE(contains(ltm,
+                       "% left out of the goal list of carry: (forall (?j - item) (when (at ?j ?from) (at ?j "
+                       "?to)))\ngoal(carry(I,_From,To),[at(I,To)]).\n"));
+  EXPECT_TRUE(contains(ltm, "\ngoal('Wait',[]).\n"));  // it only deletes
+}
+
+TEST(LtmExport, OpensWithTheHeaderLineAndTheOperatorsOfTheSeedsSyntax) {
+  std::string ltm = ltm_of(mini_shop_domain(), {.seed = 42});
+  std::string header =
+      core::header_line({"saphari-ltm", 1, "hatp-plan", std::string(core::saphari_version()), 42}, "%");
+  EXPECT_EQ(ltm.substr(0, ltm.find('\n')), header);
+  EXPECT_EQ(ltm.rfind("% saphari-ltm 1 hatp-plan ", 0), 0u);
+  // The source by the domain's name and the file's base name: no directory, nothing machine-specific.
+  EXPECT_TRUE(contains(ltm, "of the HDDL domain mini-shop (mini-shop.hddl), generated by hatp-plan --emit-ltm"));
+  EXPECT_TRUE(lacks(ltm, "tests/unit"));
+  EXPECT_TRUE(contains(ltm, "\n:- op(500, xfy, '.').\n:- op(600, fx, '-').\n"));
+}
+
+// `swipl --traditional -q -g halt FILE`: the exit status and what it printed on stderr.
+struct PrologLoad {
+  int status = -1;
+  std::string err;
+};
+
+PrologLoad load_in_swipl(const std::string& file, const std::string& scratch_err) {
+  std::string command =
+      "swipl --traditional -q -g halt '" + file + "' < /dev/null > /dev/null 2> '" + scratch_err + "'";
+  int raw = std::system(command.c_str());
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, read_file(scratch_err)};
+}
+
+bool swipl_on_path() { return std::system("command -v swipl > /dev/null 2>&1") == 0; }
+
+TEST_F(LtmFiles, SwiPrologLoadsQuotedNamesSingletonsAndTestsWithoutErrorsOrWarnings) {
+  if (!swipl_on_path()) GTEST_SKIP() << "swipl is not on PATH: the mini shop's LTM is not loaded into SWI-Prolog";
+  htn::Domain domain = mini_shop_domain();
+  domain.methods[*domain.find_method("clean-helper")].auxiliary = false;
+  std::ofstream(scratch("mini-shop.pl")) << ltm_of(domain);
+  PrologLoad load = load_in_swipl(scratch("mini-shop.pl"), scratch("stderr"));
+  EXPECT_EQ(load.status, 0);
+  EXPECT_EQ(load.err, "");
+}
+
+}  // namespace
+}  // namespace saphari::hatp
