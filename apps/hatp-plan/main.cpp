@@ -19,9 +19,14 @@ int main(int argc, char** argv) {
   app.add_option("problem", options.problem_path, "HDDL problem file")->required();
   app.add_option("-o,--output", options.output_path, "plan file to write ('-': standard output)");
   std::string format = "native";
-  app.add_option("--format", format, "plan format")->check(CLI::IsMember({"native", "json", "ipc"}));
-  app.add_option("--validate", options.validate_path,
-                 "check this plan against the domain and problem instead of planning");
+  auto* format_option =
+      app.add_option("--format", format, "plan format")->check(CLI::IsMember({"native", "json", "ipc"}));
+  auto* validate = app.add_option("--validate", options.validate_path,
+                                  "check this plan against the domain and problem instead of planning");
+  app.add_flag("--emit-ltm", options.emit_ltm,
+               "write the domain's LTM schemata (Prolog, for wm-run) instead of planning")
+      ->excludes(validate)
+      ->excludes(format_option);
   std::string search = "portfolio";
   app.add_option("--search", search, "search: both interleaved, or one alone")
       ->check(CLI::IsMember({"portfolio", "depth-first", "best-first", "lifted"}));

@@ -2,8 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <stdexcept>
+
 #include "saphari/core/atomic_file.hpp"
 #include "saphari/core/diagnostic.hpp"
+#include "saphari/hatp/ltm_export.hpp"
 #include "saphari/htn/hddl.hpp"
 #include "saphari/plan/reader.hpp"
 #include "saphari/plan/validator.hpp"
@@ -44,12 +48,29 @@ core::ExitCode validate_command(const CommandOptions& options, const htn::Domain
   return core::ExitCode::Success;
 }
 
+core::ExitCode emit_ltm_command(const CommandOptions& options, const htn::Domain& domain, std::ostream& err) {
+  core::AtomicOutput output(options.output_path);
+  write_ltm(output.stream(), domain, {.seed = options.planner.seed});
+  output.commit();
+  if (options.verbosity > 0) {
+    err << fmt::format(
+        "hatp-plan: LTM of {} written: schemata of {} methods, {} primitive behaviours\n", domain.name,
+        std::count_if(domain.methods.begin(), domain.methods.end(), [](const htn::Method& m) { return !m.auxiliary; }),
+        domain.actions.size());
+  }
+  return core::ExitCode::Success;
+}
+
 }  // namespace
 
 core::ExitCode run_command(const CommandOptions& options, std::ostream& err) {
+  if (options.emit_ltm && !options.validate_path.empty()) {
+    throw std::invalid_argument("hatp::run_command: emit_ltm and validate_path exclude each other");
+  }
   try {
     htn::Domain domain = htn::read_domain_file(options.domain_path);
     htn::Problem problem = htn::read_problem_file(options.problem_path, domain);
+    if (options.emit_ltm) return emit_ltm_command(options, domain, err);
     if (!options.validate_path.empty()) return validate_command(options, domain, problem, err);
 
     // Opened before planning, so that an output that cannot be written fails at once, not after the search.

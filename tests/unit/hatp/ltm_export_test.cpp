@@ -1,4 +1,11 @@
-// The LTM schemata that hatp::write_ltm writes for wm-run.
+// The LTM schemata that `hatp-plan DOMAIN PROBLEM --emit-ltm` writes for wm-run.
+//
+// tests/data/ltm/airbus.pl is the golden file of the Airbus domain. After a deliberate change of the output
+// (or of domains/airbus/domain.hddl), regenerate it from the repository root with the hatp-plan of any build:
+//
+//   hatp-plan domains/airbus/domain.hddl problems/airbus/p1.hddl --emit-ltm -o tests/data/ltm/airbus.pl
+//
+// and read its diff before committing it.
 #include "saphari/hatp/ltm_export.hpp"
 
 #include <gtest/gtest.h>
@@ -8,8 +15,10 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include "saphari/core/file_header.hpp"
+#include "saphari/hatp/command.hpp"
 #include "saphari/htn/hddl.hpp"
 #include "test_paths.hpp"
 
@@ -181,6 +190,15 @@ class LtmFiles : public ::testing::Test {
 
   std::string scratch(const std::string& name) const { return (scratch_ / name).string(); }
 
+  static CommandOptions emit(const std::string& domain, const std::string& problem, const std::string& output) {
+    CommandOptions options;
+    options.domain_path = test::source_path(domain);
+    options.problem_path = test::source_path(problem);
+    options.output_path = output;
+    options.emit_ltm = true;
+    return options;
+  }
+
   fs::path scratch_;
 };
 
@@ -289,6 +307,61 @@ TEST(LtmExport, OpensWithTheHeaderLineAndTheOperatorsOfTheSeedsSyntax) {
   EXPECT_TRUE(contains(ltm, "\n:- op(500, xfy, '.').\n:- op(600, fx, '-').\n"));
 }
 
+TEST_F(LtmFiles, WritesTheGoldenLtmOfTheAirbusDomain) {
+  CommandOptions options = emit("domains/airbus/domain.hddl", "problems/airbus/p1.hddl", scratch("airbus.pl"));
+  std::ostringstream err;
+  EXPECT_EQ(run_command(options, err), core::ExitCode::Success);
+  EXPECT_EQ(err.str(), "");
+  EXPECT_EQ(read_file(scratch("airbus.pl")), read_file(test::source_path("tests/data/ltm/airbus.pl")))
+      << "if the change is meant, regenerate tests/data/ltm/airbus.pl (see the top of this file)";
+}
+
+TEST_F(LtmFiles, GivesTheSameBytesTwice) {
+  for (const char* name : {"first.pl", "second.pl"}) {
+    std::ostringstream err;
+    ASSERT_EQ(run_command(emit("domains/airbus/domain.hddl", "problems/airbus/p1.hddl", scratch(name)), err),
+              core::ExitCode::Success);
+  }
+  std::string first = read_file(scratch("first.pl"));
+  EXPECT_FALSE(first.empty());
+  EXPECT_EQ(first, read_file(scratch("second.pl")));
+}
+
+TEST_F(LtmFiles, PlansNothingSoAProblemWithoutAPlanStillGivesTheLtm) {
+  // Reachability proves this problem unsolvable: planning it exits 10.
+  std::ostringstream err;
+  EXPECT_EQ(
+      run_command(emit("domains/transport-mini/domain.hddl", "tests/data/hatp/island.hddl", scratch("t.pl")), err),
+      core::ExitCode::Success);
+  EXPECT_EQ(err.str(), "");
+  EXPECT_TRUE(contains(read_file(scratch("t.pl")), "% method deliver-by-truck\n"));
+}
+
+TEST_F(LtmFiles, ExitsWith30OnBadInputAndWritesNothing) {
+  std::ofstream(scratch("broken.hddl")) << "(define (domain broken)\n  (:predicates (p ?x)\n";
+  CommandOptions options = emit("", "problems/airbus/p1.hddl", scratch("broken.pl"));
+  options.domain_path = scratch("broken.hddl");
+  std::ostringstream err;
+  EXPECT_EQ(run_command(options, err), core::ExitCode::BadInput);
+  EXPECT_TRUE(contains(err.str(), ": error: "));
+  EXPECT_FALSE(fs::exists(scratch("broken.pl")));
+}
+
+TEST_F(LtmFiles, ExitsWith31WhenTheOutputCannotBeWritten) {
+  std::ostringstream err;
+  EXPECT_EQ(
+      run_command(emit("domains/airbus/domain.hddl", "problems/airbus/p1.hddl", scratch("no/such/dir/a.pl")), err),
+      core::ExitCode::BadUsage);
+  EXPECT_TRUE(contains(err.str(), "hatp-plan: error: cannot write"));
+}
+
+TEST_F(LtmFiles, RefusesToEmitAndValidateAtOnce) {
+  CommandOptions options = emit("domains/airbus/domain.hddl", "problems/airbus/p1.hddl", scratch("a.pl"));
+  options.validate_path = scratch("p1.plan");
+  std::ostringstream err;
+  EXPECT_THROW(run_command(options, err), std::invalid_argument);
+}
+
 // `swipl --traditional -q -g halt FILE`: the exit status and what it printed on stderr.
 struct PrologLoad {
   int status = -1;
@@ -303,6 +376,13 @@ PrologLoad load_in_swipl(const std::string& file, const std::string& scratch_err
 }
 
 bool swipl_on_path() { return std::system("command -v swipl > /dev/null 2>&1") == 0; }
+
+TEST_F(LtmFiles, SwiPrologLoadsTheGoldenFileWithoutErrorsOrWarnings) {
+  if (!swipl_on_path()) GTEST_SKIP() << "swipl is not on PATH: the golden LTM is not loaded into SWI-Prolog";
+  PrologLoad load = load_in_swipl(test::source_path("tests/data/ltm/airbus.pl"), scratch("stderr"));
+  EXPECT_EQ(load.status, 0);
+  EXPECT_EQ(load.err, "");
+}
 
 TEST_F(LtmFiles, SwiPrologLoadsQuotedNamesSingletonsAndTestsWithoutErrorsOrWarnings) {
   if (!swipl_on_path()) GTEST_SKIP() << "swipl is not on PATH: the mini shop's LTM is not loaded into SWI-Prolog";

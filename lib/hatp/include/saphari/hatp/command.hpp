@@ -4,7 +4,8 @@
 /// apps/hatp-plan only parses flags into CommandOptions and calls run_command(), which owns everything a user
 /// sees: the plan written atomically, diagnostics and the search report on stderr, and the exit status of
 /// DESIGN §1 (0 plan written, 10 no plan exists, 20 a limit stopped the search, 30 bad input or an invalid
-/// plan given to --validate, 31 an output that cannot be written).
+/// plan given to --validate, 31 an output that cannot be written). With --emit-ltm it writes the domain's LTM
+/// schemata instead (0 written, 30 bad input, 31 an output that cannot be written).
 
 #include <ostream>
 #include <string>
@@ -20,6 +21,9 @@ struct CommandOptions {
   std::string problem_path;
   std::string output_path = "-";  ///< "-": standard output
   std::string validate_path;      ///< when set, validate this plan instead of planning
+  /// Write the LTM schemata of the domain (hatp/ltm_export.hpp) instead of planning; the problem is read and
+  /// checked, nothing is planned. Excludes validate_path (std::invalid_argument when both are given).
+  bool emit_ltm = false;
   plan::PlanFormat format = plan::PlanFormat::Native;
   PlannerOptions planner;
   int verbosity = 0;  ///< -1 quiet (errors only), 0 normal, 1 verbose (search statistics)
