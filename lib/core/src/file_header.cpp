@@ -23,7 +23,8 @@ FileHeader parse_header_line(std::string_view line, std::string_view expected_fo
   std::vector<std::string> fields;
   for (std::string word; words >> word;) fields.push_back(word);
   auto fail = [&](const std::string& message) -> FileHeader { throw InputError(where, message); };
-  if (fields.size() != 6 || (fields[0] != ";;" && fields[0] != "#") || fields[5].rfind("seed=", 0) != 0) {
+  if (fields.size() != 6 || (fields[0] != ";;" && fields[0] != "#" && fields[0] != "%") ||
+      fields[5].rfind("seed=", 0) != 0) {
     return fail(fmt::format("expected a '{}' header line ({} {} VERSION TOOL TOOL-VERSION seed=N)", expected_format,
                             fields.empty() ? ";;" : fields[0], expected_format));
   }

@@ -25,6 +25,10 @@ void report_statistics(std::ostream& err, const SearchStatistics& s) {
       s.grounding_seconds, s.ground_facts, s.ground_actions, s.ground_methods, s.ground_tasks, s.actions_before_pruning,
       s.methods_before_pruning, s.search_seconds, s.expanded, s.generated, s.duplicates, s.loops, s.dead_ends,
       s.max_depth, s.candidates, double(s.peak_memory_bytes) / (1024.0 * 1024.0));
+  if (s.plans > 1 || s.bounded > 0) {
+    err << fmt::format("hatp-plan: branch and bound: {} plans found, {} nodes pruned by the cost bound\n", s.plans,
+                       s.bounded);
+  }
   for (const std::string& name : s.shed) {
     err << fmt::format("hatp-plan: the {} search was dropped to stay within the memory limit\n", name);
   }

@@ -18,6 +18,12 @@ TEST(FileHeader, ReadsBackWhatItWrites) {
   EXPECT_EQ(header.seed, 7u);
 }
 
+TEST(FileHeader, ReadsTheHeaderOfAPrologFile) {
+  FileHeader header = parse_header_line("% saphari-ltm 1 hatp-plan 0.1.0 seed=3", "saphari-ltm", 1, {"a.pl", 1, 1});
+  EXPECT_EQ(header.tool, "hatp-plan");
+  EXPECT_EQ(header.seed, 3u);
+}
+
 TEST(FileHeader, RefusesAnotherFormat) {
   try {
     parse_header_line(";; saphari-trace 1 wm-run 0.1.0 seed=0", "saphari-plan", 1, {"p.plan", 1, 1});

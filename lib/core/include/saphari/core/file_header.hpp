@@ -23,7 +23,8 @@ struct FileHeader {
   std::uint64_t seed = 0;
 };
 
-/// The line without its newline, opened by `comment` (";;" or "#", as the format's comments are written).
+/// The line without its newline, opened by `comment` (";;", "#" or "%" for Prolog, as the format's comments
+/// are written).
 std::string header_line(const FileHeader& header, std::string_view comment = ";;");
 
 /// Parses a header line written by header_line. Throws InputError at `where` when the line is not a
