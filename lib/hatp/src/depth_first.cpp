@@ -118,7 +118,7 @@ StepResult DepthFirstSearch::run(std::uint64_t node_budget) {
         frame.applied = true;
         undo_.insert(undo_.end(), changed_.begin(), changed_.end());
         std::uint32_t next = cell.next;
-        double cost = frame.cost + action.cost;
+        double cost = frame.cost + ground.action_cost(task.action);
         ++statistics_.generated;
         push(next, cost);
         continue;

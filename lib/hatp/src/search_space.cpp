@@ -103,7 +103,7 @@ SearchModel::SearchModel(const htn::GroundModel& model)
 void SearchModel::compute_min_cost() {
   min_cost.assign(ground.tasks.size(), std::numeric_limits<double>::infinity());
   for (GroundTaskId t = 0; t < ground.tasks.size(); ++t) {
-    if (ground.tasks[t].primitive) min_cost[t] = ground.actions[ground.tasks[t].action].cost;
+    if (ground.tasks[t].primitive) min_cost[t] = ground.action_cost(ground.tasks[t].action);
   }
   for (bool changed = true; changed;) {
     changed = false;

@@ -923,14 +923,16 @@ class Grounder {
     model.statistics.actions_before_pruning = actions.size();
     model.statistics.methods_before_pruning = methods.size();
     prune(model, std::move(tasks), std::move(actions), std::move(methods), root);
-    FunctionTable functions(domain_, problem_);
-    for (GroundAction& action : model.actions) {
-      const Action& lifted = domain_.actions[action.lifted];
-      action.cost = action_cost(functions, lifted, action.arguments);
-      action.duration = action_duration(functions, lifted, action.arguments);
-      action.actors = action_actors(lifted, action.arguments);
+    if (std::any_of(domain_.actions.begin(), domain_.actions.end(),
+                    [&](const Action& a) { return a.cost || a.duration || domain_.action_costs; })) {
+      FunctionTable functions(domain_, problem_);
+      model.action_costs.reserve(model.actions.size());
+      for (const GroundAction& action : model.actions) {
+        const Action& lifted = domain_.actions[action.lifted];
+        model.action_costs.push_back(action_cost(functions, lifted, action.arguments));
+        action_duration(functions, lifted, action.arguments);  // bad input (negative, missing value) fails here
+      }
     }
-    model.agents = agents_of(domain_, problem_);
     return model;
   }
 
@@ -1154,7 +1156,7 @@ std::size_t GroundModel::memory_bytes() const {
   };
   auto condition_bytes = [&](const GroundCondition& c) { return bytes(c.positive) + bytes(c.negative); };
   std::size_t total = bytes(facts) + bytes(initial_state) + bytes(actions) + bytes(methods) + bytes(tasks) +
-                      bytes(formulas) + condition_bytes(goal);
+                      bytes(formulas) + condition_bytes(goal) + bytes(action_costs);
   for (const GroundAtom& atom : facts) total += bytes(atom.arguments);
   for (const GroundAction& a : actions) {
     total += bytes(a.arguments) + condition_bytes(a.precondition) + bytes(a.add) + bytes(a.del) + bytes(a.conditional);

@@ -65,9 +65,6 @@ struct GroundAction {
   std::vector<FactId> add;
   std::vector<FactId> del;
   std::vector<ConditionalEffect> conditional;
-  std::vector<ObjectId> actors;  ///< the agents doing it (HATP); empty in a domain without agents
-  double cost = 1;               ///< never negative
-  double duration = 1;           ///< never negative
 };
 
 struct GroundMethod {
@@ -104,7 +101,11 @@ struct GroundModel {
   std::vector<GroundFormula> formulas;
   GroundTaskId root = 0;  ///< the artificial task whose methods are the initial task networks
   GroundCondition goal;
-  std::vector<ObjectId> agents;  ///< every agent of the problem, in id order (HATP); empty without agents
+  /// Each action's cost (HATP), never negative; empty when every action costs 1 (a domain without costs), so
+  /// that the competition's domains pay nothing for it. Durations and actors matter to the plan's streams
+  /// only (plan/streams.hpp): the grounder checks the durations and keeps neither.
+  std::vector<double> action_costs;
+  double action_cost(GroundActionId a) const { return action_costs.empty() ? 1 : action_costs[a]; }
   bool goal_unsatisfiable = false;  ///< the goal is false whatever the state (e.g. an unreachable fact)
   GroundingStatistics statistics;
 
