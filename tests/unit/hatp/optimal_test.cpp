@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "depth_first.hpp"
+#include "instance.hpp"
 #include "saphari/hatp/planner.hpp"
 #include "saphari/htn/factoring.hpp"
 #include "saphari/htn/grounding.hpp"
@@ -16,17 +17,8 @@
 namespace saphari::hatp {
 namespace {
 
-struct Instance {
-  htn::Domain domain;
-  htn::Problem problem;
-};
-
-Instance load(const std::string& domain, const std::string& problem) {
-  Instance instance;
-  instance.domain = htn::read_domain_file(test::source_path(domain));
-  instance.problem = htn::read_problem_file(test::source_path(problem), instance.domain);
-  return instance;
-}
+using test_support::Instance;
+using test_support::load;
 
 struct Enumeration {
   std::size_t plans = 0;

@@ -4,6 +4,7 @@
 
 #include <cctype>
 
+#include "instance.hpp"
 #include "saphari/htn/hddl.hpp"
 #include "saphari/plan/validator.hpp"
 #include "saphari/plan/writer.hpp"
@@ -12,17 +13,8 @@
 namespace saphari::hatp {
 namespace {
 
-struct Instance {
-  htn::Domain domain;
-  htn::Problem problem;
-};
-
-Instance load(const std::string& domain, const std::string& problem) {
-  Instance instance;
-  instance.domain = htn::read_domain_file(test::source_path(domain));
-  instance.problem = htn::read_problem_file(test::source_path(problem), instance.domain);
-  return instance;
-}
+using test_support::Instance;
+using test_support::load;
 
 std::string validation_errors(const Instance& instance, const plan::Plan& plan) {
   std::string text;

@@ -27,6 +27,15 @@ Plan plan_of(const std::vector<std::vector<std::string>>& actions) {
   return plan;
 }
 
+// The robot places the bracket on the table, the human takes it.
+Plan by_table() {
+  return plan_of({{"pick", "r1", "b1", "table"},
+                  {"clean", "h1", "s1"},
+                  {"place", "r1", "b1", "table"},
+                  {"take", "h1", "b1", "table"},
+                  {"fix", "h1", "b1", "s1"}});
+}
+
 double penalty_of(const Plan& plan, const std::string& rule) {
   for (const RulePenalty& p : plan.penalties) {
     if (p.rule == rule) return p.penalty;
@@ -65,11 +74,7 @@ TEST(Streams, PutsAJointActionInBothStreamsAndLinksNothingAcrossThem) {
 
 TEST(Streams, LinksTheHumansTakeToTheRobotsPlaceAndChargesTheUndesiredSequence) {
   Workcell w;
-  Plan plan = plan_of({{"pick", "r1", "b1", "table"},
-                       {"clean", "h1", "s1"},
-                       {"place", "r1", "b1", "table"},
-                       {"take", "h1", "b1", "table"},
-                       {"fix", "h1", "b1", "s1"}});
+  Plan plan = by_table();
   annotate_streams(w.domain, w.problem, plan);
   EXPECT_EQ(plan.actions[3].after, (std::vector<StepId>{2})) << "take reads (on b1 table), which place writes";
   // The human's take also follows the robot's pick (pick deletes what take deletes), but through place.
@@ -87,22 +92,14 @@ TEST(Streams, ChargesAnUndesiredSequenceOnlyWhenItsConditionHeldBeforeItsFirstSt
       std::remove_if(w.problem.init.begin(), w.problem.init.end(),
                      [&](const htn::GroundAtom& a) { return w.domain.predicates[a.predicate].name == "near"; }),
       w.problem.init.end());
-  Plan plan = plan_of({{"pick", "r1", "b1", "table"},
-                       {"clean", "h1", "s1"},
-                       {"place", "r1", "b1", "table"},
-                       {"take", "h1", "b1", "table"},
-                       {"fix", "h1", "b1", "s1"}});
+  Plan plan = by_table();
   annotate_streams(w.domain, w.problem, plan);
   EXPECT_EQ(penalty_of(plan, "place-what-a-near-human-could-take"), 0) << "the human was not near";
 }
 
 TEST(Streams, AreWrittenAndReadBackInTheNativeAndJsonFormats) {
   Workcell w;
-  Plan plan = plan_of({{"pick", "r1", "b1", "table"},
-                       {"clean", "h1", "s1"},
-                       {"place", "r1", "b1", "table"},
-                       {"take", "h1", "b1", "table"},
-                       {"fix", "h1", "b1", "s1"}});
+  Plan plan = by_table();
   plan.root = {5};
   plan.decompositions = {{5, "fix-bracket", {"b1", "s1"}, "by-table", {0, 1, 2, 3, 4}, {}}};
   annotate_streams(w.domain, w.problem, plan);
