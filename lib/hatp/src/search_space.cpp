@@ -18,6 +18,26 @@ void merge_sorted(std::vector<FactId>& into, const std::vector<FactId>& from) {
   into = std::move(merged);
 }
 
+// Per-task bitsets of `words` words: each task gets the union of its subtasks' bits, over every method, to a
+// fixpoint (the decomposition graph may have cycles).
+void unite_over_decompositions(const htn::GroundModel& model, std::size_t words, std::vector<std::uint64_t>& bits) {
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (const htn::GroundMethod& method : model.methods) {
+      std::uint64_t* into = bits.data() + std::size_t(method.task) * words;
+      for (GroundTaskId s : method.subtasks) {
+        const std::uint64_t* from = bits.data() + std::size_t(s) * words;
+        for (std::size_t w = 0; w < words; ++w) {
+          if ((from[w] & ~into[w]) != 0) {
+            into[w] |= from[w];
+            changed = true;
+          }
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 
 void SearchModel::goal_literals_and_achievers(const htn::GroundModel& model) {
@@ -43,22 +63,7 @@ void SearchModel::goal_literals_and_achievers(const htn::GroundModel& model) {
     for (const htn::ConditionalEffect& e : action.conditional)
       mark(t, (e.add ? literal_of_add : literal_of_del)[e.fact]);
   }
-  // A union over the decomposition graph, to a fixpoint (it may have cycles).
-  for (bool changed = true; changed;) {
-    changed = false;
-    for (const htn::GroundMethod& method : model.methods) {
-      std::uint64_t* into = bits(method.task);
-      for (GroundTaskId s : method.subtasks) {
-        const std::uint64_t* from = bits(s);
-        for (std::size_t w = 0; w < goal_words; ++w) {
-          if ((from[w] & ~into[w]) != 0) {
-            into[w] |= from[w];
-            changed = true;
-          }
-        }
-      }
-    }
-  }
+  unite_over_decompositions(model, goal_words, goal_achievers);
 }
 
 SearchModel::SearchModel(const htn::GroundModel& model)
@@ -221,21 +226,7 @@ GoalSupport::GoalSupport(const htn::GroundModel& model, std::size_t max_bytes) :
       if (effect.add) mark(t, effect.fact);
     }
   }
-  for (bool changed = true; changed;) {  // a union over the decomposition graph, to a fixpoint
-    changed = false;
-    for (const htn::GroundMethod& method : model.methods) {
-      std::uint64_t* into = bits(method.task);
-      for (GroundTaskId s : method.subtasks) {
-        const std::uint64_t* from = bits(s);
-        for (std::size_t w = 0; w < words_; ++w) {
-          if ((from[w] & ~into[w]) != 0) {
-            into[w] |= from[w];
-            changed = true;
-          }
-        }
-      }
-    }
-  }
+  unite_over_decompositions(model, words_, task_bits_);
 }
 
 bool GoalSupport::unreachable(const TaskLists& lists, std::uint32_t list, const State& state,
