@@ -1,0 +1,180 @@
+#pragma once
+/// The scripted 2D world of wm-run: a rectangular map with rectangular obstacles, named locations, coloured objects,
+/// one robot and the humans, the humans' timed script and the dialogue observations.
+///
+/// A World is read from a `*.world.toml` file; positions drawn at random (`random = true`) are filled in later
+/// from a seed by place_randomly() (placement.hpp). Geometry lives in geometry.hpp (exact shortest paths) and
+/// motion.hpp (OMPL paths). This module does not assess the situation (no WMV facts) and does not simulate time.
+///
+///     world::World world = world::read_world_file("domains/pick-carry-place/world.toml");
+///     world::place_randomly(world, seed);
+///
+/// The file (metres, seconds; every key below is the whole set a table accepts, any other key is an error):
+///
+///     [map]                       # required
+///     width = 10.0                # > 0
+///     height = 8.0                # > 0
+///
+///     [[obstacle]]                # any number; axis-aligned, (x, y) is the lower-left corner
+///     name = "shelf"              # optional
+///     x = 2.0
+///     y = 1.0
+///     width = 0.5                 # > 0
+///     height = 3.0                # > 0
+///
+///     [[location]]                # any number; names are unique
+///     name = "table"
+///     x = 1.0
+///     y = 6.5
+///
+///     [[object]]                  # any number; names are unique
+///     name = "red-cube"
+///     colour = "red"
+///     location = "table"          # exactly one of: location = NAME | x = .., y = .. | random = true
+///
+///     [robot]                     # required
+///     name = "robot"
+///     speed = 0.5                 # m/s, > 0
+///     radius = 0.25               # m, >= 0; obstacles are inflated by it
+///     x = 1.0                     # start position
+///     y = 1.0
+///
+///     [[human]]                   # any number; names are unique and differ from the robot's
+///     name = "human"
+///     x = 8.0
+///     y = 6.0
+///
+///     [[script]]                  # the humans' timed actions, in any order (kept sorted by time, stably)
+///     time = 2.0                  # s, >= 0
+///     human = "human"             # optional when there is exactly one human
+///     action = "move"             # idle | move | take | give | receive | place | leave
+///     arguments = ["table"]       # optional strings, default none
+///
+///     [[observation]]             # dialogue observations, in any order (kept sorted by time, stably)
+///     time = 1.0                  # s, >= 0
+///     observation = "say-red"
+///     confidence = 0.8            # in [0, 1]
+///
+/// Every position (locations, fixed objects, the robot, the humans) must lie in the map and outside every
+/// obstacle; a location named by an object must exist. Bad input throws core::InputError located at the key or
+/// value at fault (`world.toml:12:5: error: ...`), at the table when a key is missing.
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "saphari/core/diagnostic.hpp"
+
+namespace saphari::world {
+
+/// A point of the map, in metres; (0, 0) is the map's lower-left corner.
+struct Point {
+  double x = 0.0;
+  double y = 0.0;
+  friend bool operator==(const Point&, const Point&) = default;
+};
+
+/// Euclidean distance, in metres.
+double distance(Point a, Point b);
+
+/// An axis-aligned rectangle: (x, y) is its lower-left corner, width and height are positive.
+struct Rectangle {
+  double x = 0.0;
+  double y = 0.0;
+  double width = 0.0;
+  double height = 0.0;
+  /// True for points on the boundary too.
+  bool contains(Point p) const;
+  /// True only strictly inside (more than `margin` away from every side).
+  bool contains_strictly(Point p, double margin = 0.0) const;
+  /// The rectangle grown by `by` on every side.
+  Rectangle inflated(double by) const;
+  friend bool operator==(const Rectangle&, const Rectangle&) = default;
+};
+
+struct Obstacle {
+  std::string name;  ///< may be empty
+  Rectangle box;
+};
+
+struct Location {
+  std::string name;
+  Point position;
+};
+
+struct Object {
+  std::string name;
+  std::string colour;
+  /// The location the object starts at, when the file names one (its position is then the location's).
+  std::optional<std::string> location;
+  /// Where the object is; meaningless for a random object until place_randomly() has run.
+  Point position;
+  /// Drawn by place_randomly() instead of given by the file.
+  bool random = false;
+  /// Where the object's table starts in the file (for diagnostics about it).
+  core::SourceLocation source;
+};
+
+struct Robot {
+  std::string name = "robot";
+  double speed = 0.0;   ///< m/s
+  double radius = 0.0;  ///< m
+  Point start;
+};
+
+struct Human {
+  std::string name;
+  Point position;
+};
+
+/// What a human does in the script.
+enum class HumanAction { Idle, Move, Take, Give, Receive, Place, Leave };
+
+/// The script's spelling of an action (`idle`, `move`, ...).
+std::string_view to_string(HumanAction action);
+/// The action spelled `text`, if any.
+std::optional<HumanAction> parse_human_action(std::string_view text);
+
+struct ScriptEntry {
+  double time = 0.0;  ///< s from the start of the run
+  std::string human;
+  HumanAction action = HumanAction::Idle;
+  std::vector<std::string> arguments;
+};
+
+/// An interpreted dialogue observation (speech intent, gesture) with the recogniser's confidence.
+struct Observation {
+  double time = 0.0;
+  std::string observation;
+  double confidence = 1.0;
+};
+
+struct World {
+  std::string file;  ///< as given to the reader, for diagnostics
+  double width = 0.0;
+  double height = 0.0;
+  std::vector<Obstacle> obstacles;
+  std::vector<Location> locations;
+  std::vector<Object> objects;
+  Robot robot;
+  std::vector<Human> humans;
+  std::vector<ScriptEntry> script;        ///< sorted by time, stably
+  std::vector<Observation> observations;  ///< sorted by time, stably
+
+  const Location* find_location(std::string_view name) const;
+  const Object* find_object(std::string_view name) const;
+  const Human* find_human(std::string_view name) const;
+  /// The obstacles' boxes grown by the robot's radius: where the robot's centre may not be.
+  std::vector<Rectangle> inflated_obstacles() const;
+  /// True when p lies in the map (boundary included) and outside every obstacle (their boundaries are free).
+  bool is_free(Point p) const;
+};
+
+/// Reads a world file. Throws core::InputError for a file that cannot be read and for bad input.
+World read_world_file(const std::string& path);
+
+/// Reads a world from text; `file` names it in diagnostics. Throws core::InputError for bad input.
+World read_world(std::string_view text, const std::string& file);
+
+}  // namespace saphari::world

@@ -1,0 +1,346 @@
+// The world file reader: toml++ parses, this file checks the schema of world.hpp and the geometry of the places.
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <initializer_list>
+#include <sstream>
+
+#include "saphari/world/world.hpp"
+
+namespace saphari::world {
+namespace {
+
+core::SourceLocation located(const std::string& file, const toml::source_region& region) {
+  return {file, region.begin.line, region.begin.column};
+}
+
+std::string describe(const toml::node& node) {
+  switch (node.type()) {
+    case toml::node_type::table: return "a table";
+    case toml::node_type::array: return "an array";
+    case toml::node_type::string: return "a string";
+    case toml::node_type::integer: return "an integer";
+    case toml::node_type::floating_point: return "a floating-point number";
+    case toml::node_type::boolean: return "a boolean";
+    case toml::node_type::date: return "a date";
+    case toml::node_type::time: return "a time";
+    case toml::node_type::date_time: return "a date-time";
+    default: return "nothing";
+  }
+}
+
+// One table of the file: its keys are checked against the schema when it is opened, its values when read.
+class TableReader {
+ public:
+  TableReader(const std::string& file, const toml::table& table, std::string context,
+              std::initializer_list<std::string_view> allowed)
+      : file_(file), table_(table), context_(std::move(context)) {
+    for (auto&& [key, node] : table) {
+      if (std::find(allowed.begin(), allowed.end(), key.str()) == allowed.end()) {
+        toml::source_region region = key.source().begin.line != 0 ? key.source() : node.source();
+        throw core::InputError(located(file_, region), fmt::format("unknown key '{}' in {}", key.str(), context_));
+      }
+    }
+  }
+
+  core::SourceLocation where() const { return located(file_, table_.source()); }
+  bool has(std::string_view key) const { return table_.contains(key); }
+  core::SourceLocation at(std::string_view key) const {
+    const toml::node* node = table_.get(key);
+    return node != nullptr ? located(file_, node->source()) : where();
+  }
+
+  std::optional<double> optional_number(std::string_view key) const {
+    const toml::node* node = table_.get(key);
+    if (node == nullptr) return std::nullopt;
+    if (const auto* integer = node->as_integer()) return static_cast<double>(integer->get());
+    if (const auto* floating = node->as_floating_point()) {
+      if (!std::isfinite(floating->get())) fail(key, fmt::format("'{}' must be a finite number", key));
+      return floating->get();
+    }
+    throw_type(key, *node, "a number");
+  }
+  double number(std::string_view key) const {
+    std::optional<double> value = optional_number(key);
+    if (!value) missing(key);
+    return *value;
+  }
+  std::optional<std::string> optional_string(std::string_view key) const {
+    const toml::node* node = table_.get(key);
+    if (node == nullptr) return std::nullopt;
+    if (const auto* text = node->as_string()) return text->get();
+    throw_type(key, *node, "a string");
+  }
+  std::string string(std::string_view key) const {
+    std::optional<std::string> value = optional_string(key);
+    if (!value) missing(key);
+    if (value->empty()) fail(key, fmt::format("'{}' must not be empty", key));
+    return *value;
+  }
+  std::optional<bool> optional_boolean(std::string_view key) const {
+    const toml::node* node = table_.get(key);
+    if (node == nullptr) return std::nullopt;
+    if (const auto* flag = node->as_boolean()) return flag->get();
+    throw_type(key, *node, "a boolean");
+  }
+  std::vector<std::string> strings(std::string_view key) const {
+    std::vector<std::string> values;
+    const toml::node* node = table_.get(key);
+    if (node == nullptr) return values;
+    const toml::array* array = node->as_array();
+    if (array == nullptr) throw_type(key, *node, "an array of strings");
+    for (const toml::node& element : *array) {
+      const auto* text = element.as_string();
+      if (text == nullptr) {
+        throw core::InputError(located(file_, element.source()),
+                               fmt::format("'{}' must hold strings, not {}", key, describe(element)));
+      }
+      values.push_back(text->get());
+    }
+    return values;
+  }
+
+  [[noreturn]] void fail(std::string_view key, std::string message) const {
+    throw core::InputError(at(key), std::move(message));
+  }
+
+ private:
+  [[noreturn]] void missing(std::string_view key) const {
+    throw core::InputError(where(), fmt::format("missing key '{}' in {}", key, context_));
+  }
+  [[noreturn]] void throw_type(std::string_view key, const toml::node& node, std::string_view expected) const {
+    throw core::InputError(located(file_, node.source()),
+                           fmt::format("'{}' must be {}, not {}", key, expected, describe(node)));
+  }
+
+  const std::string& file_;
+  const toml::table& table_;
+  std::string context_;
+};
+
+class WorldReader {
+ public:
+  WorldReader(const toml::table& root, const std::string& file) : root_(root), file_(file) {}
+
+  World read() {
+    TableReader top(file_, root_, "the world file",
+                    {"map", "obstacle", "location", "object", "robot", "human", "script", "observation"});
+    world_.file = file_;
+    read_map();
+    for (const toml::table* table : tables("obstacle")) read_obstacle(*table);
+    for (const toml::table* table : tables("location")) read_location(*table);
+    for (const toml::table* table : tables("object")) read_object(*table);
+    read_robot();
+    for (const toml::table* table : tables("human")) read_human(*table);
+    for (const toml::table* table : tables("script")) read_script(*table);
+    for (const toml::table* table : tables("observation")) read_observation(*table);
+    std::stable_sort(world_.script.begin(), world_.script.end(),
+                     [](const ScriptEntry& a, const ScriptEntry& b) { return a.time < b.time; });
+    std::stable_sort(world_.observations.begin(), world_.observations.end(),
+                     [](const Observation& a, const Observation& b) { return a.time < b.time; });
+    return std::move(world_);
+  }
+
+ private:
+  const toml::table& required_table(std::string_view key) {
+    const toml::node* node = root_.get(key);
+    if (node == nullptr) {
+      throw core::InputError(core::SourceLocation{file_, 0, 0}, fmt::format("missing table [{}]", key));
+    }
+    const toml::table* table = node->as_table();
+    if (table == nullptr) {
+      throw core::InputError(located(file_, node->source()),
+                             fmt::format("'{}' must be a table ([{}]), not {}", key, key, describe(*node)));
+    }
+    return *table;
+  }
+
+  std::vector<const toml::table*> tables(std::string_view key) {
+    std::vector<const toml::table*> result;
+    const toml::node* node = root_.get(key);
+    if (node == nullptr) return result;
+    const toml::array* array = node->as_array();
+    if (array == nullptr || !array->is_array_of_tables()) {
+      throw core::InputError(located(file_, node->source()),
+                             fmt::format("'{}' must be an array of tables ([[{}]]), not {}", key, key,
+                                         array != nullptr ? "an array of values" : describe(*node)));
+    }
+    for (const toml::node& element : *array) result.push_back(element.as_table());
+    return result;
+  }
+
+  void read_map() {
+    TableReader map(file_, required_table("map"), "[map]", {"width", "height"});
+    world_.width = map.number("width");
+    if (world_.width <= 0) map.fail("width", "the map's width must be positive");
+    world_.height = map.number("height");
+    if (world_.height <= 0) map.fail("height", "the map's height must be positive");
+  }
+
+  std::string obstacle_name(std::size_t index) const {
+    const Obstacle& obstacle = world_.obstacles[index];
+    return obstacle.name.empty() ? fmt::format("obstacle {}", index + 1) : fmt::format("obstacle '{}'", obstacle.name);
+  }
+
+  // A place given by the file must be on the map and outside every obstacle.
+  void check_place(const TableReader& table, std::string_view key, std::string_view what, Point p) const {
+    if (p.x < 0 || p.y < 0 || p.x > world_.width || p.y > world_.height) {
+      table.fail(
+          key, fmt::format("{} at ({}, {}) lies outside the {} x {} map", what, p.x, p.y, world_.width, world_.height));
+    }
+    for (std::size_t i = 0; i < world_.obstacles.size(); ++i) {
+      if (world_.obstacles[i].box.contains_strictly(p)) {
+        table.fail(key, fmt::format("{} at ({}, {}) lies inside {}", what, p.x, p.y, obstacle_name(i)));
+      }
+    }
+  }
+
+  Point point(const TableReader& table) const { return {table.number("x"), table.number("y")}; }
+
+  template <typename Named>
+  void check_unique(const std::vector<Named>& existing, const TableReader& table, std::string_view kind,
+                    const std::string& name) {
+    for (const Named& other : existing) {
+      if (other.name == name) table.fail("name", fmt::format("duplicate {} '{}'", kind, name));
+    }
+  }
+
+  void read_obstacle(const toml::table& t) {
+    TableReader table(file_, t, "[[obstacle]]", {"name", "x", "y", "width", "height"});
+    Obstacle obstacle;
+    obstacle.name = table.optional_string("name").value_or("");
+    obstacle.box = {table.number("x"), table.number("y"), table.number("width"), table.number("height")};
+    if (obstacle.box.width <= 0) table.fail("width", "an obstacle's width must be positive");
+    if (obstacle.box.height <= 0) table.fail("height", "an obstacle's height must be positive");
+    world_.obstacles.push_back(std::move(obstacle));
+  }
+
+  void read_location(const toml::table& t) {
+    TableReader table(file_, t, "[[location]]", {"name", "x", "y"});
+    Location location;
+    location.name = table.string("name");
+    check_unique(world_.locations, table, "location", location.name);
+    location.position = point(table);
+    check_place(table, "x", fmt::format("location '{}'", location.name), location.position);
+    world_.locations.push_back(std::move(location));
+  }
+
+  void read_object(const toml::table& t) {
+    TableReader table(file_, t, "[[object]]", {"name", "colour", "location", "x", "y", "random"});
+    Object object;
+    object.source = table.where();
+    object.name = table.string("name");
+    check_unique(world_.objects, table, "object", object.name);
+    object.colour = table.string("colour");
+    object.random = table.optional_boolean("random").value_or(false);
+    object.location = table.optional_string("location");
+    bool coordinates = table.has("x") || table.has("y");
+    int ways = (object.random ? 1 : 0) + (object.location ? 1 : 0) + (coordinates ? 1 : 0);
+    if (ways != 1) {
+      throw core::InputError(
+          table.where(),
+          fmt::format("object '{}' needs exactly one of 'location', 'x' and 'y', or 'random = true'", object.name));
+    }
+    if (object.location) {
+      const Location* location = world_.find_location(*object.location);
+      if (location == nullptr) table.fail("location", fmt::format("unknown location '{}'", *object.location));
+      object.position = location->position;
+    } else if (coordinates) {
+      object.position = point(table);
+      check_place(table, "x", fmt::format("object '{}'", object.name), object.position);
+    }
+    world_.objects.push_back(std::move(object));
+  }
+
+  void read_robot() {
+    TableReader table(file_, required_table("robot"), "[robot]", {"name", "speed", "radius", "x", "y"});
+    Robot& robot = world_.robot;
+    robot.name = table.optional_string("name").value_or("robot");
+    if (robot.name.empty()) table.fail("name", "'name' must not be empty");
+    robot.speed = table.number("speed");
+    if (robot.speed <= 0) table.fail("speed", "the robot's speed must be positive");
+    robot.radius = table.number("radius");
+    if (robot.radius < 0) table.fail("radius", "the robot's radius must not be negative");
+    robot.start = point(table);
+    check_place(table, "x", fmt::format("robot '{}'", robot.name), robot.start);
+  }
+
+  void read_human(const toml::table& t) {
+    TableReader table(file_, t, "[[human]]", {"name", "x", "y"});
+    Human human;
+    human.name = table.string("name");
+    check_unique(world_.humans, table, "human", human.name);
+    if (human.name == world_.robot.name) table.fail("name", fmt::format("human '{}' has the robot's name", human.name));
+    human.position = point(table);
+    check_place(table, "x", fmt::format("human '{}'", human.name), human.position);
+    world_.humans.push_back(std::move(human));
+  }
+
+  void read_script(const toml::table& t) {
+    TableReader table(file_, t, "[[script]]", {"time", "human", "action", "arguments"});
+    ScriptEntry entry;
+    entry.time = table.number("time");
+    if (entry.time < 0) table.fail("time", "a script entry's time must not be negative");
+    std::optional<std::string> human = table.optional_string("human");
+    if (human) {
+      if (world_.find_human(*human) == nullptr) table.fail("human", fmt::format("unknown human '{}'", *human));
+      entry.human = *human;
+    } else if (world_.humans.size() == 1) {
+      entry.human = world_.humans.front().name;
+    } else {
+      throw core::InputError(table.where(), fmt::format("missing key 'human' in [[script]]: the world has {} humans",
+                                                        world_.humans.size()));
+    }
+    std::string action = table.string("action");
+    std::optional<HumanAction> parsed = parse_human_action(action);
+    if (!parsed) {
+      table.fail("action",
+                 fmt::format("unknown action '{}' (idle, move, take, give, receive, place or leave)", action));
+    }
+    entry.action = *parsed;
+    entry.arguments = table.strings("arguments");
+    world_.script.push_back(std::move(entry));
+  }
+
+  void read_observation(const toml::table& t) {
+    TableReader table(file_, t, "[[observation]]", {"time", "observation", "confidence"});
+    Observation observation;
+    observation.time = table.number("time");
+    if (observation.time < 0) table.fail("time", "an observation's time must not be negative");
+    observation.observation = table.string("observation");
+    observation.confidence = table.number("confidence");
+    if (observation.confidence < 0 || observation.confidence > 1) {
+      table.fail("confidence", "an observation's confidence must lie in [0, 1]");
+    }
+    world_.observations.push_back(std::move(observation));
+  }
+
+  const toml::table& root_;
+  const std::string& file_;
+  World world_;
+};
+
+}  // namespace
+
+World read_world(std::string_view text, const std::string& file) {
+  toml::table root;
+  try {
+    root = toml::parse(text, file);
+  } catch (const toml::parse_error& error) {
+    throw core::InputError(located(file, error.source()), std::string(error.description()));
+  }
+  return WorldReader(root, file).read();
+}
+
+World read_world_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw core::InputError(core::SourceLocation{path, 0, 0}, "cannot open the world file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return read_world(text.str(), path);
+}
+
+}  // namespace saphari::world

@@ -1,0 +1,3 @@
+saphari_unit_test(world
+  SOURCES reader_test.cpp
+  DEPENDS saphari::world)

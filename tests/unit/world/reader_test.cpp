@@ -1,0 +1,188 @@
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "saphari/core/diagnostic.hpp"
+#include "saphari/world/world.hpp"
+#include "test_paths.hpp"
+
+namespace saphari::world {
+namespace {
+
+constexpr const char* sample = "tests/data/world/sample.world.toml";
+
+// A valid world to which each bad-input case adds or changes a few lines.
+const std::string minimal = R"([map]
+width = 10
+height = 8
+
+[[obstacle]]
+name = "shelf"
+x = 2
+y = 1
+width = 1
+height = 3
+
+[[location]]
+name = "table"
+x = 1
+y = 6.5
+
+[robot]
+speed = 0.5
+radius = 0.25
+x = 1
+y = 1
+)";
+
+// The exact text of the diagnostic that reading `text` as bad.world.toml reports, or "" when it reads.
+std::string diagnostic_of(const std::string& text) {
+  try {
+    read_world(text, "bad.world.toml");
+  } catch (const core::InputError& error) {
+    return core::format(error.diagnostic());
+  }
+  return "";
+}
+
+TEST(WorldReader, ReadsEveryTableOfTheSample) {
+  World world = read_world_file(std::string(SAPHARI_SOURCE_DIR) + "/" + sample);
+  EXPECT_EQ(world.width, 10.0);
+  EXPECT_EQ(world.height, 8.0);
+  ASSERT_EQ(world.obstacles.size(), 2u);
+  EXPECT_EQ(world.obstacles[0].name, "shelf");
+  EXPECT_EQ(world.obstacles[0].box, (Rectangle{2, 1, 1, 3}));
+  EXPECT_EQ(world.obstacles[1].name, "");
+  ASSERT_EQ(world.locations.size(), 2u);
+  EXPECT_EQ(world.locations[1].name, "workbench");
+  EXPECT_EQ(world.locations[1].position, (Point{9, 1}));
+  ASSERT_EQ(world.objects.size(), 3u);
+  EXPECT_EQ(world.objects[0].colour, "red");
+  EXPECT_EQ(world.objects[0].location, "table");
+  EXPECT_EQ(world.objects[0].position, (Point{1, 6.5}));
+  EXPECT_FALSE(world.objects[1].location.has_value());
+  EXPECT_EQ(world.objects[1].position, (Point{4.5, 2}));
+  EXPECT_TRUE(world.objects[2].random);
+  EXPECT_EQ(world.robot.name, "robot");
+  EXPECT_EQ(world.robot.speed, 0.5);
+  EXPECT_EQ(world.robot.radius, 0.25);
+  EXPECT_EQ(world.robot.start, (Point{1, 1}));
+  ASSERT_EQ(world.humans.size(), 1u);
+  EXPECT_EQ(world.humans[0].position, (Point{8, 6.5}));
+  ASSERT_EQ(world.observations.size(), 1u);
+  EXPECT_EQ(world.observations[0].observation, "say-red");
+  EXPECT_EQ(world.observations[0].confidence, 0.8);
+}
+
+TEST(WorldReader, SortsTheScriptByTimeAndDefaultsToTheOnlyHuman) {
+  World world = read_world_file(std::string(SAPHARI_SOURCE_DIR) + "/" + sample);
+  ASSERT_EQ(world.script.size(), 2u);
+  EXPECT_EQ(world.script[0].time, 1.5);
+  EXPECT_EQ(world.script[0].action, HumanAction::Idle);
+  EXPECT_TRUE(world.script[0].arguments.empty());
+  EXPECT_EQ(world.script[1].time, 5.0);
+  EXPECT_EQ(world.script[1].human, "human");
+  EXPECT_EQ(world.script[1].action, HumanAction::Move);
+  EXPECT_EQ(world.script[1].arguments, std::vector<std::string>{"workbench"});
+}
+
+TEST(WorldReader, SpellsEveryHumanActionBothWays) {
+  for (std::string_view name : {"idle", "move", "take", "give", "receive", "place", "leave"}) {
+    std::optional<HumanAction> action = parse_human_action(name);
+    ASSERT_TRUE(action.has_value()) << name;
+    EXPECT_EQ(to_string(*action), name);
+  }
+  EXPECT_FALSE(parse_human_action("dance").has_value());
+}
+
+TEST(WorldReader, ReadsTheMinimalWorld) { EXPECT_EQ(diagnostic_of(minimal), ""); }
+
+TEST(WorldReader, ReportsLineAndColumnOfMalformedToml) {
+  EXPECT_EQ(
+      diagnostic_of(minimal + "[[object]]\nname = \"red\nx = 1\n"),
+      "bad.world.toml:23:12: error: Error while parsing string: unescaped control characters other than TAB (U+0009) "
+      "are explicitly prohibited");
+}
+
+TEST(WorldReader, ReportsAnUnknownKeyAtTheKey) {
+  EXPECT_EQ(diagnostic_of(minimal + "colour = \"purple\"\n"),
+            "bad.world.toml:22:1: error: unknown key 'colour' in [robot]");
+}
+
+TEST(WorldReader, ReportsAnUnknownTable) {
+  EXPECT_EQ(diagnostic_of(minimal + "[[obstacles]]\nx = 1\n"),
+            "bad.world.toml:22:3: error: unknown key 'obstacles' in the world file");
+}
+
+TEST(WorldReader, ReportsAMissingFieldAtItsTable) {
+  EXPECT_EQ(diagnostic_of(minimal + "\n[[human]]\nname = \"human\"\nx = 8\n"),
+            "bad.world.toml:23:1: error: missing key 'y' in [[human]]");
+}
+
+TEST(WorldReader, ReportsAMissingTable) {
+  EXPECT_EQ(diagnostic_of("[map]\nwidth = 10\nheight = 8\n"), "bad.world.toml: error: missing table [robot]");
+}
+
+TEST(WorldReader, ReportsAWrongTypeAtTheValue) {
+  std::string text = minimal;
+  text.replace(text.find("speed = 0.5"), 11, "speed = \"fast\"");
+  EXPECT_EQ(diagnostic_of(text), "bad.world.toml:18:9: error: 'speed' must be a number, not a string");
+}
+
+TEST(WorldReader, ReportsAnObjectOutsideTheMap) {
+  EXPECT_EQ(diagnostic_of(minimal + "\n[[object]]\nname = \"red-cube\"\ncolour = \"red\"\nx = 12\ny = 3\n"),
+            "bad.world.toml:26:5: error: object 'red-cube' at (12, 3) lies outside the 10 x 8 map");
+}
+
+TEST(WorldReader, ReportsAnObjectInsideAnObstacle) {
+  EXPECT_EQ(diagnostic_of(minimal + "\n[[object]]\nname = \"red-cube\"\ncolour = \"red\"\nx = 2.5\ny = 2\n"),
+            "bad.world.toml:26:5: error: object 'red-cube' at (2.5, 2) lies inside obstacle 'shelf'");
+}
+
+TEST(WorldReader, ReportsALocationInsideAnUnnamedObstacle) {
+  std::string text = minimal;
+  text.replace(text.find("name = \"shelf\"\n"), 15, "");
+  text.replace(text.find("x = 1\ny = 6.5"), 13, "x = 2.5\ny = 2");
+  EXPECT_EQ(diagnostic_of(text), "bad.world.toml:13:5: error: location 'table' at (2.5, 2) lies inside obstacle 1");
+}
+
+TEST(WorldReader, ReportsAnUnknownLocationName) {
+  EXPECT_EQ(diagnostic_of(minimal + "\n[[object]]\nname = \"red-cube\"\ncolour = \"red\"\nlocation = \"tabel\"\n"),
+            "bad.world.toml:26:12: error: unknown location 'tabel'");
+}
+
+TEST(WorldReader, ReportsAnObjectPlacedTwice) {
+  EXPECT_EQ(
+      diagnostic_of(minimal +
+                    "\n[[object]]\nname = \"red-cube\"\ncolour = \"red\"\nlocation = \"table\"\nrandom = true\n"),
+      "bad.world.toml:23:1: error: object 'red-cube' needs exactly one of 'location', 'x' and 'y', or 'random = true'");
+}
+
+TEST(WorldReader, ReportsAnUnknownScriptAction) {
+  EXPECT_EQ(diagnostic_of(minimal + "\n[[human]]\nname = \"human\"\nx = 8\ny = 6\n\n[[script]]\ntime = 1\naction = "
+                                    "\"dance\"\n"),
+            "bad.world.toml:30:10: error: unknown action 'dance' (idle, move, take, give, receive, place or leave)");
+}
+
+TEST(WorldReader, ReportsADuplicateLocation) {
+  EXPECT_EQ(diagnostic_of(minimal + "\n[[location]]\nname = \"table\"\nx = 3\ny = 6\n"),
+            "bad.world.toml:24:8: error: duplicate location 'table'");
+}
+
+TEST(WorldReader, ReportsAConfidenceOutOfRange) {
+  EXPECT_EQ(diagnostic_of(minimal + "\n[[observation]]\ntime = 1\nobservation = \"say-red\"\nconfidence = 1.5\n"),
+            "bad.world.toml:26:14: error: an observation's confidence must lie in [0, 1]");
+}
+
+TEST(WorldReader, ReportsAFileThatCannotBeOpened) {
+  try {
+    read_world_file("tests/data/world/absent.world.toml");
+    FAIL() << "no error";
+  } catch (const core::InputError& error) {
+    EXPECT_EQ(core::format(error.diagnostic()),
+              "tests/data/world/absent.world.toml: error: cannot open the world file");
+  }
+}
+
+}  // namespace
+}  // namespace saphari::world
