@@ -1,0 +1,78 @@
+#pragma once
+/// The long-term memory (LTM): schemata and goals in Prolog, as in Figure 12 of the seed.
+///
+/// A Memory holds the clauses of one or more LTM files, read by an embedded SWI-Prolog engine (one per
+/// process, started on first use, in traditional mode with the operators `op(500, xfy, '.')` and
+/// `op(600, fx, '-')`, so that `X.present`, `-Color.present` and `gotoxy(X,Y).arrived` read as terms).
+/// Its queries are the two predicates of the seed:
+///
+/// - `schema(Instance, [[Name, Emphasis, Releaser], ...])`: schemata() returns every solution in clause
+///   order (the alternatives of a task), each a list of SubSchema with the bindings of the clause's body.
+/// - `goal(Instance, GoalList)`: goal() returns the first solution's list.
+///
+///     ltm::Memory memory;
+///     memory.load_file("domains/pick-carry-place/seed-figure12.pl");
+///     for (const auto& alternative : memory.schemata(ltm::Term::compound("searchColor", {ltm::Term::atom("red")})))
+///       for (const ltm::SubSchema& sub : alternative) std::cout << sub.schema.to_text() << '\n';
+///
+/// A string in a schema or goal clause (`"X.near"`) that mentions a variable of its clause by name gets the
+/// variable's value: the loader keeps each clause's variable names (read_term's variable_names), and the
+/// C++ side replaces every name token in the string by the to_text() of its binding, so `"X.near"` with
+/// X = red becomes the string "red.near". `"TRUE"` names no variable and stays as it is.
+///
+/// Every Memory loads into its own Prolog module, so two memories never see each other's clauses; the
+/// clauses of several files accumulate (a second file adds clauses to a predicate, it does not replace
+/// them). Clauses are asserted, not consulted: a file may hold clauses, directives (`:- op(...)`,
+/// `:- use_module(library(lists))`) and DCG rules, but not `:- module/2` or `:- include/1`.
+///
+/// Errors are core::InputError naming the LTM file: a syntax error at its exact `file:line:col`, a missing
+/// file, a directive that throws or fails; when a query runs a clause body that throws (an undefined
+/// predicate, a type error), the location is the clause's first line and column. A file that fails to
+/// load leaves none of its clauses behind (what its directives did stays). Not thread safe: use a Memory
+/// from one thread at a time.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "saphari/ltm/term.hpp"
+
+namespace saphari::ltm {
+
+/// One element `[Name, Emphasis, Releaser]` of a schema's list.
+struct SubSchema {
+  Term schema;                 ///< The sub-schema instance, e.g. explorexy(1,2).
+  double emphasis = 1.0;       ///< Its default emphasis.
+  std::vector<Term> releaser;  ///< An AND of literals, e.g. [-red.present]; ["TRUE"] always holds.
+};
+
+class Memory {
+ public:
+  /// An empty memory in a fresh Prolog module. Starts the engine on first use; throws std::runtime_error when
+  /// SWI-Prolog cannot start.
+  Memory();
+  ~Memory();
+  Memory(const Memory&) = delete;
+  Memory& operator=(const Memory&) = delete;
+  Memory(Memory&&) noexcept;
+  Memory& operator=(Memory&&) noexcept;
+
+  /// Reads an LTM file ("-" is standard input). Throws core::InputError.
+  void load_file(const std::string& path);
+  /// Reads LTM text; `file` names it in diagnostics. Throws core::InputError.
+  void load_text(const std::string& text, const std::string& file);
+
+  /// Every solution of schema(instance, List), in clause order; variables of `instance` are shared by name.
+  /// Throws core::InputError when a body throws or a list is not [[Name, Emphasis, Releaser], ...].
+  std::vector<std::vector<SubSchema>> schemata(const Term& instance) const;
+  /// The list of the first solution of goal(instance, List), nullopt when there is none. Throws
+  /// core::InputError like schemata().
+  std::optional<std::vector<Term>> goal(const Term& instance) const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace saphari::ltm

@@ -1,0 +1,3 @@
+saphari_unit_test(ltm
+  SOURCES term_test.cpp memory_test.cpp
+  DEPENDS saphari::ltm)

@@ -1,0 +1,211 @@
+#include "saphari/ltm/memory.hpp"
+
+#include <gtest/gtest.h>
+
+#include "saphari/core/diagnostic.hpp"
+#include "test_paths.hpp"
+
+namespace saphari::ltm {
+namespace {
+
+const std::string figure12 = "domains/pick-carry-place/seed-figure12.pl";
+
+Term a(const std::string& name) { return Term::atom(name); }
+Term i(std::int64_t value) { return Term::integer_term(value); }
+
+// A sub-schema as the seed writes it: [Name,Emphasis,Releaser].
+std::string text_of(const SubSchema& sub) {
+  Term emphasis = sub.emphasis == static_cast<double>(static_cast<std::int64_t>(sub.emphasis))
+                      ? i(static_cast<std::int64_t>(sub.emphasis))
+                      : Term::float_term(sub.emphasis);
+  return Term::list({sub.schema, emphasis, Term::list(sub.releaser)}).to_text();
+}
+
+std::vector<std::string> texts_of(const std::vector<SubSchema>& subs) {
+  std::vector<std::string> texts;
+  for (const SubSchema& sub : subs) texts.push_back(text_of(sub));
+  return texts;
+}
+
+// The diagnostic that `action` throws, as printed.
+template <typename Action>
+std::string error_of(Action action) {
+  try {
+    action();
+  } catch (const core::InputError& error) {
+    return core::format(error.diagnostic());
+  }
+  return "(no error)";
+}
+
+Memory figure12_memory() {
+  Memory memory;
+  memory.load_file(figure12);
+  return memory;
+}
+
+TEST(Memory, LoadsFigure12AsWritten) { EXPECT_NO_THROW(figure12_memory()); }
+
+TEST(Memory, SearchColorGivesThreeSubSchemataWithTheColourInTheirReleaserStrings) {
+  Memory memory = figure12_memory();
+  auto alternatives = memory.schemata(Term::compound("searchColor", {a("red")}));
+  ASSERT_EQ(alternatives.size(), 1u);
+  EXPECT_EQ(texts_of(alternatives[0]),
+            (std::vector<std::string>{"[avoid,1,[\"red.near\"]]", "[wander,1,[\"red.present\"]]",
+                                      "[reachColor(red),1,[\"red.present\"]]"}));
+  EXPECT_EQ(alternatives[0][2].releaser, (std::vector<Term>{Term::string("red.present")}));
+}
+
+TEST(Memory, GotoColorBindsTheDottedReleasersTerms) {
+  Memory memory = figure12_memory();
+  auto alternatives = memory.schemata(Term::compound("gotoColor", {i(1), i(2), a("red")}));
+  ASSERT_EQ(alternatives.size(), 1u);
+  EXPECT_EQ(texts_of(alternatives[0]),
+            (std::vector<std::string>{"[explorexy(1,2),1,[-red.present]]", "[followColor(red),1,[red.present]]"}));
+  const SubSchema& explore = alternatives[0][0];
+  EXPECT_EQ(explore.schema, Term::compound("explorexy", {i(1), i(2)}));
+  EXPECT_EQ(explore.emphasis, 1.0);
+  EXPECT_EQ(explore.releaser,
+            (std::vector<Term>{Term::compound("-", {Term::compound(".", {a("red"), a("present")})})}));
+}
+
+TEST(Memory, ExploreXyReleasesWanderOnArrival) {
+  Memory memory = figure12_memory();
+  auto alternatives = memory.schemata(Term::compound("explorexy", {i(3), i(4)}));
+  ASSERT_EQ(alternatives.size(), 1u);
+  EXPECT_EQ(texts_of(alternatives[0]), (std::vector<std::string>{"[avoid,1,[\"TRUE\"]]", "[gotoxy(3,4),1,[\"TRUE\"]]",
+                                                                 "[wander,1,[gotoxy(3,4).arrived]]"}));
+}
+
+TEST(Memory, AliveListsItsFiveStreams) {
+  Memory memory = figure12_memory();
+  auto alternatives = memory.schemata(a("alive"));
+  ASSERT_EQ(alternatives.size(), 1u);
+  ASSERT_EQ(alternatives[0].size(), 5u);
+  EXPECT_EQ(alternatives[0][4].schema, a("requestStream"));
+}
+
+TEST(Memory, UnknownInstanceHasNoSchema) {
+  Memory memory = figure12_memory();
+  EXPECT_TRUE(memory.schemata(a("dance")).empty());
+  EXPECT_FALSE(memory.goal(a("alive")));
+}
+
+TEST(Memory, PickupBodyBindsTheColourFromAnotherFile) {
+  Memory memory = figure12_memory();
+  memory.load_file("tests/unit/ltm/data/colors.pl");
+  auto alternatives = memory.schemata(Term::compound("pickup", {a("cube2")}));
+  ASSERT_EQ(alternatives.size(), 1u);
+  EXPECT_EQ(texts_of(alternatives[0]), (std::vector<std::string>{"[place(cube2,blue,knapsack),1,[\"TRUE\"]]"}));
+}
+
+TEST(Memory, UnboundInstanceVariablesKeepTheirNames) {
+  Memory memory = figure12_memory();
+  memory.load_file("tests/unit/ltm/data/colors.pl");
+  auto alternatives = memory.schemata(Term::compound("pickup", {Term::variable("Obj")}));
+  ASSERT_EQ(alternatives.size(), 2u);
+  EXPECT_EQ(texts_of(alternatives[0]), (std::vector<std::string>{"[place(cube1,red,knapsack),1,[\"TRUE\"]]"}));
+  auto gotos = memory.schemata(Term::compound("goto", {Term::variable("X"), Term::variable("Y")}));
+  ASSERT_EQ(gotos.size(), 1u);
+  EXPECT_EQ(gotos[0][1].schema.to_text(), "gotoxy(X,Y)");
+}
+
+TEST(Memory, UndefinedPredicateInABodyNamesTheClause) {
+  Memory memory = figure12_memory();
+  EXPECT_EQ(error_of([&] { memory.schemata(Term::compound("pickup", {a("cube1")})); }),
+            figure12 + ":32:1: error: schema(pickup(cube1),_): unknown procedure: color/2");
+}
+
+TEST(Memory, ExceptionInABodyNamesTheClause) {
+  Memory memory;
+  memory.load_text(
+      "% a schema whose body fails to compute\n\nschema(go(X), [[move(Y),1,[\"TRUE\"]]]) :-\n"
+      "    Y is X + 1.\n",
+      "arith.pl");
+  EXPECT_EQ(texts_of(memory.schemata(Term::compound("go", {i(1)}))[0]),
+            (std::vector<std::string>{"[move(2),1,[\"TRUE\"]]"}));
+  EXPECT_EQ(error_of([&] { memory.schemata(Term::compound("go", {a("here")})); }),
+            "arith.pl:3:1: error: schema(go(here),_): is/2: Arithmetic: `here/0' is not a function");
+}
+
+TEST(Memory, ReportsTheLineAndColumnOfASyntaxError) {
+  Memory memory;
+  EXPECT_EQ(error_of([&] { memory.load_text("schema(a, []).\n  schema(b, [[c,1,[\"TRUE\"]]).\n", "bad.pl"); }),
+            "bad.pl:2:28: error: syntax error: illegal start of term");
+}
+
+TEST(Memory, SeedsStrayBarIsASyntaxError) {
+  Memory memory;
+  EXPECT_EQ(error_of([&] {
+              memory.load_text("schema(alive,[\n    [sonarStream,1,[\"TRUE\"]]]).|\nschema(goto(X,Y),[]).\n", "bar.pl");
+            }),
+            "bar.pl:2:31: error: syntax error: operand expected, unquoted comma or bar found");
+}
+
+TEST(Memory, AFileThatFailsToLoadLeavesNoClauses) {
+  Memory memory;
+  EXPECT_THROW(memory.load_text("schema(a, [[b,1,[\"TRUE\"]]]).\nschema(c, [.\n", "half.pl"), core::InputError);
+  EXPECT_TRUE(memory.schemata(a("a")).empty());
+}
+
+TEST(Memory, ReportsAFailingOrThrowingDirective) {
+  Memory memory;
+  EXPECT_EQ(error_of([&] { memory.load_text("a.\n:- fail.\n", "d.pl"); }), "d.pl:2:1: error: directive failed: fail");
+  EXPECT_EQ(error_of([&] { memory.load_text("\n\n   :- atom_length(X, Y).\n", "e.pl"); }),
+            "e.pl:3:4: error: atom_length/2: Arguments are not sufficiently instantiated");
+}
+
+TEST(Memory, ReportsAMissingFile) {
+  Memory memory;
+  EXPECT_EQ(error_of([&] { memory.load_file("tests/unit/ltm/data/no-such-file.pl"); }),
+            "tests/unit/ltm/data/no-such-file.pl: error: cannot open file: No such file or directory");
+}
+
+TEST(Memory, TwoMemoriesDoNotSeeEachOthersClauses) {
+  Memory first = figure12_memory();
+  Memory second = figure12_memory();
+  Memory empty;
+  second.load_text("schema(alive, [[idle,2,[\"TRUE\"]]]).\n", "more.pl");
+  EXPECT_EQ(first.schemata(a("alive")).size(), 1u);
+  EXPECT_EQ(second.schemata(a("alive")).size(), 2u);
+  EXPECT_TRUE(empty.schemata(a("alive")).empty());
+  EXPECT_EQ(second.schemata(a("alive"))[1][0].emphasis, 2.0);
+}
+
+TEST(Memory, CutInABodyCommitsToItsClause) {
+  Memory memory;
+  memory.load_text("schema(t(X), [[first,1,[\"TRUE\"]]]) :- X > 0, !.\nschema(t(_), [[second,1,[\"TRUE\"]]]).\n",
+                   "cut.pl");
+  EXPECT_EQ(memory.schemata(Term::compound("t", {i(1)})).size(), 1u);
+  EXPECT_EQ(memory.schemata(Term::compound("t", {i(0)})).size(), 1u);
+  EXPECT_EQ(memory.schemata(Term::compound("t", {i(0)}))[0][0].schema, a("second"));
+}
+
+TEST(Memory, GoalReturnsItsList) {
+  Memory memory;
+  memory.load_text("goal(take(O), [hand.O, -O.present]).\n", "goal.pl");
+  auto goal = memory.goal(Term::compound("take", {a("bracket1")}));
+  ASSERT_TRUE(goal);
+  EXPECT_EQ(Term::list(*goal).to_text(), "[hand.bracket1,-bracket1.present]");
+}
+
+TEST(Memory, MalformedSubSchemaNamesTheClause) {
+  Memory memory;
+  memory.load_text("\nschema(x, [[a,high,[\"TRUE\"]]]).\n", "m.pl");
+  EXPECT_EQ(error_of([&] { memory.schemata(a("x")); }),
+            "m.pl:2:1: error: schema(x,_): the emphasis of sub-schema 1 is not a number, in [[a,high,[\"TRUE\"]]]");
+}
+
+TEST(Memory, LoadsTheAirbusLtmThatHatpPlanWrites) {
+  Memory memory;
+  memory.load_file("tests/data/ltm/airbus.pl");
+  auto alternatives = memory.schemata(Term::compound("install-bracket", {a("b1"), a("s1")}));
+  ASSERT_EQ(alternatives.size(), 2u);
+  EXPECT_TRUE(alternatives[0].empty());
+  EXPECT_EQ(texts_of(alternatives[1]),
+            (std::vector<std::string>{"['clean-slot'(s1),1,[\"TRUE\"]]", "['glue-slot'(s1),1,[\"TRUE\"]]",
+                                      "['fix-bracket'(b1,s1),1,[\"TRUE\"]]"}));
+}
+
+}  // namespace
+}  // namespace saphari::ltm

@@ -1,0 +1,57 @@
+#include "saphari/ltm/term.hpp"
+
+#include <gtest/gtest.h>
+
+namespace saphari::ltm {
+namespace {
+
+Term a(const std::string& name) { return Term::atom(name); }
+Term i(std::int64_t value) { return Term::integer_term(value); }
+Term dot(Term left, Term right) { return Term::compound(".", {std::move(left), std::move(right)}); }
+
+TEST(Term, PrintsCompoundsWithoutSpaces) { EXPECT_EQ(Term::compound("gotoxy", {i(1), i(2)}).to_text(), "gotoxy(1,2)"); }
+
+TEST(Term, PrintsDotChainsInTheSeedsSyntax) {
+  EXPECT_EQ(dot(Term::compound("gotoxy", {i(1), i(2)}), a("arrived")).to_text(), "gotoxy(1,2).arrived");
+  EXPECT_EQ(dot(a("a"), dot(a("b"), a("c"))).to_text(), "a.b.c");
+  EXPECT_EQ(Term::compound("-", {dot(a("red"), a("present"))}).to_text(), "-red.present");
+}
+
+TEST(Term, PrintsProperListsAsLists) {
+  Term list = Term::list({Term::compound("explorexy", {i(1), i(2)}), i(1),
+                          Term::list({Term::compound("-", {dot(a("red"), a("present"))})})});
+  EXPECT_EQ(list.to_text(), "[explorexy(1,2),1,[-red.present]]");
+  EXPECT_EQ(Term::list({}).to_text(), "[]");
+  ASSERT_TRUE(list.list_elements());
+  EXPECT_EQ(list.list_elements()->size(), 3u);
+  EXPECT_FALSE(dot(a("red"), a("present")).list_elements());
+}
+
+TEST(Term, QuotesAtomsThatWouldNotReadBack) {
+  EXPECT_EQ(Term::compound("install-bracket", {a("b1"), a("s1")}).to_text(), "'install-bracket'(b1,s1)");
+  EXPECT_EQ(a("Red").to_text(), "'Red'");
+  EXPECT_EQ(a("it's").to_text(), "'it\\'s'");
+  EXPECT_EQ(a("\\==").to_text(), "\\==");
+  EXPECT_EQ(a(".").to_text(), "'.'");
+}
+
+TEST(Term, PrintsStringsNumbersAndVariables) {
+  EXPECT_EQ(Term::string("TRUE").to_text(), "\"TRUE\"");
+  EXPECT_EQ(Term::string("say \"hi\"").to_text(), "\"say \\\"hi\\\"\"");
+  EXPECT_EQ(i(-3).to_text(), "-3");
+  EXPECT_EQ(Term::float_term(1.5).to_text(), "1.5");
+  EXPECT_EQ(Term::float_term(2.0).to_text(), "2.0");
+  EXPECT_EQ(Term::variable("X").to_text(), "X");
+}
+
+TEST(Term, BracketsOperandsThatWouldReadOtherwise) {
+  EXPECT_EQ(Term::compound("-", {i(1)}).to_text(), "-(1)");
+  EXPECT_EQ(Term::compound("-", {Term::compound("-", {a("a")})}).to_text(), "-(-a)");
+  EXPECT_EQ(dot(Term::compound("-", {a("a")}), a("b")).to_text(), "(-a).b");
+  EXPECT_EQ(dot(i(1), a("b")).to_text(), "(1).b");
+}
+
+TEST(Term, CompoundWithoutArgumentsIsAnAtom) { EXPECT_EQ(Term::compound("avoid", {}), a("avoid")); }
+
+}  // namespace
+}  // namespace saphari::ltm
