@@ -277,7 +277,15 @@ Memory::Memory() : state_(std::make_unique<State>()) {
   state_->module = text_of(args, CVT_ATOM);
 }
 
-Memory::~Memory() = default;
+Memory::~Memory() {
+  if (!state_) return;  // moved from
+  // Best effort: a module that cannot be emptied only costs memory.
+  Frame frame;
+  term_t args = PL_new_term_refs(1);
+  if (!PL_put_chars(args, PL_ATOM | REP_UTF8, state_->module.size(), state_->module.data())) return;
+  Query query("saphari_ltm", "ltm_drop_module", 1, args);
+  (void)query.next();
+}
 Memory::Memory(Memory&&) noexcept = default;
 Memory& Memory::operator=(Memory&&) noexcept = default;
 

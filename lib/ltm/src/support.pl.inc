@@ -17,6 +17,13 @@ ltm_new_module(M) :-
     assertz(M:(schema(I, L) :- '$ltm_schema'(I, L, _, _))),
     assertz(M:(goal(I, L) :- '$ltm_goal'(I, L, _, _))).
 
+% Forgets everything a memory defined: its module's own predicates are abolished.
+ltm_drop_module(M) :-
+    forall(( current_predicate(M:Name/Arity),
+             functor(H, Name, Arity),
+             \+ predicate_property(M:H, imported_from(_)) ),
+           catch(abolish(M:Name/Arity), _, true)).
+
 ltm_load_text(M, Text, File) :-
     setup_call_cleanup(open_string(Text, S),
                        ltm_load_terms(M, S, File, []),

@@ -2,8 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <string_view>
+
+#include "saphari/core/diagnostic.hpp"
 
 namespace saphari::ltm {
 namespace {
@@ -146,5 +150,243 @@ std::optional<std::vector<Term>> Term::list_elements() const {
 }
 
 std::string Term::to_text() const { return text_of(*this); }
+
+namespace {
+
+bool is_lower(char c) { return c >= 'a' && c <= 'z'; }
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+bool is_layout(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+
+// A recursive-descent reader of the subset of Prolog that to_text() writes.
+class Reader {
+ public:
+  Reader(std::string_view text, const std::string& source) : text_(text), source_(source) {}
+
+  Term read() {
+    Term term = read_term(1200);
+    skip_layout();
+    if (at_end_token()) ++pos_;
+    skip_layout();
+    if (pos_ < text_.size()) fail("unexpected text after the term");
+    return term;
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& message) const {
+    std::uint32_t line = 1;
+    std::uint32_t column = 1;
+    for (std::size_t i = 0; i < pos_ && i < text_.size(); ++i) {
+      if (text_[i] == '\n') {
+        ++line;
+        column = 1;
+      } else {
+        ++column;
+      }
+    }
+    throw core::InputError({source_, line, column}, message);
+  }
+
+  char peek(std::size_t ahead = 0) const { return pos_ + ahead < text_.size() ? text_[pos_ + ahead] : '\0'; }
+
+  void skip_layout() {
+    while (pos_ < text_.size()) {
+      if (is_layout(text_[pos_])) {
+        ++pos_;
+      } else if (text_[pos_] == '%') {
+        while (pos_ < text_.size() && text_[pos_] != '\n') ++pos_;
+      } else {
+        break;
+      }
+    }
+  }
+
+  // A '.' followed by layout, '%' or the end closes the term; any other '.' is the operator.
+  bool at_end_token() const {
+    if (peek() != '.') return false;
+    char next = peek(1);
+    return next == '\0' || is_layout(next) || next == '%';
+  }
+
+  bool can_start_term() {
+    skip_layout();
+    char c = peek();
+    if (c == '\0' || c == ')' || c == ']' || c == ',' || c == '|' || c == '}') return false;
+    return !at_end_token();
+  }
+
+  void expect(char c, const char* what) {
+    skip_layout();
+    if (peek() != c) fail(std::string("expected ") + what);
+    ++pos_;
+  }
+
+  Term read_term(int max_priority) {
+    int priority = 0;
+    Term left = read_primary(max_priority, priority);
+    skip_layout();
+    // '.' xfy 500: the left operand below 500, the right one up to 500.
+    if (peek() == '.' && !at_end_token() && max_priority >= 500 && priority <= 499) {
+      ++pos_;
+      Term right = read_term(500);
+      left = Term::compound(".", {std::move(left), std::move(right)});
+    }
+    return left;
+  }
+
+  std::string read_quoted(char quote) {
+    std::size_t start = pos_++;
+    std::string out;
+    while (true) {
+      if (pos_ >= text_.size()) {
+        pos_ = start;
+        fail("unterminated quoted text");
+      }
+      char c = text_[pos_++];
+      if (c == quote) {
+        if (peek() == quote) {
+          out += quote;
+          ++pos_;
+          continue;
+        }
+        return out;
+      }
+      if (c == '\\') {
+        char e = peek();
+        ++pos_;
+        switch (e) {
+          case 'n': out += '\n'; break;
+          case 't': out += '\t'; break;
+          case '\\': out += '\\'; break;
+          case '\'': out += '\''; break;
+          case '"': out += '"'; break;
+          case '`': out += '`'; break;
+          default: --pos_, fail("unknown escape sequence");
+        }
+        continue;
+      }
+      out += c;
+    }
+  }
+
+  Term read_number(bool negative) {
+    std::size_t start = pos_;
+    while (is_digit(peek())) ++pos_;
+    bool real = false;
+    if (peek() == '.' && is_digit(peek(1))) {
+      real = true;
+      ++pos_;
+      while (is_digit(peek())) ++pos_;
+    }
+    if ((peek() == 'e' || peek() == 'E') &&
+        (is_digit(peek(1)) || ((peek(1) == '+' || peek(1) == '-') && is_digit(peek(2))))) {
+      real = true;
+      pos_ += 2;
+      while (is_digit(peek())) ++pos_;
+    }
+    std::string digits(text_.substr(start, pos_ - start));
+    if (negative) digits.insert(digits.begin(), '-');
+    if (real) return Term::float_term(std::strtod(digits.c_str(), nullptr));
+    errno = 0;
+    long long value = std::strtoll(digits.c_str(), nullptr, 10);
+    if (errno == ERANGE) {
+      pos_ = start;
+      fail("integer out of range");
+    }
+    return Term::integer_term(value);
+  }
+
+  std::vector<Term> read_arguments() {
+    std::vector<Term> args;
+    ++pos_;  // '('
+    do {
+      args.push_back(read_term(999));
+      skip_layout();
+    } while (peek() == ',' && ++pos_);
+    expect(')', "',' or ')'");
+    return args;
+  }
+
+  Term name_or_compound(std::string name) {
+    if (peek() == '(') return Term::compound(std::move(name), read_arguments());
+    return Term::atom(std::move(name));
+  }
+
+  Term read_primary(int max_priority, int& priority) {
+    skip_layout();
+    char c = peek();
+    if (c == '\0' || at_end_token()) fail("expected a term");
+    if (is_digit(c)) return read_number(false);
+    if (c == '-' && is_digit(peek(1))) {
+      ++pos_;
+      return read_number(true);
+    }
+    if (c == '(') {
+      ++pos_;
+      Term inner = read_term(1200);
+      expect(')', "')'");
+      return inner;
+    }
+    if (c == '[') {
+      ++pos_;
+      skip_layout();
+      if (peek() == ']') {
+        ++pos_;
+        return name_or_compound("[]");
+      }
+      std::vector<Term> elements;
+      do {
+        elements.push_back(read_term(999));
+        skip_layout();
+      } while (peek() == ',' && ++pos_);
+      Term tail = Term::atom("[]");
+      if (peek() == '|') {
+        ++pos_;
+        tail = read_term(999);
+      }
+      expect(']', "',', '|' or ']'");
+      for (auto it = elements.rbegin(); it != elements.rend(); ++it) {
+        tail = Term::compound(".", {std::move(*it), std::move(tail)});
+      }
+      return tail;
+    }
+    if (c == '"') return Term::string(read_quoted('"'));
+    if (c == '\'') return name_or_compound(read_quoted('\''));
+    if (c == '_' || (c >= 'A' && c <= 'Z')) {
+      std::size_t start = pos_;
+      while (is_alnum(peek())) ++pos_;
+      return Term::variable(std::string(text_.substr(start, pos_ - start)));
+    }
+    if (is_lower(c)) {
+      std::size_t start = pos_;
+      while (is_alnum(peek())) ++pos_;
+      return name_or_compound(std::string(text_.substr(start, pos_ - start)));
+    }
+    if (c == '!' || c == ';') {
+      ++pos_;
+      return name_or_compound(std::string(1, c));
+    }
+    if (is_symbol_char(c)) {
+      std::size_t start = pos_;
+      while (is_symbol_char(peek())) ++pos_;
+      std::string name(text_.substr(start, pos_ - start));
+      if (peek() == '(') return name_or_compound(std::move(name));
+      // Prefix '-' fx 600: its operand below 600.
+      if (name == "-" && max_priority >= 600 && can_start_term()) {
+        priority = 600;
+        return Term::compound("-", {read_term(599)});
+      }
+      return Term::atom(std::move(name));
+    }
+    fail(std::string("unexpected character '") + c + "'");
+  }
+
+  std::string_view text_;
+  const std::string& source_;
+  std::size_t pos_ = 0;
+};
+
+}  // namespace
+
+Term parse_term(std::string_view text, const std::string& source) { return Reader(text, source).read(); }
 
 }  // namespace saphari::ltm

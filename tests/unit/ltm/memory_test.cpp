@@ -172,6 +172,15 @@ TEST(Memory, TwoMemoriesDoNotSeeEachOthersClauses) {
   EXPECT_EQ(second.schemata(a("alive"))[1][0].emphasis, 2.0);
 }
 
+TEST(Memory, AMovedMemoryKeepsItsClauses) {
+  Memory first = figure12_memory();
+  Memory second = std::move(first);
+  EXPECT_EQ(second.schemata(a("alive")).size(), 1u);
+  Memory third;
+  third = std::move(second);
+  EXPECT_EQ(third.schemata(a("alive")).size(), 1u);
+}
+
 TEST(Memory, CutInABodyCommitsToItsClause) {
   Memory memory;
   memory.load_text("schema(t(X), [[first,1,[\"TRUE\"]]]) :- X > 0, !.\nschema(t(_), [[second,1,[\"TRUE\"]]]).\n",

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "saphari/core/diagnostic.hpp"
+
 namespace saphari::ltm {
 namespace {
 
@@ -52,6 +54,44 @@ TEST(Term, BracketsOperandsThatWouldReadOtherwise) {
 }
 
 TEST(Term, CompoundWithoutArgumentsIsAnAtom) { EXPECT_EQ(Term::compound("avoid", {}), a("avoid")); }
+
+TEST(TermParser, ReadsInstanceTerms) {
+  EXPECT_EQ(parse_term("take(bracket1)"), Term::compound("take", {a("bracket1")}));
+  EXPECT_EQ(parse_term(" goto(3, 4). "), Term::compound("goto", {i(3), i(4)}));
+  EXPECT_EQ(parse_term("'install-bracket'(b1,s1)"), Term::compound("install-bracket", {a("b1"), a("s1")}));
+  EXPECT_EQ(
+      parse_term("f(X, _, \"s\", 2.5, -7)"),
+      Term::compound("f", {Term::variable("X"), Term::variable("_"), Term::string("s"), Term::float_term(2.5), i(-7)}));
+}
+
+TEST(TermParser, ReadsTheSeedsOperators) {
+  EXPECT_EQ(parse_term("-red.present"), Term::compound("-", {dot(a("red"), a("present"))}));
+  EXPECT_EQ(parse_term("gotoxy(X,Y).arrived"),
+            dot(Term::compound("gotoxy", {Term::variable("X"), Term::variable("Y")}), a("arrived")));
+  EXPECT_EQ(parse_term("a.b.c"), dot(a("a"), dot(a("b"), a("c"))));
+  EXPECT_EQ(parse_term("[a,b|T]"), dot(a("a"), dot(a("b"), Term::variable("T"))));
+}
+
+TEST(TermParser, ReadsBackWhatToTextWrites) {
+  for (const char* text : {"[explorexy(1,2),1,[-red.present]]", "'it\\'s'(\"TRUE\")", "-(1)", "-(-a)", "(-a).b",
+                           "(1).b", "[]", "f([],'[]x',\\==)", "1.5e+20"}) {
+    EXPECT_EQ(parse_term(text).to_text(), text);
+  }
+}
+
+TEST(TermParser, ReportsTheColumnOfWhatItCannotRead) {
+  auto error_of = [](const char* text) {
+    try {
+      parse_term(text, "cli");
+    } catch (const core::InputError& error) {
+      return core::format(error.diagnostic());
+    }
+    return std::string("(no error)");
+  };
+  EXPECT_EQ(error_of("take(bracket1"), "cli:1:14: error: expected ',' or ')'");
+  EXPECT_EQ(error_of("take(a) b"), "cli:1:9: error: unexpected text after the term");
+  EXPECT_EQ(error_of("'open"), "cli:1:1: error: unterminated quoted text");
+}
 
 }  // namespace
 }  // namespace saphari::ltm

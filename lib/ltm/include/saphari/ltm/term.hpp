@@ -11,12 +11,14 @@
 ///                                                             ltm::Term::atom("red")});
 ///     instance.to_text();  // "gotoColor(1,2,red)"
 ///
-/// It does not parse text (build terms with the factories) and knows no operator but the LTM's two
-/// (`.` xfy 500, prefix `-` fx 600); other compounds print in canonical form, `<(d,1)`.
+/// parse_term() reads the same syntax back (`take(bracket1)`, `goto(3,4)`, `-red.present`). Both know no
+/// operator but the LTM's two (`.` xfy 500, prefix `-` fx 600): other compounds print and read in
+/// canonical form, `<(d,1)`.
 
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace saphari::ltm {
@@ -51,5 +53,10 @@ struct Term {
 
   friend bool operator==(const Term&, const Term&) = default;
 };
+
+/// Reads one term in the LTM's syntax, optionally ended by `.`: atoms (plain, quoted, symbolic), integers,
+/// floats, strings, variables, compounds, lists (`[a,b|T]`), `X.present` and `-X`. `source` names the
+/// text in diagnostics. Throws core::InputError at the line and column of the first thing it cannot read.
+Term parse_term(std::string_view text, const std::string& source = "<term>");
 
 }  // namespace saphari::ltm
