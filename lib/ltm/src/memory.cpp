@@ -401,3 +401,27 @@ std::optional<std::vector<Term>> Memory::goal(const Term& instance) const {
 }
 
 }  // namespace saphari::ltm
+
+namespace saphari::ltm {
+
+bool Memory::primitive(const Term& instance) const {
+  ensure_engine();
+  Frame frame;
+  term_t args = PL_new_term_refs(2);
+  std::map<std::string, term_t> variables;
+  if (!PL_put_chars(args, PL_ATOM | REP_UTF8, state_->module.size(), state_->module.data()) ||
+      !PL_put_term(args + 1, to_prolog(instance, variables))) {
+    throw std::runtime_error("ltm: cannot build the query");
+  }
+  Query query("saphari_ltm", "ltm_primitive", 2, args);
+  if (query.next()) return true;
+  term_t error = query.exception();
+  if (error == 0) return false;
+  const std::string query_text = "primitive(" + instance.to_text() + ")";
+  if (PL_is_functor(error, PL_new_functor(PL_new_atom("ltm_clause_error"), 2))) {
+    throw core::InputError({}, query_text + ": " + get_text(error, 2));
+  }
+  throw core::InputError({}, query_text + ": " + text_of(error, CVT_WRITEQ));
+}
+
+}  // namespace saphari::ltm

@@ -14,6 +14,7 @@ ltm_new_module(M) :-
     set_prolog_flag(M:unknown, error),
     dynamic(M:('$ltm_schema'/4)),
     dynamic(M:('$ltm_goal'/4)),
+    dynamic(M:(primitive/1)),
     assertz(M:(schema(I, L) :- '$ltm_schema'(I, L, _, _))),
     assertz(M:(goal(I, L) :- '$ltm_goal'(I, L, _, _))).
 
@@ -102,6 +103,9 @@ ltm_wrap((A -> B), M, Pos, (WA -> WB)) :- !, ltm_wrap(A, M, Pos, WA), ltm_wrap(B
 ltm_wrap((A *-> B), M, Pos, (WA *-> WB)) :- !, ltm_wrap(A, M, Pos, WA), ltm_wrap(B, M, Pos, WB).
 ltm_wrap(\+ A, M, Pos, \+ WA) :- !, ltm_wrap(A, M, Pos, WA).
 ltm_wrap(G, M, Pos, saphari_ltm:ltm_call(M:G, Pos)).
+
+ltm_primitive(M, I) :-
+    catch(once(M:primitive(I)), E, (ltm_error_text(E, Msg), throw(ltm_clause_error(pos('', 0, 0), Msg)))).
 
 ltm_call(G, Pos) :- catch(G, E, ltm_rethrow(E, Pos)).
 

@@ -89,6 +89,7 @@ TEST(Memory, UnknownInstanceHasNoSchema) {
   Memory memory = figure12_memory();
   EXPECT_TRUE(memory.schemata(a("dance")).empty());
   EXPECT_FALSE(memory.goal(a("alive")));
+  EXPECT_FALSE(memory.primitive(a("avoid")));
 }
 
 TEST(Memory, PickupBodyBindsTheColourFromAnotherFile) {
@@ -190,6 +191,18 @@ TEST(Memory, CutInABodyCommitsToItsClause) {
   EXPECT_EQ(memory.schemata(Term::compound("t", {i(0)}))[0][0].schema, a("second"));
 }
 
+TEST(Memory, DirectivesAndHelperPredicatesRunInTheMemorysModule) {
+  Memory memory;
+  memory.load_text(
+      ":- use_module(library(lists)).\n"
+      "near_of(X, X.near).\n"
+      "schema(tidy(Objs), [[take(O),1,[N]]]) :- member(O, Objs), near_of(O, N).\n",
+      "helpers.pl");
+  auto alternatives = memory.schemata(parse_term("tidy([cube1,cube2])"));
+  ASSERT_EQ(alternatives.size(), 2u);
+  EXPECT_EQ(texts_of(alternatives[1]), (std::vector<std::string>{"[take(cube2),1,[cube2.near]]"}));
+}
+
 TEST(Memory, GoalReturnsItsList) {
   Memory memory;
   memory.load_text("goal(take(O), [hand.O, -O.present]).\n", "goal.pl");
@@ -211,6 +224,8 @@ TEST(Memory, LoadsTheAirbusLtmThatHatpPlanWrites) {
   auto alternatives = memory.schemata(Term::compound("install-bracket", {a("b1"), a("s1")}));
   ASSERT_EQ(alternatives.size(), 2u);
   EXPECT_TRUE(alternatives[0].empty());
+  EXPECT_TRUE(memory.primitive(parse_term("clean(human,s1,slot1)")));
+  EXPECT_FALSE(memory.primitive(parse_term("'install-bracket'(b1,s1)")));
   EXPECT_EQ(texts_of(alternatives[1]),
             (std::vector<std::string>{"['clean-slot'(s1),1,[\"TRUE\"]]", "['glue-slot'(s1),1,[\"TRUE\"]]",
                                       "['fix-bracket'(b1,s1),1,[\"TRUE\"]]"}));

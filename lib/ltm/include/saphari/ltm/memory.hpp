@@ -69,6 +69,9 @@ class Memory {
   /// The list of the first solution of goal(instance, List), nullopt when there is none. Throws
   /// core::InputError like schemata().
   std::optional<std::vector<Term>> goal(const Term& instance) const;
+  /// Whether primitive(instance) holds: the LTM that `hatp-plan --emit-ltm` writes has one such fact per
+  /// action. False when no file defines primitive/1. Throws core::InputError when a primitive/1 clause throws.
+  bool primitive(const Term& instance) const;
 
  private:
   struct State;

@@ -7,9 +7,10 @@
 /// `[X|present]`; to_text() therefore prints a '.'-chain that ends in `[]` as a list and any other one in
 /// dot notation, which reads back as the same term.
 ///
-///     ltm::Term instance = ltm::Term::compound("gotoColor", {ltm::Term::integer(1), ltm::Term::integer(2),
+///     ltm::Term instance = ltm::Term::compound("gotoColor", {ltm::Term::integer_term(1), ltm::Term::integer_term(2),
 ///                                                             ltm::Term::atom("red")});
-///     instance.to_text();  // "gotoColor(1,2,red)"
+///     instance.to_text();                 // "gotoColor(1,2,red)"
+///     ltm::parse_term("gotoColor(1,2,red)") == instance;  // true
 ///
 /// parse_term() reads the same syntax back (`take(bracket1)`, `goto(3,4)`, `-red.present`). Both know no
 /// operator but the LTM's two (`.` xfy 500, prefix `-` fx 600): other compounds print and read in
