@@ -266,6 +266,13 @@ class WorldReader {
     if (robot.radius < 0) table.fail("radius", "the robot's radius must not be negative");
     robot.start = point(table);
     check_place(table, "x", fmt::format("robot '{}'", robot.name), robot.start);
+    // The robot is a disc: its start must leave room for it, or it could never move.
+    for (std::size_t i = 0; i < world_.obstacles.size(); ++i) {
+      if (world_.obstacles[i].box.inflated(robot.radius).contains_strictly(robot.start)) {
+        table.fail("x", fmt::format("robot '{}' at ({}, {}) overlaps {} (radius {})", robot.name, robot.start.x,
+                                    robot.start.y, obstacle_name(i), robot.radius));
+      }
+    }
   }
 
   void read_human(const toml::table& t) {

@@ -174,6 +174,30 @@ TEST(WorldReader, ReportsAConfidenceOutOfRange) {
             "bad.world.toml:26:14: error: an observation's confidence must lie in [0, 1]");
 }
 
+TEST(WorldReader, ReportsARobotWhoseDiscOverlapsAnObstacle) {
+  std::string text = minimal;
+  text.replace(text.find("x = 1\ny = 1\n"), 12, "x = 1.9\ny = 2\n");
+  EXPECT_EQ(diagnostic_of(text),
+            "bad.world.toml:20:5: error: robot 'robot' at (1.9, 2) overlaps obstacle 'shelf' (radius 0.25)");
+}
+
+TEST(WorldReader, ReportsATableGivenWhereAnArrayOfTablesIsExpected) {
+  EXPECT_EQ(diagnostic_of(minimal + "\n[human]\nname = \"human\"\n"),
+            "bad.world.toml:23:1: error: 'human' must be an array of tables ([[human]]), not a table");
+}
+
+TEST(WorldReader, ReportsAnArgumentThatIsNotAString) {
+  EXPECT_EQ(diagnostic_of(minimal + "\n[[human]]\nname = \"human\"\nx = 8\ny = 6\n\n[[script]]\ntime = 1\naction = "
+                                    "\"move\"\narguments = [\"table\", 3]\n"),
+            "bad.world.toml:31:23: error: 'arguments' must hold strings, not an integer");
+}
+
+TEST(WorldReader, ReportsAScriptWithoutItsHumanWhenThereAreSeveral) {
+  EXPECT_EQ(diagnostic_of(minimal + "\n[[human]]\nname = \"ann\"\nx = 8\ny = 6\n\n[[human]]\nname = \"bob\"\nx = 8\ny "
+                                    "= 5\n\n[[script]]\ntime = 1\naction = \"idle\"\n"),
+            "bad.world.toml:33:1: error: missing key 'human' in [[script]]: the world has 2 humans");
+}
+
 TEST(WorldReader, ReportsAFileThatCannotBeOpened) {
   try {
     read_world_file("tests/data/world/absent.world.toml");
