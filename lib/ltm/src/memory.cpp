@@ -11,6 +11,12 @@
 #include "saphari/core/atomic_file.hpp"
 #include "saphari/core/diagnostic.hpp"
 
+#if defined(__SANITIZE_ADDRESS__)
+// The embedded engine lives until the process ends and SWI-Prolog does not free what it allocated, which
+// LeakSanitizer would report at exit in the sanitized build: its allocations are not leaks of ours.
+extern "C" const char* __lsan_default_suppressions() { return "leak:libswipl.so\n"; }
+#endif
+
 namespace saphari::ltm {
 namespace {
 
