@@ -270,8 +270,22 @@ core::SourceLocation location_of(term_t pos) {
 
 }  // namespace
 
+// The memory's Prolog module, emptied when the state goes (a Memory destroyed or assigned over).
 struct Memory::State {
   std::string module;
+
+  State() = default;
+  State(const State&) = delete;
+  State& operator=(const State&) = delete;
+  ~State() {
+    if (module.empty()) return;
+    // Best effort: a module that cannot be emptied only costs memory.
+    Frame frame;
+    term_t args = PL_new_term_refs(1);
+    if (!PL_put_chars(args, PL_ATOM | REP_UTF8, module.size(), module.data())) return;
+    Query query("saphari_ltm", "ltm_drop_module", 1, args);
+    (void)query.next();
+  }
 };
 
 Memory::Memory() : state_(std::make_unique<State>()) {
@@ -283,15 +297,7 @@ Memory::Memory() : state_(std::make_unique<State>()) {
   state_->module = text_of(args, CVT_ATOM);
 }
 
-Memory::~Memory() {
-  if (!state_) return;  // moved from
-  // Best effort: a module that cannot be emptied only costs memory.
-  Frame frame;
-  term_t args = PL_new_term_refs(1);
-  if (!PL_put_chars(args, PL_ATOM | REP_UTF8, state_->module.size(), state_->module.data())) return;
-  Query query("saphari_ltm", "ltm_drop_module", 1, args);
-  (void)query.next();
-}
+Memory::~Memory() = default;
 Memory::Memory(Memory&&) noexcept = default;
 Memory& Memory::operator=(Memory&&) noexcept = default;
 

@@ -178,6 +178,7 @@ TEST(Memory, AMovedMemoryKeepsItsClauses) {
   Memory second = std::move(first);
   EXPECT_EQ(second.schemata(a("alive")).size(), 1u);
   Memory third;
+  third.load_text("schema(alive, [[idle,2,[\"TRUE\"]]]).\n", "more.pl");
   third = std::move(second);
   EXPECT_EQ(third.schemata(a("alive")).size(), 1u);
 }
