@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -28,8 +29,9 @@ std::string read_file(const fs::path& path) {
 class HatpPlanCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    scratch_ = fs::temp_directory_path() /
-               ("saphari-cli-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    scratch_ =
+        fs::temp_directory_path() / ("saphari-cli-" + std::to_string(::getpid()) + "-" +
+                                     std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(scratch_);
     fs::create_directories(scratch_);
   }

@@ -1,6 +1,7 @@
 #include "saphari/core/atomic_file.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -16,9 +17,8 @@ namespace fs = std::filesystem;
 class AtomicOutputTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    directory_ = fs::temp_directory_path() /
-                 ("saphari-atomic-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "-" +
-                  ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    directory_ = fs::temp_directory_path() / ("saphari-atomic-" + std::to_string(::getpid()) + "-" +
+                                              ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(directory_);
     fs::create_directories(directory_);
   }
@@ -73,7 +73,7 @@ TEST_F(AtomicOutputTest, MissingDirectoryFailsBeforeAnyWork) {
 }
 
 TEST(ReadTextFile, RejectsABinaryFileWithThePositionOfTheNulByte) {
-  fs::path path = fs::temp_directory_path() / "saphari-binary-input.hddl";
+  fs::path path = fs::temp_directory_path() / ("saphari-binary-input-" + std::to_string(::getpid()) + ".hddl");
   {
     std::ofstream out(path, std::ios::binary);
     out << "(define\n  (x";

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -181,8 +182,9 @@ std::string after_header(const std::string& ltm) { return ltm.substr(ltm.find("%
 class LtmFiles : public ::testing::Test {
  protected:
   void SetUp() override {
-    scratch_ = fs::temp_directory_path() /
-               ("saphari-ltm-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    scratch_ =
+        fs::temp_directory_path() / ("saphari-ltm-" + std::to_string(::getpid()) + "-" +
+                                     std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(scratch_);
     fs::create_directories(scratch_);
   }
