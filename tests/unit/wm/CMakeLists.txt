@@ -1,0 +1,3 @@
+saphari_unit_test(wm
+  SOURCES releaser_test.cpp
+  DEPENDS saphari::wm)
