@@ -115,21 +115,14 @@ PlanningResult optimize(detail::SearchModel& model, const htn::Domain& domain, c
   // the rest costs, so only the action costs' bound prunes.
   detail::DepthFirstSearch search(model, statistics, options.memory_bytes / 8, {true, domain.rules.empty()});
   std::optional<plan::Plan> best;
-  double best_cost = 0;
   auto out_of_nodes = [&] { return options.max_nodes > 0 && statistics.expanded >= options.max_nodes; };
   for (;;) {
     if (budget.exhausted_now() || out_of_nodes()) {
-      std::string why = out_of_nodes() ? "stopped by the node limit" : stop_explanation(budget.stop_reason(), "");
-      if (!best) {
-        result.node_limit = out_of_nodes();
-        result.stop_reason = budget.stop_reason();
-        result.explanation = why;
-        return finish(PlanningStatus::LimitReached);
-      }
-      best->optimality = "not proven: " + why;
       result.node_limit = out_of_nodes();
       result.stop_reason = budget.stop_reason();
-      result.explanation = why;
+      result.explanation = result.node_limit ? "stopped by the node limit" : stop_explanation(budget.stop_reason(), "");
+      if (!best) return finish(PlanningStatus::LimitReached);
+      best->optimality = "not proven: " + result.explanation;
       result.plan = std::move(best);
       return finish(PlanningStatus::Solved);
     }
@@ -142,13 +135,12 @@ PlanningResult optimize(detail::SearchModel& model, const htn::Domain& domain, c
     plan::Plan found = detail::extract_plan(model, search.solution());
     found.seed = options.seed;
     plan::annotate_streams(domain, problem, found);
-    if (!best || found.cost < best_cost - 1e-9) {
-      best_cost = found.cost;
+    if (!best || found.cost < best->cost - 1e-9) {
       best = std::move(found);
       statistics.solved_by = "branch-and-bound";
       if (options.on_better_plan) options.on_better_plan(*best);
     }
-    search.continue_below(best_cost);
+    search.continue_below(best->cost);
   }
   if (!best) {
     result.explanation = "the search space is exhausted: no refinement of the initial task network is executable";

@@ -18,6 +18,10 @@ using Binding = std::vector<htn::ObjectId>;
 class State {
  public:
   using Key = std::vector<std::uint32_t>;
+  /// Also for other maps keyed by atoms (the stream analysis tracks each atom's readers and writer).
+  struct KeyHash {
+    std::size_t operator()(const Key& key) const noexcept;
+  };
 
   explicit State(const std::vector<htn::GroundAtom>& init);
   bool contains(const Key& key) const { return atoms_.contains(key); }
@@ -26,9 +30,6 @@ class State {
   std::size_t size() const { return atoms_.size(); }
 
  private:
-  struct KeyHash {
-    std::size_t operator()(const Key& key) const noexcept;
-  };
   std::unordered_set<Key, KeyHash> atoms_;
 };
 

@@ -16,17 +16,6 @@ using detail::Binding;
 using detail::State;
 using Key = State::Key;
 
-struct KeyHash {
-  std::size_t operator()(const Key& key) const noexcept {
-    std::uint64_t h = 1469598103934665603ull;
-    for (std::uint32_t w : key) {
-      h ^= w;
-      h *= 1099511628211ull;
-    }
-    return static_cast<std::size_t>(h ^ (h >> 31));
-  }
-};
-
 // Every atom a formula mentions under a binding, quantifiers expanded over the objects of their types.
 class Footprint {
  public:
@@ -150,7 +139,7 @@ class Analysis {
       std::int64_t writer = -1;
       std::vector<std::uint32_t> readers;  // since the writer
     };
-    std::unordered_map<Key, Track, KeyHash> tracks;
+    std::unordered_map<Key, Track, State::KeyHash> tracks;
     State state(problem_.init);
     std::size_t n = plan_.actions.size();
     std::vector<std::set<std::uint32_t, std::greater<>>> direct(n);
