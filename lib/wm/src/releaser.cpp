@@ -6,10 +6,32 @@
 
 namespace saphari::wm {
 
+VariableId Variables::intern(const std::string& name) {
+  auto [it, inserted] = ids_.try_emplace(name, static_cast<VariableId>(names_.size()));
+  if (inserted) {
+    names_.push_back(name);
+    values_.push_back(0);
+    known_.push_back(0);
+  }
+  return it->second;
+}
+
+bool Variables::set(VariableId id, double value) {
+  bool changed = !known_[id] || values_[id] != value;
+  known_[id] = 1;
+  values_[id] = value;
+  return changed;
+}
+
+void Variables::erase(const std::string& name) {
+  auto found = ids_.find(name);
+  if (found != ids_.end()) known_[found->second] = 0;
+}
+
 std::optional<double> Variables::get(const std::string& name) const {
-  auto found = values_.find(name);
-  if (found == values_.end()) return std::nullopt;
-  return found->second;
+  auto found = ids_.find(name);
+  if (found == ids_.end()) return std::nullopt;
+  return get(found->second);
 }
 
 bool Variables::truth(const std::string& name) const {
@@ -17,9 +39,15 @@ bool Variables::truth(const std::string& name) const {
   return v && *v != 0;
 }
 
+std::size_t Variables::size() const {
+  std::size_t n = 0;
+  for (char k : known_) n += k ? 1 : 0;
+  return n;
+}
+
 bool Literal::holds(const Variables& wmv) const {
-  if (test == Test::Truth) return wmv.truth(variable) != negated;
-  std::optional<double> v = wmv.get(variable);
+  if (test == Test::Truth) return (id ? wmv.truth(*id) : wmv.truth(variable)) != negated;
+  std::optional<double> v = id ? wmv.get(*id) : wmv.get(variable);
   if (!v) return negated;  // unknown: the comparison fails
   bool result = false;
   switch (test) {
@@ -122,6 +150,10 @@ bool Releaser::holds(const Variables& wmv) const {
     if (!literal.holds(wmv)) return false;
   }
   return true;
+}
+
+void Releaser::bind(Variables& wmv) {
+  for (Literal& literal : literals_) literal.id = wmv.intern(literal.variable);
 }
 
 std::string Releaser::text() const {

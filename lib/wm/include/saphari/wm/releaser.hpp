@@ -13,6 +13,7 @@
 ///     wm::Releaser r = wm::Releaser::from_terms(sub_schema.releaser, "ltm.pl");
 ///     bool released = r.holds(wmv);
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -23,17 +24,33 @@
 
 namespace saphari::wm {
 
+/// A slot of a Variables map: names are interned once, then read and written by index.
+using VariableId = std::uint32_t;
+
 class Variables {
  public:
-  void set(const std::string& name, double value) { values_[name] = value; }
-  void erase(const std::string& name) { values_.erase(name); }
+  /// The slot of `name`, created unknown when it is new.
+  VariableId intern(const std::string& name);
+  void set(const std::string& name, double value) { set(intern(name), value); }
+  /// Returns true when the value changed (an unknown variable becoming known counts).
+  bool set(VariableId id, double value);
+  void erase(const std::string& name);
   std::optional<double> get(const std::string& name) const;
+  std::optional<double> get(VariableId id) const {
+    return known_[id] ? std::optional<double>(values_[id]) : std::nullopt;
+  }
   /// True when the variable is known and non-zero.
   bool truth(const std::string& name) const;
-  std::size_t size() const { return values_.size(); }
+  bool truth(VariableId id) const { return known_[id] && values_[id] != 0; }
+  const std::string& name(VariableId id) const { return names_[id]; }
+  /// The number of known variables.
+  std::size_t size() const;
 
  private:
-  std::unordered_map<std::string, double> values_;
+  std::unordered_map<std::string, VariableId> ids_;
+  std::vector<std::string> names_;
+  std::vector<double> values_;
+  std::vector<char> known_;
 };
 
 struct Literal {
@@ -42,6 +59,8 @@ struct Literal {
   Test test = Test::Truth;
   double constant = 0;
   bool negated = false;  ///< `-v`: for a truth test, v is false or unknown; for a comparison, it fails
+  /// The variable's slot once Releaser::bind() ran; unbound literals look the name up.
+  std::optional<VariableId> id;
   bool holds(const Variables& wmv) const;
   /// As the LTM writes it: `red.present`, `-red.present`, `dist(robot,human)<1.5`.
   std::string text() const;
@@ -55,6 +74,8 @@ class Releaser {
   /// for a term that is no literal (e.g. a number, or a comparison without a constant on its right).
   static Releaser from_terms(const std::vector<ltm::Term>& terms, const std::string& source);
   bool holds(const Variables& wmv) const;
+  /// Resolves the literals' variables to slots of `wmv` (interning them), so that holds(wmv) reads by index.
+  void bind(Variables& wmv);
   const std::vector<Literal>& literals() const { return literals_; }
   /// `TRUE` for the empty conjunction, else the literals joined by `, `.
   std::string text() const;
