@@ -119,26 +119,57 @@ std::optional<Path> shortest_path(const World& world, Point from, Point to) {
   return path;
 }
 
+double placement_separation(const World& world) { return 2 * world.robot.radius; }
+
 void place_randomly(World& world, std::uint64_t seed) {
   constexpr int max_draws = 100000;
+  // What is drawn: a name, where the result goes, where to report a failure.
+  struct Draw {
+    const std::string* name;
+    bool is_location;
+    Point* position;
+    const core::SourceLocation* source;
+  };
+  std::vector<Draw> draws;
+  for (Location& location : world.locations) {
+    if (location.random) draws.push_back({&location.name, true, &location.position, &location.source});
+  }
+  for (Object& object : world.objects) {
+    if (object.random) draws.push_back({&object.name, false, &object.position, &object.source});
+  }
+  // By name, not by the file's order: reordering the file must not move anything.
+  std::sort(draws.begin(), draws.end(), [](const Draw& a, const Draw& b) {
+    return *a.name != *b.name ? *a.name < *b.name : a.is_location && !b.is_location;
+  });
+
   const core::RandomStreams streams(seed);
   const double margin = world.robot.radius;
-  for (Object& object : world.objects) {
-    if (!object.random) continue;
-    std::mt19937_64 generator = streams.stream("world.placement." + object.name);
+  const double separation = placement_separation(world);
+  std::vector<Point> taken{world.robot.start};
+  for (const Draw& draw : draws) {
+    std::mt19937_64 generator = streams.stream("world.placement." + *draw.name);
     bool placed = false;
-    for (int draw = 0; draw < max_draws && !placed && world.width > 2 * margin && world.height > 2 * margin; ++draw) {
-      const double x = margin + unit_interval(generator) * (world.width - 2 * margin);
-      const double y = margin + unit_interval(generator) * (world.height - 2 * margin);
-      if (is_reachable_point(world, {x, y})) {
-        object.position = {x, y};
-        placed = true;
+    for (int attempt = 0; attempt < max_draws && !placed && world.width > 2 * margin && world.height > 2 * margin;
+         ++attempt) {
+      const Point p{margin + unit_interval(generator) * (world.width - 2 * margin),
+                    margin + unit_interval(generator) * (world.height - 2 * margin)};
+      if (!is_reachable_point(world, p)) continue;
+      if (std::any_of(taken.begin(), taken.end(), [&](Point other) { return distance(p, other) < separation; })) {
+        continue;
       }
+      *draw.position = p;
+      taken.push_back(p);
+      placed = true;
     }
     if (!placed) {
-      throw core::InputError(
-          object.source, fmt::format("no free place for object '{}' after {} random draws", object.name, max_draws));
+      throw core::InputError(*draw.source,
+                             fmt::format("no free place for {} '{}' after {} random draws",
+                                         draw.is_location ? "location" : "object", *draw.name, max_draws));
     }
+  }
+  for (Object& object : world.objects) {
+    if (!object.location) continue;
+    if (const Location* location = world.find_location(*object.location)) object.position = location->position;
   }
 }
 

@@ -86,7 +86,8 @@ class TableReader {
     if (const auto* flag = node->as_boolean()) return flag->get();
     throw_type(key, *node, "a boolean");
   }
-  std::vector<std::string> strings(std::string_view key) const {
+  /// The strings of an array; `where`, when given, receives each element's place.
+  std::vector<std::string> strings(std::string_view key, std::vector<core::SourceLocation>* where = nullptr) const {
     std::vector<std::string> values;
     const toml::node* node = table_.get(key);
     if (node == nullptr) return values;
@@ -99,6 +100,7 @@ class TableReader {
                                fmt::format("'{}' must hold strings, not {}", key, describe(element)));
       }
       values.push_back(text->get());
+      if (where != nullptr) where->push_back(located(file_, element.source()));
     }
     return values;
   }
@@ -219,12 +221,22 @@ class WorldReader {
   }
 
   void read_location(const toml::table& t) {
-    TableReader table(file_, t, "[[location]]", {"name", "x", "y"});
+    TableReader table(file_, t, "[[location]]", {"name", "x", "y", "random"});
     Location location;
+    location.source = table.where();
     location.name = table.string("name");
     check_unique(world_.locations, table, "location", location.name);
-    location.position = point(table);
-    check_place(table, "x", fmt::format("location '{}'", location.name), location.position);
+    location.random = table.optional_boolean("random").value_or(false);
+    const bool coordinates = table.has("x") || table.has("y");
+    if (location.random == coordinates) {
+      throw core::InputError(table.where(), fmt::format("location '{}' needs exactly one of 'x' and 'y', or 'random = "
+                                                        "true'",
+                                                        location.name));
+    }
+    if (!location.random) {
+      location.position = point(table);
+      check_place(table, "x", fmt::format("location '{}'", location.name), location.position);
+    }
     world_.locations.push_back(std::move(location));
   }
 
@@ -276,13 +288,15 @@ class WorldReader {
   }
 
   void read_human(const toml::table& t) {
-    TableReader table(file_, t, "[[human]]", {"name", "x", "y"});
+    TableReader table(file_, t, "[[human]]", {"name", "x", "y", "speed"});
     Human human;
     human.name = table.string("name");
     check_unique(world_.humans, table, "human", human.name);
     if (human.name == world_.robot.name) table.fail("name", fmt::format("human '{}' has the robot's name", human.name));
     human.position = point(table);
     check_place(table, "x", fmt::format("human '{}'", human.name), human.position);
+    human.speed = table.optional_number("speed").value_or(1.0);
+    if (human.speed <= 0) table.fail("speed", "a human's speed must be positive");
     world_.humans.push_back(std::move(human));
   }
 
@@ -308,8 +322,48 @@ class WorldReader {
                  fmt::format("unknown action '{}' (idle, move, take, give, receive, place or leave)", action));
     }
     entry.action = *parsed;
-    entry.arguments = table.strings("arguments");
+    std::vector<core::SourceLocation> places;
+    entry.arguments = table.strings("arguments", &places);
+    check_arguments(table, entry, places);
     world_.script.push_back(std::move(entry));
+  }
+
+  // What an action's arguments name, in order.
+  enum class Kind { Location, Object };
+  static std::vector<Kind> argument_kinds(HumanAction action) {
+    switch (action) {
+      case HumanAction::Move: return {Kind::Location};
+      case HumanAction::Take:
+      case HumanAction::Give:
+      case HumanAction::Receive: return {Kind::Object};
+      case HumanAction::Place: return {Kind::Object, Kind::Location};
+      case HumanAction::Idle:
+      case HumanAction::Leave: break;
+    }
+    return {};
+  }
+
+  void check_arguments(const TableReader& table, const ScriptEntry& entry,
+                       const std::vector<core::SourceLocation>& places) const {
+    const std::vector<Kind> kinds = argument_kinds(entry.action);
+    if (entry.arguments.size() != kinds.size()) {
+      std::string wanted = "no arguments";
+      if (kinds.size() == 1) wanted = kinds[0] == Kind::Location ? "1 argument (a location)" : "1 argument (an object)";
+      if (kinds.size() == 2) wanted = "2 arguments (an object and a location)";
+      const std::string message =
+          fmt::format("'{}' takes {}, not {}", to_string(entry.action), wanted, entry.arguments.size());
+      if (table.has("arguments")) table.fail("arguments", message);
+      throw core::InputError(table.where(), message);
+    }
+    for (std::size_t i = 0; i < kinds.size(); ++i) {
+      const std::string& name = entry.arguments[i];
+      if (kinds[i] == Kind::Location && world_.find_location(name) == nullptr) {
+        throw core::InputError(places[i], fmt::format("unknown location '{}'", name));
+      }
+      if (kinds[i] == Kind::Object && world_.find_object(name) == nullptr) {
+        throw core::InputError(places[i], fmt::format("unknown object '{}'", name));
+      }
+    }
   }
 
   void read_observation(const toml::table& t) {

@@ -171,5 +171,77 @@ TEST(RandomPlacement, ReportsAnObjectWithNoFreePlace) {
   }
 }
 
+// Three random spots, one object at each of two, the robot at (1, 1); on a map small enough that draws collide.
+World world_with_random_spots(double width, double height) {
+  World world = empty_world(0.25);
+  world.width = width;
+  world.height = height;
+  world.robot.start = {1, 1};
+  for (const char* name : {"spot-red", "spot-blue", "base"}) {
+    Location location;
+    location.name = name;
+    location.random = true;
+    world.locations.push_back(location);
+  }
+  world.locations.push_back({"start", {1, 1}, false, {}});
+  for (const char* name : {"red-cube", "blue-cube"}) {
+    Object object;
+    object.name = name;
+    object.location = name == std::string("red-cube") ? "spot-red" : "spot-blue";
+    world.objects.push_back(object);
+  }
+  return world;
+}
+
+TEST(RandomPlacement, KeepsRandomThingsTwoRadiiApartAndFromTheRobotsStartForManySeeds) {
+  for (std::uint64_t seed = 0; seed < 500; ++seed) {
+    World world = world_with_random_spots(2.5, 2.5);
+    place_randomly(world, seed);
+    std::vector<Point> points{world.robot.start};
+    for (const Location& location : world.locations) {
+      if (location.random) points.push_back(location.position);
+    }
+    ASSERT_EQ(points.size(), 4u);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      for (std::size_t j = i + 1; j < points.size(); ++j) {
+        EXPECT_GE(distance(points[i], points[j]), 2 * world.robot.radius) << "seed " << seed << " " << i << "-" << j;
+      }
+    }
+  }
+}
+
+TEST(RandomPlacement, MovesAnObjectToItsRandomLocation) {
+  World world = world_with_random_spots(10, 8);
+  place_randomly(world, 5);
+  EXPECT_EQ(world.find_object("red-cube")->position, world.find_location("spot-red")->position);
+  EXPECT_EQ(world.find_object("blue-cube")->position, world.find_location("spot-blue")->position);
+  EXPECT_NE(world.find_location("spot-red")->position, world.find_location("spot-blue")->position);
+  EXPECT_EQ(world.find_location("start")->position, (Point{1, 1}));
+}
+
+TEST(RandomPlacement, DrawsLocationsFromTheirOwnStreamsWhateverTheirOrder) {
+  World forward = world_with_random_spots(10, 8);
+  World backward = forward;
+  std::reverse(backward.locations.begin(), backward.locations.end());
+  place_randomly(forward, 11);
+  place_randomly(backward, 11);
+  for (const char* name : {"spot-red", "spot-blue", "base"}) {
+    EXPECT_EQ(forward.find_location(name)->position, backward.find_location(name)->position) << name;
+  }
+}
+
+TEST(RandomPlacement, ReportsALocationWithNoFreePlace) {
+  World world = world_with_random_spots(10, 8);
+  world.obstacles.push_back({"everything", {0, 0, 10, 8}});
+  world.locations[2].source = {"w.toml", 7, 1};  // base, drawn first by name
+  try {
+    place_randomly(world, 1);
+    FAIL() << "no error";
+  } catch (const core::InputError& error) {
+    EXPECT_EQ(core::format(error.diagnostic()),
+              "w.toml:7:1: error: no free place for location 'base' after 100000 random draws");
+  }
+}
+
 }  // namespace
 }  // namespace saphari::world

@@ -198,6 +198,83 @@ TEST(WorldReader, ReportsAScriptWithoutItsHumanWhenThereAreSeveral) {
             "bad.world.toml:33:1: error: missing key 'human' in [[script]]: the world has 2 humans");
 }
 
+// The minimal world with one human, the objects red-cube (at the table) and blue-cube (at 4, 2), and `script`.
+std::string with_script(const std::string& script) {
+  return minimal +
+         "\n[[object]]\nname = \"red-cube\"\ncolour = \"red\"\nlocation = \"table\"\n"
+         "\n[[object]]\nname = \"blue-cube\"\ncolour = \"blue\"\nx = 4\ny = 2\n"
+         "\n[[human]]\nname = \"human\"\nx = 8\ny = 6\n"
+         "\n[[script]]\ntime = 1\n" +
+         script;
+}
+
+TEST(WorldReader, ReadsEveryScriptActionWithItsArguments) {
+  World world = read_world(with_script("action = \"move\"\narguments = [\"table\"]\n"
+                                       "\n[[script]]\ntime = 2\naction = \"take\"\narguments = [\"red-cube\"]\n"
+                                       "\n[[script]]\ntime = 3\naction = \"give\"\narguments = [\"red-cube\"]\n"
+                                       "\n[[script]]\ntime = 4\naction = \"receive\"\narguments = [\"blue-cube\"]\n"
+                                       "\n[[script]]\ntime = 5\naction = \"place\"\narguments = [\"blue-cube\", "
+                                       "\"table\"]\n"
+                                       "\n[[script]]\ntime = 6\naction = \"idle\"\n"
+                                       "\n[[script]]\ntime = 7\naction = \"leave\"\narguments = []\n"),
+                           "good.world.toml");
+  ASSERT_EQ(world.script.size(), 7u);
+  EXPECT_EQ(world.script[4].action, HumanAction::Place);
+  EXPECT_EQ(world.script[4].arguments, (std::vector<std::string>{"blue-cube", "table"}));
+  EXPECT_EQ(world.script[6].action, HumanAction::Leave);
+}
+
+TEST(WorldReader, ReportsAnUnknownLocationInTheScriptAtTheArgument) {
+  EXPECT_EQ(diagnostic_of(with_script("action = \"move\"\narguments = [\"tabel\"]\n")),
+            "bad.world.toml:42:14: error: unknown location 'tabel'");
+}
+
+TEST(WorldReader, ReportsAnUnknownObjectInTheScriptAtTheArgument) {
+  EXPECT_EQ(diagnostic_of(with_script("action = \"place\"\narguments = [\"green-cube\", \"table\"]\n")),
+            "bad.world.toml:42:14: error: unknown object 'green-cube'");
+  EXPECT_EQ(diagnostic_of(with_script("action = \"place\"\narguments = [\"red-cube\", \"shelf\"]\n")),
+            "bad.world.toml:42:26: error: unknown location 'shelf'");
+}
+
+TEST(WorldReader, ReportsAnObjectWhereTheScriptWantsALocation) {
+  EXPECT_EQ(diagnostic_of(with_script("action = \"place\"\narguments = [\"table\", \"red-cube\"]\n")),
+            "bad.world.toml:42:14: error: unknown object 'table'");
+}
+
+TEST(WorldReader, ReportsTheWrongNumberOfScriptArguments) {
+  EXPECT_EQ(diagnostic_of(with_script("action = \"place\"\narguments = [\"red-cube\"]\n")),
+            "bad.world.toml:42:13: error: 'place' takes 2 arguments (an object and a location), not 1");
+  EXPECT_EQ(diagnostic_of(with_script("action = \"leave\"\narguments = [\"table\"]\n")),
+            "bad.world.toml:42:13: error: 'leave' takes no arguments, not 1");
+  EXPECT_EQ(diagnostic_of(with_script("action = \"take\"\n")),
+            "bad.world.toml:39:1: error: 'take' takes 1 argument (an object), not 0");
+}
+
+TEST(WorldReader, ReadsARandomLocationAndAHumansSpeed) {
+  World world = read_world(minimal +
+                               "\n[[location]]\nname = \"spot\"\nrandom = true\n"
+                               "\n[[object]]\nname = \"cube\"\ncolour = \"red\"\nlocation = \"spot\"\n"
+                               "\n[[human]]\nname = \"ann\"\nx = 8\ny = 6\nspeed = 1.4\n"
+                               "\n[[human]]\nname = \"bob\"\nx = 8\ny = 5\n",
+                           "good.world.toml");
+  ASSERT_EQ(world.locations.size(), 2u);
+  EXPECT_TRUE(world.locations[1].random);
+  EXPECT_EQ(world.locations[1].source.line, 23u);
+  EXPECT_EQ(world.objects[0].location, "spot");
+  EXPECT_EQ(world.humans[0].speed, 1.4);
+  EXPECT_EQ(world.humans[1].speed, 1.0);
+}
+
+TEST(WorldReader, ReportsALocationBothRandomAndPlaced) {
+  EXPECT_EQ(diagnostic_of(minimal + "\n[[location]]\nname = \"spot\"\nrandom = true\nx = 3\n"),
+            "bad.world.toml:23:1: error: location 'spot' needs exactly one of 'x' and 'y', or 'random = true'");
+}
+
+TEST(WorldReader, ReportsAHumanWhoDoesNotMove) {
+  EXPECT_EQ(diagnostic_of(minimal + "\n[[human]]\nname = \"ann\"\nx = 8\ny = 6\nspeed = 0\n"),
+            "bad.world.toml:27:9: error: a human's speed must be positive");
+}
+
 TEST(WorldReader, ReportsAFileThatCannotBeOpened) {
   try {
     read_world_file("tests/data/world/absent.world.toml");

@@ -42,11 +42,17 @@ std::optional<Path> shortest_path(const World& world, Point from, Point to);
 /// Length of a polyline, in metres.
 double path_length(const std::vector<Point>& waypoints);
 
-/// Draws the position of every object with `random = true`, uniformly among the reachable points of the map
-/// that lie at least the robot's radius from its edges. Each object draws from its own stream of
-/// core::RandomStreams(seed), named `world.placement.NAME`, so a position depends on the seed and the object's
-/// name only, never on the order of the objects. Throws core::InputError at the object when 100000 draws find no
-/// free point.
+/// The least distance between two random placements, and between one and the robot's start: two robot radii,
+/// so that two random spots never coincide and the robot standing on one does not cover another.
+double placement_separation(const World& world);
+
+/// Draws the position of every location and object with `random = true`, uniformly among the reachable points of
+/// the map that lie at least the robot's radius from its edges and at least placement_separation() from the
+/// robot's start and from every random position drawn before; a draw that is too close is drawn again. Each
+/// draws from its own stream of core::RandomStreams(seed), named `world.placement.NAME`, and they are drawn in
+/// the order of their names (a location before an object of the same name), so a position depends on the seed
+/// and the names only, never on the order of the file. Then every object that starts at a location takes the
+/// location's position. Throws core::InputError at the location or object when 100000 draws find no free point.
 void place_randomly(World& world, std::uint64_t seed);
 
 }  // namespace saphari::world

@@ -2,9 +2,11 @@
 /// The scripted 2D world of wm-run: a rectangular map with rectangular obstacles, named locations, coloured objects,
 /// one robot and the humans, the humans' timed script and the dialogue observations.
 ///
-/// A World is read from a `*.world.toml` file; positions drawn at random (`random = true`) are filled in later
-/// from a seed by place_randomly() (placement.hpp). Geometry lives in geometry.hpp (exact shortest paths) and
-/// motion.hpp (OMPL paths). This module does not assess the situation (no WMV facts) and does not simulate time.
+/// A World is read from a `*.world.toml` file; positions drawn at random (`random = true`, for locations and
+/// objects) are filled in later from a seed by place_randomly() (geometry.hpp), which also moves an object that
+/// starts at a random location to that location's place. Geometry lives in geometry.hpp (exact shortest paths) and
+/// motion.hpp (OMPL paths); the world as it runs (clock, actions, the script, situation assessment) in
+/// simulation.hpp. This header only describes the world as the file gives it.
 ///
 ///     world::World world = world::read_world_file("domains/pick-carry-place/world.toml");
 ///     world::place_randomly(world, seed);
@@ -24,7 +26,7 @@
 ///
 ///     [[location]]                # any number; names are unique
 ///     name = "table"
-///     x = 1.0
+///     x = 1.0                     # exactly one of: x = .., y = .. | random = true
 ///     y = 6.5
 ///
 ///     [[object]]                  # any number; names are unique
@@ -43,21 +45,26 @@
 ///     name = "human"
 ///     x = 8.0
 ///     y = 6.0
+///     speed = 1.0                 # m/s walking, > 0; optional, default 1.0
 ///
 ///     [[script]]                  # the humans' timed actions, in any order (kept sorted by time, stably)
 ///     time = 2.0                  # s, >= 0
 ///     human = "human"             # optional when there is exactly one human
 ///     action = "move"             # idle | move | take | give | receive | place | leave
-///     arguments = ["table"]       # optional strings, default none
+///     arguments = ["table"]       # strings, as the action needs (below); optional when it needs none
 ///
 ///     [[observation]]             # dialogue observations, in any order (kept sorted by time, stably)
 ///     time = 1.0                  # s, >= 0
 ///     observation = "say-red"
 ///     confidence = 0.8            # in [0, 1]
 ///
-/// Every position (locations, fixed objects, the robot, the humans) must lie in the map and outside every
-/// obstacle; a location named by an object must exist. Bad input throws core::InputError located at the key or
-/// value at fault (`world.toml:12:5: error: ...`), at the table when a key is missing.
+/// The script's arguments: `idle` and `leave` take none; `move` a location; `take`, `give` and `receive` an
+/// object; `place` an object and a location (simulation.hpp says what each does). The number of arguments and
+/// every name are checked: an unknown location or object is reported at the argument.
+///
+/// Every position given by the file (locations, fixed objects, the robot, the humans) must lie in the map and
+/// outside every obstacle; a location named by an object must exist. Bad input throws core::InputError located at
+/// the key or value at fault (`world.toml:12:5: error: ...`), at the table when a key is missing.
 
 #include <optional>
 #include <string>
@@ -100,13 +107,19 @@ struct Obstacle {
 
 struct Location {
   std::string name;
+  /// Where the location is; meaningless for a random location until place_randomly() has run.
   Point position;
+  /// Drawn by place_randomly() instead of given by the file.
+  bool random = false;
+  /// Where the location's table starts in the file (for diagnostics about it).
+  core::SourceLocation source;
 };
 
 struct Object {
   std::string name;
   std::string colour;
-  /// The location the object starts at, when the file names one (its position is then the location's).
+  /// The location the object starts at, when the file names one (its position is then the location's, once
+  /// place_randomly() has run when the location is random).
   std::optional<std::string> location;
   /// Where the object is; meaningless for a random object until place_randomly() has run.
   Point position;
@@ -125,7 +138,8 @@ struct Robot {
 
 struct Human {
   std::string name;
-  Point position;
+  Point position;      ///< where the human starts
+  double speed = 1.0;  ///< m/s, walking
 };
 
 /// What a human does in the script.
