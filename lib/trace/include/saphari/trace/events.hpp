@@ -13,6 +13,8 @@
 ///     trace::Writer writer(out);
 ///     writer.write(trace::Header{...});
 ///     writer.write(trace::TrialBegin{.t = 0, .trial = 0, .seed = 1});
+///
+/// Every event compares with == member by member (the reader's round trip gives equal events).
 
 #include <cstdint>
 #include <optional>
@@ -33,11 +35,15 @@ struct Input {
   std::string role;    ///< "ltm", "plan", "world", "config", "policy"
   std::string file;    ///< as given on the command line
   std::string sha256;  ///< of the file's bytes, lowercase hex
+
+  bool operator==(const Input&) const = default;
 };
 
 struct Parameter {
   std::string name;  ///< e.g. "k_p"
   double value = 0;
+
+  bool operator==(const Parameter&) const = default;
 };
 
 /// The first line. "event":"header", then format, version, tool, tool_version, seed, trials (the batch's
@@ -52,12 +58,16 @@ struct Header {
   std::uint64_t trial_count = 1;
   std::vector<Input> inputs;
   std::vector<Parameter> parameters;
+
+  bool operator==(const Header&) const = default;
 };
 
 struct TrialBegin {
   double t = 0;
   std::uint64_t trial = 0;
   std::uint64_t seed = 0;  ///< the trial's own seed (batch seed + trial)
+
+  bool operator==(const TrialBegin&) const = default;
 };
 
 /// Where an object, location or agent is at the start of a trial (after random placement) or when it moves.
@@ -67,6 +77,8 @@ struct Placement {
   std::string kind;  ///< "object", "location", "robot", "human"
   double x = 0;
   double y = 0;
+
+  bool operator==(const Placement&) const = default;
 };
 
 /// A change of the WM tree. op: "allocated" (a node enters, with its parent; 0 for the root), "expanded"
@@ -82,19 +94,23 @@ struct NodeEvent {
   double emphasis = 1;   ///< the sub-schema's emphasis number
   std::string releaser;  ///< releaser text (Releaser::text()), "TRUE" when always
   std::string detail;    ///< op-specific: the removal reason, the alternative, the plan step ("red:1")
+
+  bool operator==(const NodeEvent&) const = default;
 };
 
 /// One activation of a behaviour instance (its clock fired): its attentional state then.
 struct Activation {
   double t = 0;
-  std::string behaviour;  ///< the instance: go(robot1,start,'spot-red')
-  std::uint64_t node = 0; ///< the released node carrying it with the highest mu (0 when none is released)
+  std::string behaviour;   ///< the instance: go(robot1,start,'spot-red')
+  std::uint64_t node = 0;  ///< the released node carrying it with the highest mu (0 when none is released)
   double lambda = 1;
   double mu = 1;
   double e = 1;       ///< mu / lambda
   double period = 1;  ///< clipped 1/e
   bool released = false;
   std::optional<double> stimulus;  ///< a, when the behaviour has one
+
+  bool operator==(const Activation&) const = default;
 };
 
 struct Candidate {
@@ -103,6 +119,8 @@ struct Candidate {
   double emphasis = 0;
   bool released = true;
   bool stimulated = false;  ///< bottom-up stimulated: lambda < 1
+
+  bool operator==(const Candidate&) const = default;
 };
 
 /// A contention decision on a resource whose winner changed (or lost its hold): the released candidates, the
@@ -113,6 +131,8 @@ struct Contention {
   std::vector<Candidate> candidates;
   std::string winner;
   int held = 0;
+
+  bool operator==(const Contention&) const = default;
 };
 
 /// A behaviour instance sent to the world (it won its resource for the hold's cycles).
@@ -121,6 +141,8 @@ struct Dispatch {
   std::string behaviour;
   std::uint64_t node = 0;
   std::string plan_step;  ///< "red:1" when the node is a plan step, else empty
+
+  bool operator==(const Dispatch&) const = default;
 };
 
 /// A dispatched behaviour ended. outcome: "done", "failed" (why in detail), "interrupted" (another won).
@@ -130,6 +152,8 @@ struct Completion {
   std::uint64_t node = 0;
   std::string outcome;
   std::string detail;
+
+  bool operator==(const Completion&) const = default;
 };
 
 /// A working-memory variable changed (situation assessment or a behaviour wrote it).
@@ -137,6 +161,8 @@ struct WmvChange {
   double t = 0;
   std::string name;  ///< red.present, dist(robot1,human1), hand.'red-cube'
   double value = 0;
+
+  bool operator==(const WmvChange&) const = default;
 };
 
 /// Something the world did by itself: a scripted human action started or ended, an object moved by a human.
@@ -145,6 +171,8 @@ struct WorldEvent {
   std::string agent;  ///< "human1"
   std::string what;   ///< "move", "take", "leave", ...
   std::vector<std::string> arguments;
+
+  bool operator==(const WorldEvent&) const = default;
 };
 
 /// A supervision event. kind: "goal" (a task to achieve was allocated), "plan-step" (a plan action was matched to
@@ -153,6 +181,8 @@ struct Supervision {
   double t = 0;
   std::string kind;
   std::string detail;
+
+  bool operator==(const Supervision&) const = default;
 };
 
 /// One plan step in a decision: a released plan action when a plan action was dispatched.
@@ -161,7 +191,9 @@ struct DecisionCandidate {
   std::string plan_step;  ///< "red:1"
   double emphasis = 0;
   bool stimulated = false;
-  bool best = false;      ///< begins a minimal-total-path completion of every plan, each plan's order respected
+  bool best = false;  ///< begins a minimal-total-path completion of every plan, each plan's order respected
+
+  bool operator==(const DecisionCandidate&) const = default;
 };
 
 /// A dispatch of a plan action judged by the oracle (DESIGN §5): the candidates, the one selected, whether it
@@ -175,6 +207,8 @@ struct Decision {
   bool worse = false;
   double optimum = 0;
   double after = 0;
+
+  bool operator==(const Decision&) const = default;
 };
 
 /// The end of a trial. outcome: "achieved" (every plan and task done), "stuck" (nothing released and work
@@ -186,6 +220,8 @@ struct TrialEnd {
   std::uint64_t dispatches = 0;
   double path = 0;
   std::uint64_t cycles = 0;
+
+  bool operator==(const TrialEnd&) const = default;
 };
 
 using Event = std::variant<Header, TrialBegin, Placement, NodeEvent, Activation, Contention, Dispatch, Completion,

@@ -1,0 +1,4 @@
+saphari_module(trace
+  SOURCES src/events.cpp src/writer.cpp src/reader.cpp src/metrics.cpp
+  DEPENDS saphari::core
+  PRIVATE_DEPENDS fmt::fmt nlohmann_json::nlohmann_json)
