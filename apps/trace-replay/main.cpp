@@ -1,0 +1,45 @@
+// trace-replay: reads wm-run traces. Parses flags and calls trace::run_command (see man/trace-replay.1).
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "saphari/core/exit_code.hpp"
+#include "saphari/core/file_header.hpp"
+#include "saphari/trace/command.hpp"
+
+int main(int argc, char** argv) {
+  using namespace saphari;
+  std::ios::sync_with_stdio(false);  // traces of a batch are large; standard input is read line by line
+  trace::CommandOptions options;
+  CLI::App app{"trace-replay: checks wm-run traces and computes their decision metrics (see man trace-replay)"};
+  app.set_version_flag("--version", std::string("trace-replay ") + std::string(core::saphari_version()));
+  app.require_subcommand(1);
+  bool quiet = false;
+  app.add_flag("-q,--quiet", quiet, "print errors only");
+
+  CLI::App* metrics = app.add_subcommand("metrics", "the decision table of the seed's Figures 6-7 over the traces");
+  metrics->add_option("traces", options.inputs, "trace files ('-': standard input)")->required();
+  metrics->add_option("-o,--output", options.output_path, "table file to write ('-': standard output)");
+  std::string format = "text";
+  metrics->add_option("--format", format, "table format")->check(CLI::IsMember({"text", "tsv"}));
+  metrics->add_flag("-q,--quiet", quiet, "print errors only");
+
+  CLI::App* check = app.add_subcommand("check", "checks that traces are well formed and consistent");
+  check->add_option("traces", options.inputs, "trace files ('-': standard input)")->required();
+  check->add_flag("-q,--quiet", quiet, "print errors only");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    int status = app.exit(error);
+    return status == 0 ? 0 : core::to_int(core::ExitCode::BadUsage);
+  }
+  options.subcommand = check->parsed() ? trace::Subcommand::Check : trace::Subcommand::Metrics;
+  options.format = format == "tsv" ? trace::TableFormat::Tsv : trace::TableFormat::Text;
+  options.verbosity = quiet ? -1 : 0;
+  try {
+    return core::to_int(trace::run_command(options, std::cerr));
+  } catch (const std::exception& error) {
+    std::cerr << "trace-replay: internal error: " << error.what() << '\n';
+    return core::to_int(core::ExitCode::InternalError);
+  }
+}

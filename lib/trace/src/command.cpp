@@ -1,0 +1,78 @@
+#include "saphari/trace/command.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "saphari/core/atomic_file.hpp"
+#include "saphari/core/diagnostic.hpp"
+#include "saphari/trace/check.hpp"
+
+namespace saphari::trace {
+namespace {
+
+core::ExitCode metrics_command(const CommandOptions& options) {
+  // Opened first, so that an output that cannot be written fails before the inputs are read; committed only
+  // once the table is whole.
+  core::AtomicOutput output(options.output_path);
+  Metrics m = metrics_of_files(options.inputs);
+  write_metrics(output.stream(), m, options.format);
+  output.commit();
+  return core::ExitCode::Success;
+}
+
+core::ExitCode check_command(const CommandOptions& options, std::ostream& err) {
+  bool all_consistent = true;
+  for (const std::string& path : options.inputs) {
+    std::string name = input_name(path);
+    try {
+      CheckReport report = check_file(path);
+      for (const core::Diagnostic& diagnostic : report.errors) core::report(err, diagnostic);
+      if (report.truncated) {
+        err << fmt::format("trace-replay: {}: too many errors, the rest is not checked\n", name);
+      }
+      if (!report.consistent()) {
+        all_consistent = false;
+        if (options.verbosity >= 0) {
+          err << fmt::format("trace-replay: {}: inconsistent ({}{} error{})\n", name,
+                             report.truncated ? "more than " : "", report.errors.size(),
+                             report.errors.size() == 1 ? "" : "s");
+        }
+      } else if (options.verbosity >= 0) {
+        err << fmt::format("trace-replay: {}: well formed and consistent ({} trial{}, {} events)\n", name,
+                           report.trials, report.trials == 1 ? "" : "s", report.events);
+      }
+    } catch (const core::InputError& error) {
+      core::report(err, error.diagnostic());
+      all_consistent = false;
+    }
+  }
+  return all_consistent ? core::ExitCode::Success : core::ExitCode::BadInput;
+}
+
+}  // namespace
+
+core::ExitCode run_command(const CommandOptions& options, std::ostream& err) {
+  if (std::count(options.inputs.begin(), options.inputs.end(), "-") > 1) {
+    err << "trace-replay: error: standard input ('-') can be read once only\n";
+    return core::ExitCode::BadUsage;
+  }
+  try {
+    switch (options.subcommand) {
+      case Subcommand::Metrics: return metrics_command(options);
+      case Subcommand::Check: return check_command(options, err);
+    }
+    return core::ExitCode::InternalError;
+  } catch (const core::InputError& error) {
+    core::report(err, error.diagnostic());
+    return core::ExitCode::BadInput;
+  } catch (const core::OutputError& error) {
+    err << "trace-replay: error: " << error.what() << '\n';
+    return core::ExitCode::BadUsage;
+  } catch (const std::bad_alloc&) {
+    err << "trace-replay: error: out of memory\n";
+    return core::ExitCode::LimitReached;
+  }
+}
+
+}  // namespace saphari::trace
