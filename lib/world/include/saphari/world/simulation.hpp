@@ -12,6 +12,27 @@
 ///     world::ActionId go = sim.move_to(sim.location_position("base"));
 ///     while (sim.status(go) == world::ActionStatus::Running) sim.step(0.01);
 ///     for (const world::Fact& fact : sim.assess()) wmv.set(name_of(fact), fact.value);
+///
+/// The robot. A move plans one path with plan_path() from where the robot is and drives it at the robot's speed,
+/// speed x dt per step; the n-th move_to call plans with seed splitmix64(S ^ splitmix64(n)), S being
+/// core::RandomStreams(seed).stream_seed("world.motion"). pick and place are done or failed at once; give and
+/// receive are hand-overs, Running until a later step() finds the human ready for them and the robot's centre
+/// within `reach` of the human's. An object the robot holds moves with it; one a human holds moves with the human.
+///
+/// The humans' script (World::script). When the clock reaches an entry's time, its human starts the action,
+/// dropping whatever it was doing (a walk stops where it is). Humans walk at their speed along the shortest
+/// path among the obstacles themselves, keeping 1 cm from them (the straight line when it is free).
+/// - `idle`: stands still.
+/// - `move L`: walks to location L; `arrived` [L] there.
+/// - `take O`: walks towards O and takes it once within `reach` (`took` [O]); nothing when the robot or a
+///   human holds O, at the start or on the way.
+/// - `give O`: offers a held O (nothing when it does not hold O); a robot `receive` completes it (`gave` [O]).
+/// - `receive O`: stands ready for O; a robot `give` of O completes it (`received` [O]), the human holds O.
+/// - `place O L`: walks to L holding O (nothing when it does not hold O), `arrived` [L], puts O there (`placed`
+///   [O, L]).
+/// - `leave`: walks out of the workspace at once (`left`); the human and what it holds are no longer seen, and
+///   later entries of that human are ignored.
+/// When no walk leads to the goal the action is dropped (`blocked`, with the action's arguments).
 
 #include <cstdint>
 #include <memory>
@@ -49,9 +70,12 @@ using ActionId = std::uint64_t;
 
 /// What the humans did by themselves during the last step() (for the trace).
 struct HumanEvent {
-  double time = 0;
+  double time = 0;  ///< the entry's time for a started action, else the clock at the end of the step
   std::string human;
-  std::string what;  ///< the script action (`move`, `take`, ...), `arrived`, `left`
+  /// The script action started (`idle`, `move`, `take`, `give`, `receive`, `place`, `leave`, with the entry's
+  /// arguments), or what came of it: `arrived` [L], `took` [O], `placed` [O, L], `gave` [O] (to the robot),
+  /// `received` [O] (from the robot), `left`, `blocked` (the action's arguments).
+  std::string what;
   std::vector<std::string> arguments;
 };
 
@@ -66,32 +90,44 @@ class Simulation {
   Simulation& operator=(Simulation&&) noexcept;
 
   double time() const;
-  /// Advances the clock by dt > 0: the robot moves along its current path at its speed, the humans start the
-  /// script entries that fall due and move, pending hand-overs complete. Returns what the humans did.
+  /// Advances the clock by dt > 0 (std::invalid_argument otherwise), in this order: the humans start the script
+  /// entries that fall due by the new time, the robot moves along its path at its speed, the humans walk and
+  /// act, pending hand-overs complete (in the order of their ids). Returns what the humans did, in that order.
   std::vector<HumanEvent> step(double dt);
 
-  /// Starts driving to `target` (cancels a move in progress). Failed at once when OMPL finds no path.
+  /// Starts driving to `target`; a move in progress is cancelled (Failed, "cancelled"). Done at once when the
+  /// robot is at `target`; Failed at once when OMPL finds no path; else Running until the robot arrives.
   ActionId move_to(Point target);
-  /// Picks `object` (completes at once when it lies within reach and is not held; Failed otherwise).
+  /// Picks `object`: Done at once when it lies within reach and nobody holds it; Failed at once otherwise.
   ActionId pick(const std::string& object);
-  /// Puts a held object down at the robot's position, or at `location` when given and within reach.
+  /// Puts a held object down at once: at the robot's position, or at `location`'s position when given. Failed
+  /// (the object still held) when the robot does not hold it or `location` is farther than reach.
   ActionId place(const std::string& object, const std::optional<std::string>& location);
-  /// Offers a held object to a human: Running until the human, within reach, is receiving (script `receive`),
-  /// then Done and the human holds it; Failed when the robot does not hold it.
+  /// Offers a held object to a human: Running until the human, within reach, is receiving it (script `receive`),
+  /// then Done and the human holds it; Failed when the robot does not hold it (any more) or the human has left.
   ActionId give(const std::string& object, const std::string& human);
-  /// Waits for a human, within reach, to hand `object` over (script `give`): Done when the robot holds it.
+  /// Waits for a human, within reach, to hand `object` over (script `give`): Done when the robot holds it (at
+  /// once when it does already); Failed when the human has left.
   ActionId receive(const std::string& human, const std::string& object);
-  /// Stops an action in progress (a move stops where the robot is); no effect on a finished one.
+  /// Stops an action in progress: it becomes Failed, "cancelled" (a move stops where the robot is); no effect
+  /// on a finished one. Unknown names in an action make it Failed with the reason; an unknown ActionId throws
+  /// std::out_of_range here and in status() and failure().
   void cancel(ActionId action);
   ActionStatus status(ActionId action) const;
-  /// Why an action failed, for the trace ("no path to (3.2, 4.1)", "red-cube is out of reach").
+  /// Why an action failed, for the trace ("no path to (3.20, 4.10) within 20000 iterations", "red-cube is out of
+  /// reach"); empty unless Failed.
   std::string failure(ActionId action) const;
 
-  /// Every fact, in a fixed order (robot, then objects, then humans, then locations, each in file order): for
-  /// each object O `O.present` (in the workspace and not held by a human), `O.at(L)` for each location L,
-  /// `O.near`, `dist(robot,O)`, `hand.O` (the robot holds it), `O.H` (human H holds it), `L.O` (O lies at L);
-  /// `robot.at(L)` for each location; for each human H `H.present`, `dist(robot,H)`, `H.near`, `H.at(L)`;
-  /// `robot.moving`. Distances are straight-line metres.
+  /// Every fact, in a fixed order (robot, then objects, then humans, then locations, each in file order; R is
+  /// the robot's name):
+  /// - `R.at(L)` for each location L, `R.moving` (a move is running);
+  /// - for each object O: `O.present` (not held by a human), `O.at(L)` for each L, `O.near`, `dist(R,O)`,
+  ///   `hand.O` (the robot holds it), `O.H` for each human H (H holds it);
+  /// - for each human H: `H.present`, `dist(R,H)`, `H.near`, `H.at(L)` for each L;
+  /// - for each location L: `L.O` for each object O (O lies at L, held by nobody).
+  /// `at` is within at_tolerance, `near` the robot's centre within near_distance; distances are straight-line
+  /// metres between centres. A human who has left, and an object it holds, cannot be seen: their truths are 0
+  /// (but `O.H`: the object left with H) and their `dist` facts are left out. The same state gives the same facts.
   std::vector<Fact> assess() const;
 
   Point robot_position() const;

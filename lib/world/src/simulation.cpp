@@ -1,0 +1,519 @@
+// The world as it runs: the robot's actions, the humans' script and situation assessment on a virtual clock.
+#include "saphari/world/simulation.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <stdexcept>
+#include <utility>
+
+#include "saphari/core/rng.hpp"
+#include "saphari/world/motion.hpp"
+
+namespace saphari::world {
+namespace {
+
+// A script entry falls due when the clock is this close to its time: a clock summed from ticks of 0.01 s reaches
+// 1.0 a rounding error early or late.
+constexpr double clock_tolerance = 1e-9;
+
+enum class ActionKind { Move, Pick, Place, Give, Receive };
+
+struct RobotAction {
+  ActionKind kind = ActionKind::Move;
+  ActionStatus status = ActionStatus::Running;
+  std::string failure;
+  std::string object;
+  std::string human;
+};
+
+enum class Holder { Nobody, Robot, Human };
+
+struct ObjectState {
+  Point position;  ///< where it lies while nobody holds it
+  Holder holder = Holder::Nobody;
+  std::size_t human = 0;  ///< the holder's index when a human holds it
+};
+
+struct HumanState {
+  Point position;
+  bool present = true;
+  /// The script action being carried out; none when the human stands idle.
+  std::optional<HumanAction> doing;
+  std::vector<std::string> arguments;
+  /// The walk still ahead (first waypoint: where the human is); empty or one waypoint when standing.
+  Path walk;
+  /// Where the walk leads (a take follows its object when the object moves).
+  Point goal;
+};
+
+// How far a walking human keeps from the obstacles. A point would slip along a wall's side where the wall
+// touches the map's edge or another obstacle (boundaries are free); a centimetre closes such zero-width gaps.
+constexpr double human_clearance = 0.01;
+
+std::string point_text(Point p) { return fmt::format("({:.2f}, {:.2f})", p.x, p.y); }
+
+}  // namespace
+
+struct Simulation::State {
+  World world;
+  World walkers;  // the world as the humans walk it: the obstacles grown by human_clearance only
+  World points;   // the same with the obstacles not grown, for walks that end on an obstacle's side
+  AssessmentSettings settings;
+  unsigned motion_iterations = 0;
+  std::uint64_t motion_seed = 0;
+
+  double time = 0;
+  Point robot;
+  Path path;                     // what is left of the running move
+  std::optional<ActionId> move;  // the running move
+  std::uint64_t moves = 0;       // move_to calls so far: each plans with its own seed
+  double driven = 0;
+  std::vector<ObjectState> objects;  // in the world's order
+  std::vector<std::string> held;     // by the robot, in pick order
+  std::vector<HumanState> humans;    // in the world's order
+  std::size_t next_entry = 0;        // the first script entry not yet started
+  std::vector<RobotAction> actions;  // ActionId n is actions[n - 1]
+
+  template <typename Named>
+  static std::optional<std::size_t> index_of(const std::vector<Named>& items, std::string_view name) {
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      if (items[i].name == name) return i;
+    }
+    return std::nullopt;
+  }
+  std::optional<std::size_t> object_index(std::string_view name) const { return index_of(world.objects, name); }
+  std::optional<std::size_t> human_index(std::string_view name) const { return index_of(world.humans, name); }
+  std::optional<std::size_t> location_index(std::string_view name) const { return index_of(world.locations, name); }
+
+  Point object_position(std::size_t i) const {
+    const ObjectState& object = objects[i];
+    switch (object.holder) {
+      case Holder::Robot: return robot;
+      case Holder::Human: return humans[object.human].position;
+      case Holder::Nobody: break;
+    }
+    return object.position;
+  }
+  bool human_holds(std::size_t h, std::size_t o) const {
+    return objects[o].holder == Holder::Human && objects[o].human == h;
+  }
+  Point location(const std::string& name) const { return world.locations[*location_index(name)].position; }
+
+  ActionId add(ActionKind kind, std::string object = {}, std::string human = {}) {
+    actions.push_back({kind, ActionStatus::Running, {}, std::move(object), std::move(human)});
+    return actions.size();
+  }
+  const RobotAction& action(ActionId id) const {
+    if (id == 0 || id > actions.size()) throw std::out_of_range(fmt::format("no robot action {}", id));
+    return actions[id - 1];
+  }
+  ActionId finish(ActionId id, ActionStatus status, std::string failure = {}) {
+    actions[id - 1].status = status;
+    actions[id - 1].failure = std::move(failure);
+    return id;
+  }
+  void stop_moving() {
+    if (move) finish(*move, ActionStatus::Failed, "cancelled");
+    move.reset();
+    path = Path{0.0, {robot}};
+  }
+
+  void hand_to_robot(std::size_t o) {
+    objects[o].holder = Holder::Robot;
+    held.push_back(world.objects[o].name);
+  }
+  void put_down(std::size_t o, Point where) {
+    if (objects[o].holder == Holder::Robot) std::erase(held, world.objects[o].name);
+    objects[o].holder = Holder::Nobody;
+    objects[o].position = where;
+  }
+
+  // ---- the humans ----
+
+  void event(std::vector<HumanEvent>& events, std::size_t h, std::string what, std::vector<std::string> arguments,
+             std::optional<double> at = std::nullopt) const {
+    events.push_back({at.value_or(time), world.humans[h].name, std::move(what), std::move(arguments)});
+  }
+
+  // Sets the human walking to `goal`; false (and the action dropped, reported) when no walk leads there.
+  bool walk_to(std::size_t h, Point goal, std::vector<HumanEvent>& events) {
+    HumanState& human = humans[h];
+    std::optional<Path> route = shortest_path(walkers, human.position, goal);
+    if (!route) route = shortest_path(points, human.position, goal);
+    if (!route) {
+      event(events, h, "blocked", human.arguments);
+      human.doing.reset();
+      human.walk = {};
+      return false;
+    }
+    human.walk = std::move(*route);
+    human.goal = goal;
+    return true;
+  }
+
+  void start(const ScriptEntry& entry, std::vector<HumanEvent>& events) {
+    const std::size_t h = *human_index(entry.human);  // the reader checked the names
+    HumanState& human = humans[h];
+    if (!human.present) return;  // who has left does nothing more
+    event(events, h, std::string(to_string(entry.action)), entry.arguments, entry.time);
+    human.doing = entry.action;
+    human.arguments = entry.arguments;
+    human.walk = {};
+    switch (entry.action) {
+      case HumanAction::Idle: human.doing.reset(); break;
+      case HumanAction::Leave:
+        human.doing.reset();
+        human.present = false;
+        event(events, h, "left", {});
+        break;
+      case HumanAction::Move: walk_to(h, location(entry.arguments[0]), events); break;
+      case HumanAction::Take: {
+        const std::size_t o = *object_index(entry.arguments[0]);
+        if (objects[o].holder != Holder::Nobody) {
+          human.doing.reset();  // the robot or a human has it: nothing to take
+        } else {
+          walk_to(h, object_position(o), events);
+        }
+        break;
+      }
+      case HumanAction::Place:
+        if (!human_holds(h, *object_index(entry.arguments[0]))) {
+          human.doing.reset();
+        } else {
+          walk_to(h, location(entry.arguments[1]), events);
+        }
+        break;
+      case HumanAction::Give:
+        if (!human_holds(h, *object_index(entry.arguments[0]))) human.doing.reset();
+        break;
+      case HumanAction::Receive: break;  // stands ready until a robot give completes or the script moves on
+    }
+  }
+
+  void walk(std::size_t h, double dt) {
+    HumanState& human = humans[h];
+    advance(human.walk, world.humans[h].speed * dt);
+    if (!human.walk.waypoints.empty()) human.position = human.walk.waypoints.front();
+  }
+  bool arrived(std::size_t h) const { return humans[h].walk.waypoints.size() <= 1; }
+
+  // Takes the object when it lies within reach; true when taken.
+  bool try_take(std::size_t h, std::size_t o, std::vector<HumanEvent>& events) {
+    HumanState& human = humans[h];
+    if (distance(human.position, object_position(o)) > settings.reach) return false;
+    objects[o].holder = Holder::Human;
+    objects[o].human = h;
+    human.doing.reset();
+    human.walk = {};
+    event(events, h, "took", {world.objects[o].name});
+    return true;
+  }
+
+  void act(std::size_t h, double dt, std::vector<HumanEvent>& events) {
+    HumanState& human = humans[h];
+    if (!human.present || !human.doing) return;
+    switch (*human.doing) {
+      case HumanAction::Move:
+        walk(h, dt);
+        if (arrived(h)) {
+          event(events, h, "arrived", human.arguments);
+          human.doing.reset();
+        }
+        break;
+      case HumanAction::Place:
+        walk(h, dt);
+        if (arrived(h)) {
+          const std::vector<std::string> arguments = human.arguments;
+          event(events, h, "arrived", {arguments[1]});
+          human.doing.reset();
+          const std::size_t o = *object_index(arguments[0]);
+          if (human_holds(h, o)) {
+            put_down(o, location(arguments[1]));
+            event(events, h, "placed", arguments);
+          }
+        }
+        break;
+      case HumanAction::Take: {
+        const std::size_t o = *object_index(human.arguments[0]);
+        if (objects[o].holder != Holder::Nobody) {
+          human.doing.reset();  // taken by someone else on the way
+          human.walk = {};
+          break;
+        }
+        if (try_take(h, o, events)) break;
+        if (object_position(o) != human.goal && !walk_to(h, object_position(o), events)) break;
+        walk(h, dt);
+        try_take(h, o, events);
+        break;
+      }
+      case HumanAction::Idle:
+      case HumanAction::Give:
+      case HumanAction::Receive:
+      case HumanAction::Leave: break;
+    }
+  }
+
+  // ---- hand-overs between the robot and the humans ----
+
+  void hand_over(ActionId id, std::vector<HumanEvent>& events) {
+    RobotAction& action = actions[id - 1];
+    const std::size_t o = *object_index(action.object);
+    const std::size_t h = *human_index(action.human);
+    HumanState& human = humans[h];
+    const bool robot_holds = objects[o].holder == Holder::Robot;
+    if (!human.present) {
+      finish(id, ActionStatus::Failed, fmt::format("{} has left", action.human));
+      return;
+    }
+    const bool in_reach = distance(robot, human.position) <= settings.reach;
+    const bool offered = human.doing && !human.arguments.empty() && human.arguments[0] == action.object;
+    if (action.kind == ActionKind::Give) {
+      if (!robot_holds) {
+        finish(id, ActionStatus::Failed, fmt::format("{} no longer holds {}", world.robot.name, action.object));
+      } else if (offered && *human.doing == HumanAction::Receive && in_reach) {
+        std::erase(held, action.object);
+        objects[o].holder = Holder::Human;
+        objects[o].human = h;
+        human.doing.reset();
+        finish(id, ActionStatus::Done);
+        event(events, h, "received", {action.object});
+      }
+      return;
+    }
+    if (robot_holds) {
+      finish(id, ActionStatus::Done);
+    } else if (offered && *human.doing == HumanAction::Give && human_holds(h, o) && in_reach) {
+      hand_to_robot(o);
+      human.doing.reset();
+      finish(id, ActionStatus::Done);
+      event(events, h, "gave", {action.object});
+    }
+  }
+};
+
+Simulation::Simulation(World world, std::uint64_t seed, AssessmentSettings settings, unsigned motion_iterations)
+    : state_(std::make_unique<State>()) {
+  State& s = *state_;
+  s.world = std::move(world);
+  s.walkers = s.world;
+  s.walkers.robot.radius = human_clearance;
+  s.points = s.world;
+  s.points.robot.radius = 0.0;
+  s.settings = settings;
+  s.motion_iterations = motion_iterations;
+  s.motion_seed = core::RandomStreams(seed).stream_seed("world.motion");
+  s.robot = s.world.robot.start;
+  s.path = Path{0.0, {s.robot}};
+  for (const Object& object : s.world.objects) s.objects.push_back({object.position, Holder::Nobody, 0});
+  for (const Human& human : s.world.humans) s.humans.push_back({human.position, true, std::nullopt, {}, {}, {}});
+}
+
+Simulation::~Simulation() = default;
+Simulation::Simulation(Simulation&&) noexcept = default;
+Simulation& Simulation::operator=(Simulation&&) noexcept = default;
+
+double Simulation::time() const { return state_->time; }
+
+std::vector<HumanEvent> Simulation::step(double dt) {
+  if (!(dt > 0)) throw std::invalid_argument(fmt::format("Simulation::step: dt must be positive, not {}", dt));
+  State& s = *state_;
+  std::vector<HumanEvent> events;
+  s.time += dt;
+  while (s.next_entry < s.world.script.size() && s.world.script[s.next_entry].time <= s.time + clock_tolerance) {
+    s.start(s.world.script[s.next_entry++], events);
+  }
+  if (s.move) {
+    s.driven += advance(s.path, s.world.robot.speed * dt);
+    s.robot = s.path.waypoints.front();
+    if (s.path.waypoints.size() == 1) {
+      s.finish(*s.move, ActionStatus::Done);
+      s.move.reset();
+    }
+  }
+  for (std::size_t h = 0; h < s.humans.size(); ++h) s.act(h, dt, events);
+  for (ActionId id = 1; id <= s.actions.size(); ++id) {
+    const RobotAction& action = s.actions[id - 1];
+    if (action.status != ActionStatus::Running) continue;
+    if (action.kind == ActionKind::Give || action.kind == ActionKind::Receive) s.hand_over(id, events);
+  }
+  return events;
+}
+
+ActionId Simulation::move_to(Point target) {
+  State& s = *state_;
+  s.stop_moving();
+  const ActionId id = s.add(ActionKind::Move);
+  ++s.moves;
+  if (target == s.robot) return s.finish(id, ActionStatus::Done);
+  const std::uint64_t seed = core::splitmix64(s.motion_seed ^ core::splitmix64(s.moves));
+  MotionPlan plan = plan_path(s.world, s.robot, target, seed, s.motion_iterations);
+  switch (plan.status) {
+    case MotionStatus::Found: break;
+    case MotionStatus::InvalidEnds:
+      return s.finish(id, ActionStatus::Failed,
+                      fmt::format("no path to {}: the robot cannot be there", point_text(target)));
+    case MotionStatus::LimitReached:
+      return s.finish(id, ActionStatus::Failed,
+                      fmt::format("no path to {} within {} iterations", point_text(target), s.motion_iterations));
+  }
+  s.path = std::move(plan.path);
+  s.move = id;
+  return id;
+}
+
+ActionId Simulation::pick(const std::string& object) {
+  State& s = *state_;
+  const ActionId id = s.add(ActionKind::Pick, object);
+  const std::optional<std::size_t> o = s.object_index(object);
+  if (!o) return s.finish(id, ActionStatus::Failed, fmt::format("unknown object '{}'", object));
+  const ObjectState& state = s.objects[*o];
+  if (state.holder == Holder::Robot) {
+    return s.finish(id, ActionStatus::Failed, fmt::format("{} already holds {}", s.world.robot.name, object));
+  }
+  if (state.holder == Holder::Human) {
+    return s.finish(id, ActionStatus::Failed,
+                    fmt::format("{} is held by {}", object, s.world.humans[state.human].name));
+  }
+  if (distance(s.robot, state.position) > s.settings.reach) {
+    return s.finish(id, ActionStatus::Failed, fmt::format("{} is out of reach", object));
+  }
+  s.hand_to_robot(*o);
+  return s.finish(id, ActionStatus::Done);
+}
+
+ActionId Simulation::place(const std::string& object, const std::optional<std::string>& location) {
+  State& s = *state_;
+  const ActionId id = s.add(ActionKind::Place, object);
+  const std::optional<std::size_t> o = s.object_index(object);
+  if (!o) return s.finish(id, ActionStatus::Failed, fmt::format("unknown object '{}'", object));
+  if (s.objects[*o].holder != Holder::Robot) {
+    return s.finish(id, ActionStatus::Failed, fmt::format("{} does not hold {}", s.world.robot.name, object));
+  }
+  Point where = s.robot;
+  if (location) {
+    if (!s.location_index(*location)) {
+      return s.finish(id, ActionStatus::Failed, fmt::format("unknown location '{}'", *location));
+    }
+    where = s.location(*location);
+    if (distance(s.robot, where) > s.settings.reach) {
+      return s.finish(id, ActionStatus::Failed, fmt::format("{} is out of reach", *location));
+    }
+  }
+  s.put_down(*o, where);
+  return s.finish(id, ActionStatus::Done);
+}
+
+ActionId Simulation::give(const std::string& object, const std::string& human) {
+  State& s = *state_;
+  const ActionId id = s.add(ActionKind::Give, object, human);
+  const std::optional<std::size_t> o = s.object_index(object);
+  const std::optional<std::size_t> h = s.human_index(human);
+  if (!o) return s.finish(id, ActionStatus::Failed, fmt::format("unknown object '{}'", object));
+  if (!h) return s.finish(id, ActionStatus::Failed, fmt::format("unknown human '{}'", human));
+  if (s.objects[*o].holder != Holder::Robot) {
+    return s.finish(id, ActionStatus::Failed, fmt::format("{} does not hold {}", s.world.robot.name, object));
+  }
+  if (!s.humans[*h].present) return s.finish(id, ActionStatus::Failed, fmt::format("{} has left", human));
+  return id;
+}
+
+ActionId Simulation::receive(const std::string& human, const std::string& object) {
+  State& s = *state_;
+  const ActionId id = s.add(ActionKind::Receive, object, human);
+  const std::optional<std::size_t> o = s.object_index(object);
+  const std::optional<std::size_t> h = s.human_index(human);
+  if (!o) return s.finish(id, ActionStatus::Failed, fmt::format("unknown object '{}'", object));
+  if (!h) return s.finish(id, ActionStatus::Failed, fmt::format("unknown human '{}'", human));
+  if (s.objects[*o].holder == Holder::Robot) return s.finish(id, ActionStatus::Done);
+  if (!s.humans[*h].present) return s.finish(id, ActionStatus::Failed, fmt::format("{} has left", human));
+  return id;
+}
+
+void Simulation::cancel(ActionId action) {
+  State& s = *state_;
+  if (s.action(action).status != ActionStatus::Running) return;
+  if (s.move == action) {
+    s.stop_moving();
+  } else {
+    s.finish(action, ActionStatus::Failed, "cancelled");
+  }
+}
+
+ActionStatus Simulation::status(ActionId action) const { return state_->action(action).status; }
+
+std::string Simulation::failure(ActionId action) const { return state_->action(action).failure; }
+
+std::vector<Fact> Simulation::assess() const {
+  const State& s = *state_;
+  const World& world = s.world;
+  const std::string& robot = world.robot.name;
+  const AssessmentSettings& settings = s.settings;
+  std::vector<Fact> facts;
+  auto truth = [&](std::string subject, std::string property, std::vector<std::string> arguments, bool value) {
+    facts.push_back({std::move(subject), std::move(property), std::move(arguments), value ? 1.0 : 0.0});
+  };
+  auto at = [&](Point p, const Location& location) { return distance(p, location.position) <= settings.at_tolerance; };
+
+  for (const Location& location : world.locations) truth(robot, "at", {location.name}, at(s.robot, location));
+  truth(robot, "moving", {}, s.move.has_value());
+
+  for (std::size_t o = 0; o < world.objects.size(); ++o) {
+    const std::string& name = world.objects[o].name;
+    const ObjectState& object = s.objects[o];
+    // An object that left with a human cannot be seen: its truths are false and its distance unknown.
+    const bool seen = object.holder != Holder::Human || s.humans[object.human].present;
+    const Point p = s.object_position(o);
+    truth(name, "present", {}, object.holder != Holder::Human);
+    for (const Location& location : world.locations) truth(name, "at", {location.name}, seen && at(p, location));
+    truth(name, "near", {}, seen && distance(s.robot, p) <= settings.near_distance);
+    if (seen) facts.push_back({"", "dist", {robot, name}, distance(s.robot, p)});
+    truth("hand", name, {}, object.holder == Holder::Robot);
+    for (std::size_t h = 0; h < world.humans.size(); ++h) truth(name, world.humans[h].name, {}, s.human_holds(h, o));
+  }
+
+  for (std::size_t h = 0; h < world.humans.size(); ++h) {
+    const std::string& name = world.humans[h].name;
+    const HumanState& human = s.humans[h];
+    truth(name, "present", {}, human.present);
+    if (human.present) facts.push_back({"", "dist", {robot, name}, distance(s.robot, human.position)});
+    truth(name, "near", {}, human.present && distance(s.robot, human.position) <= settings.near_distance);
+    for (const Location& location : world.locations) {
+      truth(name, "at", {location.name}, human.present && at(human.position, location));
+    }
+  }
+
+  for (const Location& location : world.locations) {
+    for (std::size_t o = 0; o < world.objects.size(); ++o) {
+      truth(location.name, world.objects[o].name, {},
+            s.objects[o].holder == Holder::Nobody && at(s.objects[o].position, location));
+    }
+  }
+  return facts;
+}
+
+Point Simulation::robot_position() const { return state_->robot; }
+double Simulation::distance_driven() const { return state_->driven; }
+std::vector<std::string> Simulation::held_objects() const { return state_->held; }
+
+Point Simulation::object_position(const std::string& object) const {
+  const std::optional<std::size_t> o = state_->object_index(object);
+  if (!o) throw std::out_of_range(fmt::format("unknown object '{}'", object));
+  return state_->object_position(*o);
+}
+
+Point Simulation::location_position(const std::string& location) const {
+  const std::optional<std::size_t> l = state_->location_index(location);
+  if (!l) throw std::out_of_range(fmt::format("unknown location '{}'", location));
+  return state_->world.locations[*l].position;
+}
+
+Point Simulation::human_position(const std::string& human) const {
+  const std::optional<std::size_t> h = state_->human_index(human);
+  if (!h) throw std::out_of_range(fmt::format("unknown human '{}'", human));
+  return state_->humans[*h].position;
+}
+
+const World& Simulation::world() const { return state_->world; }
+
+}  // namespace saphari::world
