@@ -328,27 +328,13 @@ class WorldReader {
     world_.script.push_back(std::move(entry));
   }
 
-  // What an action's arguments name, in order.
-  enum class Kind { Location, Object };
-  static std::vector<Kind> argument_kinds(HumanAction action) {
-    switch (action) {
-      case HumanAction::Move: return {Kind::Location};
-      case HumanAction::Take:
-      case HumanAction::Give:
-      case HumanAction::Receive: return {Kind::Object};
-      case HumanAction::Place: return {Kind::Object, Kind::Location};
-      case HumanAction::Idle:
-      case HumanAction::Leave: break;
-    }
-    return {};
-  }
-
   void check_arguments(const TableReader& table, const ScriptEntry& entry,
                        const std::vector<core::SourceLocation>& places) const {
-    const std::vector<Kind> kinds = argument_kinds(entry.action);
+    const std::vector<ArgumentKind> kinds = argument_kinds(entry.action);
     if (entry.arguments.size() != kinds.size()) {
       std::string wanted = "no arguments";
-      if (kinds.size() == 1) wanted = kinds[0] == Kind::Location ? "1 argument (a location)" : "1 argument (an object)";
+      if (kinds.size() == 1)
+        wanted = kinds[0] == ArgumentKind::Location ? "1 argument (a location)" : "1 argument (an object)";
       if (kinds.size() == 2) wanted = "2 arguments (an object and a location)";
       const std::string message =
           fmt::format("'{}' takes {}, not {}", to_string(entry.action), wanted, entry.arguments.size());
@@ -357,10 +343,10 @@ class WorldReader {
     }
     for (std::size_t i = 0; i < kinds.size(); ++i) {
       const std::string& name = entry.arguments[i];
-      if (kinds[i] == Kind::Location && world_.find_location(name) == nullptr) {
+      if (kinds[i] == ArgumentKind::Location && world_.find_location(name) == nullptr) {
         throw core::InputError(places[i], fmt::format("unknown location '{}'", name));
       }
-      if (kinds[i] == Kind::Object && world_.find_object(name) == nullptr) {
+      if (kinds[i] == ArgumentKind::Object && world_.find_object(name) == nullptr) {
         throw core::InputError(places[i], fmt::format("unknown object '{}'", name));
       }
     }

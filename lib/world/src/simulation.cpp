@@ -53,6 +53,29 @@ constexpr double human_clearance = 0.01;
 
 std::string point_text(Point p) { return fmt::format("({:.2f}, {:.2f})", p.x, p.y); }
 
+// The script as the reader guarantees it; a World built by hand may break it.
+void check_script(const World& world) {
+  for (const ScriptEntry& entry : world.script) {
+    if (world.find_human(entry.human) == nullptr) {
+      throw std::invalid_argument(fmt::format("script entry at {} s: unknown human '{}'", entry.time, entry.human));
+    }
+    const std::vector<ArgumentKind> kinds = argument_kinds(entry.action);
+    bool good = entry.arguments.size() == kinds.size();
+    for (std::size_t i = 0; good && i < kinds.size(); ++i) {
+      good = kinds[i] == ArgumentKind::Location ? world.find_location(entry.arguments[i]) != nullptr
+                                                : world.find_object(entry.arguments[i]) != nullptr;
+    }
+    if (!good) {
+      throw std::invalid_argument(
+          fmt::format("script entry at {} s: bad arguments for '{}'", entry.time, to_string(entry.action)));
+    }
+  }
+  if (!std::is_sorted(world.script.begin(), world.script.end(),
+                      [](const ScriptEntry& a, const ScriptEntry& b) { return a.time < b.time; })) {
+    throw std::invalid_argument("the script is not sorted by time");
+  }
+}
+
 }  // namespace
 
 struct Simulation::State {
@@ -294,6 +317,7 @@ struct Simulation::State {
 
 Simulation::Simulation(World world, std::uint64_t seed, AssessmentSettings settings, unsigned motion_iterations)
     : state_(std::make_unique<State>()) {
+  check_script(world);
   State& s = *state_;
   s.world = std::move(world);
   s.walkers = s.world;

@@ -50,6 +50,19 @@ std::optional<HumanAction> parse_human_action(std::string_view text) {
   return std::nullopt;
 }
 
+std::vector<ArgumentKind> argument_kinds(HumanAction action) {
+  switch (action) {
+    case HumanAction::Move: return {ArgumentKind::Location};
+    case HumanAction::Take:
+    case HumanAction::Give:
+    case HumanAction::Receive: return {ArgumentKind::Object};
+    case HumanAction::Place: return {ArgumentKind::Object, ArgumentKind::Location};
+    case HumanAction::Idle:
+    case HumanAction::Leave: break;
+  }
+  return {};
+}
+
 const Location* World::find_location(std::string_view name) const { return find_named(locations, name); }
 const Object* World::find_object(std::string_view name) const { return find_named(objects, name); }
 const Human* World::find_human(std::string_view name) const { return find_named(humans, name); }

@@ -386,6 +386,16 @@ TEST(Simulation, AssessesTheFactsOfATinyWorldInTheirFixedOrder) {
                           }));
 }
 
+TEST(Simulation, RefusesAScriptTheReaderWouldRefuse) {
+  World world = small_world();
+  world.script = {entry(1.0, HumanAction::Place, {"red-cube"})};
+  EXPECT_THROW(Simulation(world, 1), std::invalid_argument);
+  world.script = {entry(1.0, HumanAction::Move, {"red-cube"})};
+  EXPECT_THROW(Simulation(world, 1), std::invalid_argument);
+  world.script = {entry(2.0, HumanAction::Idle), entry(1.0, HumanAction::Idle)};
+  EXPECT_THROW(Simulation(world, 1), std::invalid_argument);
+}
+
 TEST(Simulation, RefusesANonPositiveStepAndUnknownActions) {
   Simulation sim(small_world(), 1);
   EXPECT_THROW(sim.step(0), std::invalid_argument);

@@ -13,6 +13,10 @@
 ///     while (sim.status(go) == world::ActionStatus::Running) sim.step(0.01);
 ///     for (const world::Fact& fact : sim.assess()) wmv.set(name_of(fact), fact.value);
 ///
+/// Deliberately left out: collisions between the agents (they pass through each other), what each agent can see
+/// (every fact is the world's truth, there are no per-agent beliefs), and durations of pick, place and hand-overs
+/// (each takes effect at once, a hand-over in the step that finds both sides ready).
+///
 /// The robot. A move plans one path with plan_path() from where the robot is and drives it at the robot's speed,
 /// speed x dt per step; the n-th move_to call plans with seed splitmix64(S ^ splitmix64(n)), S being
 /// core::RandomStreams(seed).stream_seed("world.motion"). pick and place are done or failed at once; give and
@@ -82,7 +86,8 @@ struct HumanEvent {
 class Simulation {
  public:
   /// Copies the world (its random positions must be placed already). `motion_iterations` bounds each
-  /// RRTConnect call (motion.hpp).
+  /// RRTConnect call (motion.hpp). Throws std::invalid_argument for a script that the reader would refuse
+  /// (unknown names, wrong arguments) or that is not sorted by time.
   Simulation(World world, std::uint64_t seed, AssessmentSettings settings = {}, unsigned motion_iterations = 20000);
 
   ~Simulation();

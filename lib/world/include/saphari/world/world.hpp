@@ -150,6 +150,13 @@ std::string_view to_string(HumanAction action);
 /// The action spelled `text`, if any.
 std::optional<HumanAction> parse_human_action(std::string_view text);
 
+/// What a script argument names.
+enum class ArgumentKind { Location, Object };
+
+/// The arguments an action takes, in order: `move` a location; `take`, `give` and `receive` an object; `place` an
+/// object and a location; `idle` and `leave` none.
+std::vector<ArgumentKind> argument_kinds(HumanAction action);
+
 struct ScriptEntry {
   double time = 0.0;  ///< s from the start of the run
   std::string human;
