@@ -14,7 +14,8 @@
 ///     writer.write(trace::Header{...});
 ///     writer.write(trace::TrialBegin{.t = 0, .trial = 0, .seed = 1});
 ///
-/// Every event compares with == member by member (the reader's round trip gives equal events).
+/// Every event compares with == member by member (the reader's round trip gives equal events). Every member has
+/// a default, so that a designated initializer may leave any out (-Wmissing-field-initializers stays quiet).
 
 #include <cstdint>
 #include <optional>
@@ -32,15 +33,15 @@ inline constexpr int trace_format_version = 1;
 double round6(double x);
 
 struct Input {
-  std::string role;    ///< "ltm", "plan", "world", "config", "policy"
-  std::string file;    ///< as given on the command line
-  std::string sha256;  ///< of the file's bytes, lowercase hex
+  std::string role{};    ///< "ltm", "plan", "world", "config", "policy"
+  std::string file{};    ///< as given on the command line
+  std::string sha256{};  ///< of the file's bytes, lowercase hex
 
   bool operator==(const Input&) const = default;
 };
 
 struct Parameter {
-  std::string name;  ///< e.g. "k_p"
+  std::string name{};  ///< e.g. "k_p"
   double value = 0;
 
   bool operator==(const Parameter&) const = default;
@@ -52,12 +53,12 @@ struct Header {
   std::string format = trace_format;
   int version = trace_format_version;
   std::string tool = "wm-run";
-  std::string tool_version;
+  std::string tool_version{};
   std::uint64_t seed = 0;
   std::uint64_t first_trial = 0;
   std::uint64_t trial_count = 1;
-  std::vector<Input> inputs;
-  std::vector<Parameter> parameters;
+  std::vector<Input> inputs{};
+  std::vector<Parameter> parameters{};
 
   bool operator==(const Header&) const = default;
 };
@@ -73,8 +74,8 @@ struct TrialBegin {
 /// Where an object, location or agent is at the start of a trial (after random placement) or when it moves.
 struct Placement {
   double t = 0;
-  std::string name;
-  std::string kind;  ///< "object", "location", "robot", "human"
+  std::string name{};
+  std::string kind{};  ///< "object", "location", "robot", "human"
   double x = 0;
   double y = 0;
 
@@ -86,14 +87,14 @@ struct Placement {
 /// "no-definition", "parent-removed", "plan-done", "failed"), "goal-bonus" (the node's subtree gained k_g).
 struct NodeEvent {
   double t = 0;
-  std::string op;
+  std::string op{};
   std::uint64_t node = 0;
   std::uint64_t parent = 0;
-  std::string schema;    ///< the instance, in the LTM's syntax: pick(robot1,'red-cube','spot-red')
-  std::string kind;      ///< "abstract" or "concrete"
-  double emphasis = 1;   ///< the sub-schema's emphasis number
-  std::string releaser;  ///< releaser text (Releaser::text()), "TRUE" when always
-  std::string detail;    ///< op-specific: the removal reason, the alternative, the plan step ("red:1")
+  std::string schema{};    ///< the instance, in the LTM's syntax: pick(robot1,'red-cube','spot-red')
+  std::string kind{};      ///< "abstract" or "concrete"
+  double emphasis = 1;     ///< the sub-schema's emphasis number
+  std::string releaser{};  ///< releaser text (Releaser::text()), "TRUE" when always
+  std::string detail{};    ///< op-specific: the removal reason, the alternative, the plan step ("red:1")
 
   bool operator==(const NodeEvent&) const = default;
 };
@@ -101,20 +102,20 @@ struct NodeEvent {
 /// One activation of a behaviour instance (its clock fired): its attentional state then.
 struct Activation {
   double t = 0;
-  std::string behaviour;   ///< the instance: go(robot1,start,'spot-red')
-  std::uint64_t node = 0;  ///< the released node carrying it with the highest mu (0 when none is released)
+  std::string behaviour{};  ///< the instance: go(robot1,start,'spot-red')
+  std::uint64_t node = 0;   ///< the released node carrying it with the highest mu (0 when none is released)
   double lambda = 1;
   double mu = 1;
   double e = 1;       ///< mu / lambda
   double period = 1;  ///< clipped 1/e
   bool released = false;
-  std::optional<double> stimulus;  ///< a, when the behaviour has one
+  std::optional<double> stimulus{};  ///< a, when the behaviour has one
 
   bool operator==(const Activation&) const = default;
 };
 
 struct Candidate {
-  std::string behaviour;
+  std::string behaviour{};
   std::uint64_t node = 0;
   double emphasis = 0;
   bool released = true;
@@ -127,9 +128,9 @@ struct Candidate {
 /// winner (empty on a tie or with no candidate), and how many consecutive cycles it has held.
 struct Contention {
   double t = 0;
-  std::string resource;  ///< "robot.action"
-  std::vector<Candidate> candidates;
-  std::string winner;
+  std::string resource{};  ///< "robot.action"
+  std::vector<Candidate> candidates{};
+  std::string winner{};
   int held = 0;
 
   bool operator==(const Contention&) const = default;
@@ -138,9 +139,9 @@ struct Contention {
 /// A behaviour instance sent to the world (it won its resource for the hold's cycles).
 struct Dispatch {
   double t = 0;
-  std::string behaviour;
+  std::string behaviour{};
   std::uint64_t node = 0;
-  std::string plan_step;  ///< "red:1" when the node is a plan step, else empty
+  std::string plan_step{};  ///< "red:1" when the node is a plan step, else empty
 
   bool operator==(const Dispatch&) const = default;
 };
@@ -148,10 +149,10 @@ struct Dispatch {
 /// A dispatched behaviour ended. outcome: "done", "failed" (why in detail), "interrupted" (another won).
 struct Completion {
   double t = 0;
-  std::string behaviour;
+  std::string behaviour{};
   std::uint64_t node = 0;
-  std::string outcome;
-  std::string detail;
+  std::string outcome{};
+  std::string detail{};
 
   bool operator==(const Completion&) const = default;
 };
@@ -159,7 +160,7 @@ struct Completion {
 /// A working-memory variable changed (situation assessment or a behaviour wrote it).
 struct WmvChange {
   double t = 0;
-  std::string name;  ///< red.present, dist(robot1,human1), hand.'red-cube'
+  std::string name{};  ///< red.present, dist(robot1,human1), hand.'red-cube'
   double value = 0;
 
   bool operator==(const WmvChange&) const = default;
@@ -168,9 +169,9 @@ struct WmvChange {
 /// Something the world did by itself: a scripted human action started or ended, an object moved by a human.
 struct WorldEvent {
   double t = 0;
-  std::string agent;  ///< "human1"
-  std::string what;   ///< "move", "take", "leave", ...
-  std::vector<std::string> arguments;
+  std::string agent{};  ///< "human1"
+  std::string what{};   ///< "move", "take", "leave", ...
+  std::vector<std::string> arguments{};
 
   bool operator==(const WorldEvent&) const = default;
 };
@@ -179,16 +180,16 @@ struct WorldEvent {
 /// a WM node: detail "red:1 node 7"), "substitution", "action-repair", "plan-repair", "plan-done".
 struct Supervision {
   double t = 0;
-  std::string kind;
-  std::string detail;
+  std::string kind{};
+  std::string detail{};
 
   bool operator==(const Supervision&) const = default;
 };
 
 /// One plan step in a decision: a released plan action when a plan action was dispatched.
 struct DecisionCandidate {
-  std::string action;     ///< the behaviour instance
-  std::string plan_step;  ///< "red:1"
+  std::string action{};     ///< the behaviour instance
+  std::string plan_step{};  ///< "red:1"
   double emphasis = 0;
   bool stimulated = false;
   bool best = false;  ///< begins a minimal-total-path completion of every plan, each plan's order respected
@@ -201,8 +202,8 @@ struct DecisionCandidate {
 /// completion's length once it is taken (after, >= optimum; worse when after > optimum + 1e-6).
 struct Decision {
   double t = 0;
-  std::string selected;
-  std::vector<DecisionCandidate> candidates;
+  std::string selected{};
+  std::vector<DecisionCandidate> candidates{};
   bool violation = false;
   bool worse = false;
   double optimum = 0;
@@ -216,7 +217,7 @@ struct Decision {
 struct TrialEnd {
   double t = 0;
   std::uint64_t trial = 0;
-  std::string outcome;
+  std::string outcome{};
   std::uint64_t dispatches = 0;
   double path = 0;
   std::uint64_t cycles = 0;
