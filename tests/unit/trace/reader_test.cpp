@@ -1,0 +1,159 @@
+#include "saphari/trace/reader.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "sample_events.hpp"
+#include "saphari/core/diagnostic.hpp"
+#include "saphari/trace/writer.hpp"
+#include "test_paths.hpp"
+
+namespace saphari::trace {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string sample_text() {
+  std::ostringstream out;
+  Writer writer(out);
+  writer.write(test::sample_header());
+  for (const auto& [event, line] : test::sample_events()) writer.write(event);
+  return out.str();
+}
+
+// The diagnostic that reading `text` as `file` gives, or "" when it reads.
+std::string read_error(const std::string& text, const std::string& file = "t.trace") {
+  std::istringstream in(text);
+  try {
+    read_trace(in, file);
+  } catch (const core::InputError& error) {
+    return core::format(error.diagnostic());
+  }
+  return "";
+}
+
+const std::string header_line = to_line(test::sample_header());
+
+TEST(TraceReader, ReadsBackWhatTheWriterWroteAsEqualEvents) {
+  std::istringstream in(sample_text());
+  Trace trace = read_trace(in, "sample.trace");
+  EXPECT_EQ(trace.file, "sample.trace");
+  EXPECT_EQ(trace.header, test::sample_header());
+  std::vector<std::pair<Event, std::string>> expected = test::sample_events();
+  ASSERT_EQ(trace.events.size(), expected.size());
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_EQ(trace.events[i], expected[i].first) << expected[i].second;
+    EXPECT_EQ(trace.lines[i], i + 2);
+  }
+}
+
+TEST(TraceReader, RoundTripGivesTheSameBytes) {
+  std::string text = sample_text();
+  std::istringstream in(text);
+  Trace trace = read_trace(in, "sample.trace");
+  std::ostringstream again;
+  Writer writer(again);
+  writer.write(trace.header);
+  for (const Event& event : trace.events) writer.write(event);
+  EXPECT_EQ(again.str(), text);
+}
+
+TEST(TraceReader, StreamsEveryEventWithItsLineToTheCallback) {
+  std::istringstream in(sample_text());
+  std::vector<std::uint32_t> lines;
+  std::vector<std::string> kinds;
+  Header header = read_trace(in, "s.trace", [&](const Event& event, std::uint32_t line) {
+    lines.push_back(line);
+    kinds.push_back(event_name(event));
+  });
+  EXPECT_EQ(header.seed, 42u);
+  ASSERT_EQ(lines.size(), test::sample_events().size());
+  EXPECT_EQ(lines.front(), 2u);
+  EXPECT_EQ(kinds.front(), "trial");
+  EXPECT_EQ(kinds.back(), "end");
+}
+
+TEST(TraceReader, AcceptsKeysInAnyOrderAndWholeNumbersForReals) {
+  std::string text = header_line + "\n" + R"j({"seed":1,"trial":0,"t":0,"event":"trial"})j" + "\n" +
+                     R"j({"event":"wmv","value":3,"name":"x","t":1})j" + "\n" +
+                     R"j({"event":"end","t":2,"trial":0,"outcome":"achieved","dispatches":0,"path":1.5,"cycles":3})j" +
+                     "\n";
+  std::istringstream in(text);
+  Trace trace = read_trace(in, "t.trace");
+  ASSERT_EQ(trace.events.size(), 3u);
+  EXPECT_EQ(std::get<WmvChange>(trace.events[1]), (WmvChange{.t = 1, .name = "x", .value = 3}));
+}
+
+TEST(TraceReader, ReadsAnAbsentStimulusAsNone) {
+  std::string text = header_line + "\n" + to_line(TrialBegin{}) + "\n" +
+                     R"j({"event":"activation","t":0,"behaviour":"b","node":0,"lambda":1,"mu":1,"e":1,"period":1,)j"
+                     R"j("released":false})j" +
+                     "\n" + to_line(TrialEnd{.outcome = "stuck"}) + "\n";
+  std::istringstream in(text);
+  Trace trace = read_trace(in, "t.trace");
+  EXPECT_FALSE(std::get<Activation>(trace.events[1]).stimulus.has_value());
+}
+
+TEST(TraceReader, NamesStandardInputStdin) {
+  EXPECT_EQ(input_name("-"), "<stdin>");
+  EXPECT_EQ(input_name("a.trace"), "a.trace");
+}
+
+TEST(TraceReader, RefusesAFileThatCannotBeOpened) {
+  try {
+    read_trace_file("no/such/file.trace");
+    FAIL() << "no error";
+  } catch (const core::InputError& error) {
+    EXPECT_EQ(core::format(error.diagnostic()),
+              "no/such/file.trace: error: cannot open file: No such file or directory");
+  }
+}
+
+TEST(TraceReader, ReportsMalformedJsonAtTheColumnOfTheParseError) {
+  EXPECT_EQ(read_error(header_line + "\n{\"event\":\"trial\",\"t\":0,,\"trial\":0}\n"),
+            "t.trace:2:24: error: malformed JSON: syntax error while parsing object key - unexpected ','; expected "
+            "string literal");
+}
+
+TEST(TraceReader, ReportsAnUnknownKeyAtItsColumn) {
+  EXPECT_EQ(read_error(header_line + "\n" + R"j({"event":"trial","t":0,"trial":0,"seed":1, "why":2})j" + "\n"),
+            "t.trace:2:44: error: unknown key \"why\" in the \"trial\" event");
+}
+
+TEST(TraceReader, ReportsAWrongTypeInsideAListAtTheListsKey) {
+  std::string header = header_line;
+  header.replace(header.find(R"j("value":2)j"), 9, R"j("value":"2")j");
+  std::string error = read_error(header + "\n");
+  EXPECT_EQ(error.substr(0, error.find(": error:")), "t.trace:1:" + std::to_string(header.find("\"parameters\"") + 1));
+  EXPECT_EQ(error.substr(error.find("error:")),
+            "error: key \"value\" in parameters[0] of the \"header\" event must be a number, not a string");
+}
+
+// Every file in tests/data/trace/bad is refused with the diagnostic of its .expected file, word for word.
+TEST(TraceReader, RefusesEveryBadInputWithItsExactDiagnostic) {
+  fs::path folder = saphari::test::source_path("tests/data/trace/bad");
+  int cases = 0;
+  for (const auto& entry : fs::directory_iterator(folder)) {
+    if (entry.path().extension() != ".trace") continue;
+    std::string name = "tests/data/trace/bad/" + entry.path().filename().string();
+    fs::path expected = entry.path();
+    expected.replace_extension(".expected");
+    ASSERT_TRUE(fs::exists(expected)) << name;
+    EXPECT_EQ(read_error(read_file(entry.path()), name) + "\n", read_file(expected)) << name;
+    ++cases;
+  }
+  EXPECT_GE(cases, 20);
+}
+
+}  // namespace
+}  // namespace saphari::trace

@@ -1,0 +1,189 @@
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "test_paths.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ToolRun {
+  int status = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+class TraceReplayCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    scratch_ =
+        fs::temp_directory_path() / ("saphari-trace-cli-" + std::to_string(::getpid()) + "-" +
+                                     std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(scratch_);
+    fs::create_directories(scratch_);
+  }
+  void TearDown() override { fs::remove_all(scratch_); }
+
+  // Runs trace-replay from the repository root, so that diagnostics name files as the tests give them.
+  ToolRun trace_replay(const std::string& arguments, const std::string& input = "/dev/null") {
+    fs::path out = scratch_ / "stdout";
+    fs::path err = scratch_ / "stderr";
+    std::string command = "cd '" + std::string(SAPHARI_SOURCE_DIR) + "' && '" + TRACE_REPLAY_EXECUTABLE + "' " +
+                          arguments + " > '" + out.string() + "' 2> '" + err.string() + "' < '" + input + "'";
+    int raw = std::system(command.c_str());
+    ToolRun run;
+    run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    run.out = read_file(out);
+    run.err = read_file(err);
+    return run;
+  }
+
+  std::string scratch(const std::string& name) const { return (scratch_ / name).string(); }
+
+  fs::path scratch_;
+};
+
+const char* two_trials_table =
+    "trials 2 (achieved 1, time-limit 1), decisions 3\n"
+    "TEST    true-positives  true-negatives  false-positives  false-negatives\n"
+    "avg               1.00            0.50             0.50             0.00\n"
+    "std               0.00            0.50             0.50             0.00\n"
+    "min                  1               0                0                0\n"
+    "max                  1               1                1                0\n"
+    "TOTALS               2               1                1                0\n"
+    "accuracy  precision  recall  violation  worse\n"
+    "  0.7500     0.6667  1.0000     0.0000  1.0000\n";
+
+TEST_F(TraceReplayCli, MetricsPrintsTheTableAndExitsWith0) {
+  ToolRun run = trace_replay("metrics tests/data/trace/two-trials.trace");
+  EXPECT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(run.err, "");
+  EXPECT_EQ(run.out, two_trials_table);
+}
+
+TEST_F(TraceReplayCli, MetricsWritesTheTableToTheOutputFile) {
+  ToolRun run = trace_replay("metrics tests/data/trace/two-trials.trace -o " + scratch("table.txt"));
+  EXPECT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(run.out, "");
+  EXPECT_EQ(read_file(scratch("table.txt")), two_trials_table);
+}
+
+TEST_F(TraceReplayCli, MetricsOfTheTrialsInSeparateFilesInAnyOrderIsTheSameTable) {
+  ToolRun run = trace_replay("metrics tests/data/trace/trial-1.trace tests/data/trace/trial-0.trace");
+  EXPECT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(run.out, two_trials_table);
+}
+
+TEST_F(TraceReplayCli, MetricsReadsStandardInputAndWritesTsv) {
+  ToolRun run = trace_replay("metrics --format tsv -", SAPHARI_SOURCE_DIR "/tests/data/trace/two-trials.trace");
+  EXPECT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(run.out.rfind("metric\tvalue\ntrials\t2\nachieved\t1\nstuck\t0\ntime-limit\t1\ndecisions\t3\n", 0), 0u);
+  EXPECT_NE(run.out.find("\nprecision\t0.666667\n"), std::string::npos);
+}
+
+TEST_F(TraceReplayCli, MetricsRefusesATrialInTwoInputsWith30NamingBoth) {
+  ToolRun run = trace_replay("metrics tests/data/trace/two-trials.trace tests/data/trace/trial-1.trace -o " +
+                             scratch("table.txt"));
+  EXPECT_EQ(run.status, 30);
+  EXPECT_EQ(run.err,
+            "tests/data/trace/trial-1.trace:2:1: error: trial 1 is also in tests/data/trace/two-trials.trace: each "
+            "trial may be in one input only\n"
+            "tests/data/trace/two-trials.trace:21:1: note: trial 1 is here\n");
+  EXPECT_FALSE(fs::exists(scratch("table.txt")));
+}
+
+TEST_F(TraceReplayCli, EveryBadInputExitsWith30WithItsExactDiagnosticAndLeavesNoOutputFile) {
+  fs::path folder = fs::path(SAPHARI_SOURCE_DIR) / "tests/data/trace/bad";
+  int cases = 0;
+  for (const auto& entry : fs::directory_iterator(folder)) {
+    if (entry.path().extension() != ".trace") continue;
+    std::string stem = entry.path().stem().string();
+    std::string input = "tests/data/trace/bad/" + stem + ".trace";
+    std::string expected = read_file(folder / (stem + ".expected"));
+    // A good trace first: the error comes after part of the table's input was read.
+    ToolRun metrics =
+        trace_replay("metrics tests/data/trace/trial-42.trace " + input + " -o " + scratch(stem + ".txt"));
+    EXPECT_EQ(metrics.status, 30) << stem;
+    EXPECT_EQ(metrics.err, expected) << stem;
+    EXPECT_FALSE(fs::exists(scratch(stem + ".txt"))) << stem << ": no output file on bad input";
+    ToolRun check = trace_replay("check -q " + input);
+    EXPECT_EQ(check.status, 30) << stem;
+    EXPECT_EQ(check.err, expected) << stem;
+    ++cases;
+  }
+  EXPECT_GE(cases, 20);
+  EXPECT_EQ(std::distance(fs::directory_iterator(scratch_), fs::directory_iterator()), 2) << "only stdout and stderr";
+}
+
+TEST_F(TraceReplayCli, BadInputLeavesAnExistingOutputFileAsItWas) {
+  std::ofstream(scratch("table.txt")) << "old table\n";
+  ToolRun run = trace_replay("metrics tests/data/trace/bad/trial-without-end.trace -o " + scratch("table.txt"));
+  EXPECT_EQ(run.status, 30);
+  EXPECT_EQ(read_file(scratch("table.txt")), "old table\n");
+}
+
+TEST_F(TraceReplayCli, CheckOfAConsistentTraceExitsWith0) {
+  ToolRun run = trace_replay("check tests/data/trace/two-trials.trace");
+  EXPECT_EQ(run.status, 0);
+  EXPECT_EQ(run.out, "");
+  EXPECT_EQ(run.err,
+            "trace-replay: tests/data/trace/two-trials.trace: well formed and consistent (2 trials, 25 "
+            "events)\n");
+  EXPECT_EQ(trace_replay("-q check tests/data/trace/two-trials.trace").err, "");
+}
+
+TEST_F(TraceReplayCli, CheckReportsEveryInconsistencyAndExitsWith30) {
+  std::string expected = read_file(fs::path(SAPHARI_SOURCE_DIR) / "tests/data/trace/inconsistent.check.expected");
+  ToolRun quiet = trace_replay("check -q tests/data/trace/inconsistent.trace");
+  EXPECT_EQ(quiet.status, 30);
+  EXPECT_EQ(quiet.err, expected);
+  ToolRun run = trace_replay("check tests/data/trace/inconsistent.trace tests/data/trace/two-trials.trace");
+  EXPECT_EQ(run.status, 30);
+  EXPECT_EQ(run.err, expected +
+                         "trace-replay: tests/data/trace/inconsistent.trace: inconsistent (6 errors)\n"
+                         "trace-replay: tests/data/trace/two-trials.trace: well formed and consistent (2 trials, 25 "
+                         "events)\n");
+}
+
+TEST_F(TraceReplayCli, BadUsageExitsWith31) {
+  EXPECT_EQ(trace_replay("").status, 31) << "no subcommand";
+  EXPECT_EQ(trace_replay("metrics").status, 31) << "no trace";
+  EXPECT_EQ(trace_replay("frobnicate x.trace").status, 31);
+  EXPECT_EQ(trace_replay("metrics --bogus tests/data/trace/two-trials.trace").status, 31);
+  EXPECT_EQ(trace_replay("metrics --format xml tests/data/trace/two-trials.trace").status, 31);
+  ToolRun twice = trace_replay("metrics - -");
+  EXPECT_EQ(twice.status, 31);
+  EXPECT_EQ(twice.err, "trace-replay: error: standard input ('-') can be read once only\n");
+}
+
+TEST_F(TraceReplayCli, AnOutputThatCannotBeWrittenExitsWith31BeforeReading) {
+  ToolRun run = trace_replay("metrics tests/data/trace/two-trials.trace -o " + scratch("no/such/dir/t.txt"));
+  EXPECT_EQ(run.status, 31);
+  EXPECT_EQ(run.err.rfind("trace-replay: error: cannot write '", 0), 0u) << run.err;
+}
+
+TEST_F(TraceReplayCli, HelpAndVersionExitWith0) {
+  ToolRun help = trace_replay("--help");
+  EXPECT_EQ(help.status, 0);
+  EXPECT_NE(help.out.find("metrics"), std::string::npos);
+  EXPECT_NE(help.out.find("check"), std::string::npos);
+  EXPECT_EQ(trace_replay("metrics --help").status, 0);
+  ToolRun version = trace_replay("--version");
+  EXPECT_EQ(version.status, 0);
+  EXPECT_EQ(version.out.rfind("trace-replay ", 0), 0u);
+}
+
+}  // namespace
