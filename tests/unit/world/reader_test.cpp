@@ -53,9 +53,10 @@ TEST(WorldReader, ReadsEveryTableOfTheSample) {
   EXPECT_EQ(world.obstacles[0].name, "shelf");
   EXPECT_EQ(world.obstacles[0].box, (Rectangle{2, 1, 1, 3}));
   EXPECT_EQ(world.obstacles[1].name, "");
-  ASSERT_EQ(world.locations.size(), 2u);
+  ASSERT_EQ(world.locations.size(), 3u);
   EXPECT_EQ(world.locations[1].name, "workbench");
   EXPECT_EQ(world.locations[1].position, (Point{9, 1}));
+  EXPECT_TRUE(world.locations[2].random);
   ASSERT_EQ(world.objects.size(), 3u);
   EXPECT_EQ(world.objects[0].colour, "red");
   EXPECT_EQ(world.objects[0].location, "table");
@@ -69,6 +70,7 @@ TEST(WorldReader, ReadsEveryTableOfTheSample) {
   EXPECT_EQ(world.robot.start, (Point{1, 1}));
   ASSERT_EQ(world.humans.size(), 1u);
   EXPECT_EQ(world.humans[0].position, (Point{8, 6.5}));
+  EXPECT_EQ(world.humans[0].speed, 1.2);
   ASSERT_EQ(world.observations.size(), 1u);
   EXPECT_EQ(world.observations[0].observation, "say-red");
   EXPECT_EQ(world.observations[0].confidence, 0.8);

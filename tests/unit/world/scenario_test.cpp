@@ -105,10 +105,11 @@ TEST(PickCarryPlaceWorld, TheRobotCarriesTheRedCubeToTheBase) {
   EXPECT_NE(std::find(facts.begin(), facts.end(), Fact{"spot-blue", "blue-cube", {}, 1}), facts.end());
 }
 
-TEST(SampleWorld, ReadsAndPlacesItsRandomObject) {
+TEST(SampleWorld, ReadsAndPlacesItsRandomObjectAndLocation) {
   World world = read_world_file(std::string(SAPHARI_SOURCE_DIR) + "/tests/data/world/sample.world.toml");
   place_randomly(world, 3);
   EXPECT_TRUE(is_reachable_point(world, world.find_object("base")->position));
+  EXPECT_TRUE(is_reachable_point(world, world.find_location("drop")->position));
 }
 
 }  // namespace
