@@ -139,9 +139,11 @@ class Simulation {
   /// Metres the robot has driven so far.
   double distance_driven() const;
   std::vector<std::string> held_objects() const;  ///< by the robot, in pick order
-  /// Where an object is now (the robot's or a human's position while held). Throws std::out_of_range.
+  /// Where an object is now (the robot's or a human's position while held). These three throw
+  /// std::out_of_range for an unknown name.
   Point object_position(const std::string& object) const;
   Point location_position(const std::string& location) const;
+  /// Where a human is (where it was when it left, once it has left).
   Point human_position(const std::string& human) const;
   const World& world() const;
 
