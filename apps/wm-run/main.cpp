@@ -1,0 +1,68 @@
+// wm-run: the attentional executive. Parses flags and calls wm::run_command (see man/wm-run.1).
+
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "saphari/core/exit_code.hpp"
+#include "saphari/core/file_header.hpp"
+#include "saphari/core/memory.hpp"
+#include "saphari/wm/command.hpp"
+
+int main(int argc, char** argv) {
+  using namespace saphari;
+  core::configure_allocator();
+  wm::CommandOptions options;
+  CLI::App app{"wm-run: executes plans and tasks under attentional regulation in a scripted world (see man wm-run)"};
+  app.set_version_flag("--version", std::string("wm-run ") + std::string(core::saphari_version()));
+  app.add_option("--ltm", options.files.ltm, "LTM file (Prolog schemata); repeatable");
+  app.add_option("--plan", options.files.plans, "plan file from hatp-plan; repeatable, one WM plan each");
+  app.add_option("--world", options.files.world, "scripted world (*.world.toml)");
+  app.add_option("--task", options.files.tasks, "a schema instance to achieve, e.g. 'carry(red-cube,base)'");
+  app.add_option("-o,--output", options.output_path, "trace file to write ('-': standard output)");
+  app.add_option("--config", options.config_path, "TOML file whose [executive] table sets parameters");
+  std::vector<std::string> settings;
+  app.add_option("--set", settings, "NAME=VALUE: set one parameter (after --config); repeatable");
+  app.add_option("--seed", options.seed, "seed of trial 0; trial k uses seed + k");
+  auto* trials = app.add_option("--trials", options.trial_count, "number of trials, from trial 0")
+                     ->check(CLI::PositiveNumber);
+  std::string range;
+  app.add_option("--trial-range", range, "A:B: run trials A to B-1 only (to split a batch)")->excludes(trials);
+  std::string events = "all";
+  app.add_option("--events", events, "all events, or decisions only (no activation, contention, wmv)")
+      ->check(CLI::IsMember({"all", "decisions"}));
+  app.add_flag("--metrics", options.metrics, "print the decision metrics table (stderr when the trace is stdout)");
+  app.add_flag("--list-behaviours", options.list_behaviours, "print the behaviours and exit");
+  bool quiet = false;
+  bool verbose = false;
+  app.add_flag("-q,--quiet", quiet, "print errors only");
+  app.add_flag("-v,--verbose", verbose, "print each trial's outcome and time split");
+  try {
+    app.parse(argc, argv);
+    if (!options.list_behaviours && (options.files.world.empty() || options.files.ltm.empty())) {
+      throw CLI::ValidationError("--ltm and --world", "are required (unless --list-behaviours)");
+    }
+    if (!range.empty()) {
+      auto [a, b] = wm::parse_trial_range(range);
+      options.first_trial = a;
+      options.trial_count = b - a;
+    }
+    for (const std::string& s : settings) options.settings.push_back(wm::parse_setting(s));
+  } catch (const CLI::ParseError& error) {
+    int status = app.exit(error);
+    return status == 0 ? 0 : core::to_int(core::ExitCode::BadUsage);
+  } catch (const std::invalid_argument& error) {
+    std::cerr << "wm-run: " << error.what() << '\n';
+    return core::to_int(core::ExitCode::BadUsage);
+  }
+  options.details = events == "all";
+  options.verbosity = quiet ? -1 : verbose ? 1 : 0;
+  options.progress = !quiet && options.trial_count > 1 && isatty(STDERR_FILENO) != 0;
+  try {
+    return core::to_int(wm::run_command(options, std::cout, std::cerr));
+  } catch (const std::exception& error) {
+    std::cerr << "wm-run: internal error: " << error.what() << '\n';
+    return core::to_int(core::ExitCode::InternalError);
+  }
+}

@@ -1,0 +1,97 @@
+#pragma once
+/// The attentional executive (DESIGN §4): the working memory (WM) tree grown from the LTM and the plans, the
+/// behaviours regulated by emphasis, contention for the robot, dispatch to the scripted world, on a virtual
+/// clock. One trial is one call of run_trial(); everything it does goes to one Observer (the trace writer,
+/// the tests), so the same scenario, parameters and seed give the same events.
+///
+///     wm::Scenario scenario = wm::load_scenario({.ltm = {"ltm.pl"}, .plans = {"red.plan", "blue.plan"},
+///                                                .world = "world.toml"});
+///     wm::TrialResult result = wm::run_trial(scenario, parameters, {.trial = 0, .seed = 1}, &observer);
+///
+/// The cycle, every `tick` of virtual time: the world steps; situation assessment writes WMV; the alive
+/// process expands one node (depth first) from the LTM or, for a plan's task, from the plan's method; plan
+/// guidance decays the waiting next steps' k_p every supervision period; the behaviours whose clock is due
+/// sample their stimulus and release (and are scheduled again one period later), so a cycle costs the due
+/// behaviours only; contention picks the most emphasised released candidate for the robot; a winner that held
+/// `hold_cycles` cycles is dispatched; finished actions accomplish their nodes.
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "saphari/ltm/memory.hpp"
+#include "saphari/ltm/term.hpp"
+#include "saphari/plan/plan.hpp"
+#include "saphari/trace/events.hpp"
+#include "saphari/wm/parameters.hpp"
+#include "saphari/world/world.hpp"
+
+namespace saphari::wm {
+
+/// Receives every event of a trial, in order.
+class Observer {
+ public:
+  virtual ~Observer() = default;
+  virtual void event(const trace::Event& event) = 0;
+  /// False to skip the high-volume events (activation, contention, wmv), which are then not even built.
+  virtual bool wants_details() const { return true; }
+};
+
+/// One plan to execute: the plan and its name in plan steps ("red:1"), by default its file's stem.
+struct PlanInput {
+  std::string name;
+  plan::Plan plan;
+};
+
+/// What wm-run reads once for a batch.
+struct ScenarioFiles {
+  std::vector<std::string> ltm;
+  std::vector<std::string> plans;
+  std::string world;
+  std::vector<std::string> tasks;  ///< schema instances to achieve besides the plans, in the LTM's syntax
+};
+
+struct Scenario {
+  std::shared_ptr<ltm::Memory> ltm;
+  std::vector<PlanInput> plans;
+  std::vector<ltm::Term> tasks;
+  world::World world;  ///< random positions not yet drawn
+};
+
+/// Reads and cross-checks the files: every plan action must be a concrete behaviour (behaviours.hpp) or a
+/// `primitive/1` of the LTM, and name things the world has where the behaviour needs them; every task must
+/// have a schema. Throws core::InputError at the file and line at fault.
+Scenario load_scenario(const ScenarioFiles& files);
+
+struct TrialSpec {
+  std::uint64_t trial = 0;
+  std::uint64_t seed = 0;  ///< the trial's own seed (wm-run: batch seed + trial)
+};
+
+struct TrialResult {
+  std::string outcome;  ///< "achieved", "stuck", "time-limit"
+  double time = 0;
+  std::uint64_t dispatches = 0;
+  std::uint64_t cycles = 0;
+  double path = 0;
+  std::uint64_t decisions = 0;
+  /// Wall-clock seconds spent in Prolog (LTM queries), in the world (motion planning and stepping) and in the
+  /// rest of the executive, for the benchmark's split.
+  double prolog_seconds = 0;
+  double world_seconds = 0;
+  double executive_seconds = 0;
+};
+
+/// Runs one trial. Throws core::InputError for LTM content that turns out bad while running (a malformed
+/// releaser in a sub-schema, a Prolog exception in a schema's body).
+TrialResult run_trial(const Scenario& scenario, const Parameters& parameters, const TrialSpec& spec,
+                      Observer* observer);
+
+/// The working-memory name of a situation-assessment fact or a behaviour's variable: subject.property(args)
+/// in the LTM's syntax, as a releaser term prints (`'red-cube'.at(base)`, `hand.'red-cube'`).
+std::string variable_name(const std::string& subject, const std::string& property,
+                          const std::vector<std::string>& arguments = {});
+
+}  // namespace saphari::wm

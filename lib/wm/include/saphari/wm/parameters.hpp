@@ -1,0 +1,67 @@
+#pragma once
+/// Every constant of the executive (DESIGN §4), with its default, settable by a flag of wm-run
+/// (`--set k_p=6`) and by a TOML config (`--config run.toml`, keys of an `[executive]` table), and recorded in
+/// the trace's header.
+///
+///     wm::Parameters parameters;                       // the defaults below
+///     wm::read_parameters_file("run.toml", parameters);  // then the file's values
+///     wm::set_parameter(parameters, "k_p", 6.0);          // then the flags'
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace saphari::wm {
+
+struct Parameters {
+  // Bottom-up: lambda = 0.1 + 0.9 (a - a_min) / (a_max - a_min), clipped to [lambda_min, 1].
+  double stimulus_min = 0.2;  ///< a_min, m (SAPHARI's value)
+  double stimulus_max = 2.0;  ///< a_max, m (SAPHARI's value)
+  double lambda_min = 0.1;
+  // Top-down.
+  double k_g = 1.0;                 ///< added to a task's mu when one of its subgoals is accomplished
+  double k_p = 4.0;                 ///< added to the mu of a plan's next step when it becomes next
+  double plan_decay = 5.0;          ///< k_p lost per second while the step waits (SAPHARI: 1 per 0.2 s)
+  double supervision_period = 0.2;  ///< s between two plan-guidance updates (the decay's steps)
+  // Clocks.
+  double period_min = 0.01;  ///< s
+  double period_max = 1.0;   ///< s
+  double tick = 0.01;        ///< s of virtual time per executive cycle
+  // Contention.
+  double hold_cycles = 3;  ///< cycles a winner must hold before it is dispatched
+  // Situation assessment (m).
+  double at_tolerance = 0.05;
+  double near_distance = 0.6;
+  double reach = 0.6;
+  // Behaviours.
+  double manipulation_time = 1.0;    ///< s that pick, place, clean, glue, attach take
+  double motion_iterations = 20000;  ///< RRTConnect's bound per move
+  // Runs.
+  double time_limit = 600;  ///< s of virtual time before a trial ends "time-limit"
+  double stuck_time = 20;   ///< s with nothing released, running or to expand before a trial ends "stuck"
+};
+
+struct ParameterInfo {
+  std::string_view name;
+  double Parameters::*member;
+  std::string_view meaning;
+  double minimum;  ///< values below are refused
+};
+
+/// Every parameter, in the order of the struct: the names the flags, the config and the trace use.
+const std::vector<ParameterInfo>& parameter_table();
+
+/// Sets one parameter by name. Throws std::invalid_argument naming the parameter when the name is unknown or
+/// the value below its minimum (the caller turns it into a usage or input error).
+void set_parameter(Parameters& parameters, std::string_view name, double value);
+
+/// Reads the `[executive]` table of a TOML file (other tables are left to their owners). Throws
+/// core::InputError at the key for an unknown key, a value that is no number or one out of range, and at
+/// toml++'s location for malformed TOML.
+void read_parameters_file(const std::string& path, Parameters& parameters);
+
+/// Checks relations between parameters (stimulus_min < stimulus_max, period_min <= period_max, ...). Throws
+/// std::invalid_argument.
+void check_parameters(const Parameters& parameters);
+
+}  // namespace saphari::wm

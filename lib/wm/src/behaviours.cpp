@@ -1,0 +1,92 @@
+#include "saphari/wm/behaviours.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+namespace saphari::wm {
+
+const std::vector<BehaviourSpec>& behaviour_table() {
+  using K = BehaviourKind;
+  using R = Role;
+  constexpr std::string_view to_target = "distance robot-target";
+  constexpr std::string_view to_human = "distance robot-human";
+  static const std::vector<BehaviourSpec> table{
+      {"attach", K::Attach, {R::Object, R::Slot}, "", true, false, "attach a bracket to a slot (SLOT.installed)"},
+      {"attach", K::Attach, {R::Agent, R::Object, R::Slot, R::Location}, "", true, false, "as attach/2, at a location"},
+      {"attachbracket", K::Attach, {R::Object, R::Slot}, "", true, false, "as attach/2"},
+      {"avoid", K::Avoid, {}, "", false, false, "obstacle avoidance, beside the other behaviours"},
+      {"clean", K::Clean, {R::Slot}, "", true, false, "clean a slot (SLOT.cleaned)"},
+      {"clean", K::Clean, {R::Agent, R::Slot, R::Location}, "", true, false, "as clean/1, at a location"},
+      {"followColor", K::Follow, {R::Colour}, to_target, true, true, "keep reaching the object of a colour"},
+      {"give", K::Give, {R::Object, R::Human}, to_human, true, true, "hold an object out until the human takes it"},
+      {"give", K::Give, {R::Robot, R::Object, R::Human}, to_human, true, true, "as give/2"},
+      {"glue", K::Glue, {R::Glue, R::Slot}, "", true, false, "glue a slot (SLOT.pasted)"},
+      {"glue", K::Glue, {R::Agent, R::Slot, R::Glue, R::Location}, "", true, false, "as glue/2, at a location"},
+      {"go", K::Go, {R::Location}, to_target, true, false, "drive to a location"},
+      {"go", K::Go, {R::Robot, R::FromLocation, R::Location}, to_target, true, false,
+       "drive to the last location (the first is where the plan expected the robot)"},
+      {"goto", K::Go, {R::Location}, to_target, true, false, "drive to a location"},
+      {"gotoxy", K::GotoXY, {R::Number, R::Number}, to_target, true, false, "drive to a point (writes ARGS.arrived)"},
+      {"pick", K::Pick, {R::Object}, to_target, true, false, "take an object within reach into the gripper"},
+      {"pick", K::Pick, {R::Robot, R::Object, R::Location}, to_target, true, false, "as pick/1"},
+      {"place", K::Place, {R::Object}, "", true, false, "put a held object down where the robot is"},
+      {"place", K::Place, {R::Object, R::Location}, to_target, true, false, "put a held object at a location"},
+      {"place", K::Place, {R::Robot, R::Object, R::Location}, to_target, true, false, "as place/2"},
+      {"reachColor", K::Reach, {R::Colour}, to_target, true, false, "drive to the object of a colour"},
+      {"receive", K::Receive, {R::Human, R::Object}, to_human, true, true, "wait for the human to hand it over"},
+      {"receive", K::Receive, {R::Robot, R::Human, R::Object}, to_human, true, true, "as receive/2"},
+      {"search", K::Search, {R::Object}, "", true, true, "visit the locations until the object is near"},
+      {"searchColor", K::Search, {R::Colour}, "", true, true, "visit the locations until the colour is near"},
+      {"take", K::Pick, {R::Object}, to_target, true, false, "as pick/1"},
+      {"take", K::Pick, {R::Robot, R::Object}, to_target, true, false, "as pick/1"},
+      {"wait", K::Wait, {}, "", true, true, "let time pass, until another behaviour wins"},
+      {"wait", K::Wait, {R::Number}, "", true, true, "let seconds pass"},
+      {"wander", K::Wander, {}, "", true, true, "drive to random free points"},
+  };
+  return table;
+}
+
+const BehaviourSpec* find_behaviour(std::string_view name, std::size_t arity) {
+  for (const BehaviourSpec& spec : behaviour_table()) {
+    if (spec.name == name && spec.parameters.size() == arity) return &spec;
+  }
+  return nullptr;
+}
+
+std::string_view to_string(Role role) {
+  switch (role) {
+    case Role::Robot: return "robot";
+    case Role::Agent: return "agent";
+    case Role::Human: return "human";
+    case Role::Object: return "object";
+    case Role::Location: return "location";
+    case Role::FromLocation: return "from";
+    case Role::Slot: return "slot";
+    case Role::Colour: return "colour";
+    case Role::Glue: return "glue";
+    case Role::Number: return "number";
+  }
+  return "?";
+}
+
+void write_behaviour_list(std::ostream& out) {
+  out << "behaviour                               stimulus               does\n";
+  for (const BehaviourSpec& spec : behaviour_table()) {
+    std::string signature(spec.name);
+    if (!spec.parameters.empty()) {
+      signature += '(';
+      for (std::size_t i = 0; i < spec.parameters.size(); ++i) {
+        signature += (i ? "," : "") + std::string(to_string(spec.parameters[i]));
+      }
+      signature += ')';
+    }
+    std::string stimulus = spec.stimulus.empty() ? "-" : std::string(spec.stimulus);
+    std::string does(spec.does);
+    if (!spec.competes) does += " [no resource]";
+    if (spec.interruptible) does += " [interruptible]";
+    out << fmt::format("{:<39} {:<22} {}\n", signature, stimulus, does);
+  }
+}
+
+}  // namespace saphari::wm

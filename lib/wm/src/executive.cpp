@@ -1,0 +1,1131 @@
+#include "saphari/wm/executive.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <queue>
+#include <set>
+
+#include "saphari/core/diagnostic.hpp"
+#include "saphari/core/rng.hpp"
+#include "saphari/plan/reader.hpp"
+#include "saphari/wm/behaviours.hpp"
+#include "saphari/wm/oracle.hpp"
+#include "saphari/wm/releaser.hpp"
+#include "saphari/world/geometry.hpp"
+#include "saphari/world/simulation.hpp"
+
+namespace saphari::wm {
+
+std::string variable_name(const std::string& subject, const std::string& property,
+                          const std::vector<std::string>& arguments) {
+  std::vector<ltm::Term> args;
+  for (const std::string& a : arguments) args.push_back(ltm::Term::atom(a));
+  ltm::Term predicate = ltm::Term::compound(property, std::move(args));
+  if (subject.empty()) return predicate.to_text();
+  return ltm::Term::compound(".", {ltm::Term::atom(subject), std::move(predicate)}).to_text();
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using Bindings = std::map<std::string, ltm::Term>;
+
+// --- Terms: unification of LTM sub-schemata with plan steps -------------------------------------------------
+
+const ltm::Term& resolve(const ltm::Term& t, const Bindings& b) {
+  const ltm::Term* at = &t;
+  while (at->kind == ltm::Term::Kind::Variable) {
+    auto found = b.find(at->name);
+    if (found == b.end()) break;
+    at = &found->second;
+  }
+  return *at;
+}
+
+bool unify(const ltm::Term& x, const ltm::Term& y, Bindings& b) {
+  const ltm::Term& a = resolve(x, b);
+  const ltm::Term& c = resolve(y, b);
+  if (a.kind == ltm::Term::Kind::Variable) {
+    if (c.kind == ltm::Term::Kind::Variable && c.name == a.name) return true;
+    b[a.name] = c;
+    return true;
+  }
+  if (c.kind == ltm::Term::Kind::Variable) {
+    b[c.name] = a;
+    return true;
+  }
+  if (a.kind != c.kind || a.name != c.name) return false;
+  if (a.kind == ltm::Term::Kind::Integer) return a.integer == c.integer;
+  if (a.kind == ltm::Term::Kind::Float) return a.real == c.real;
+  if (a.args.size() != c.args.size()) return false;
+  for (std::size_t i = 0; i < a.args.size(); ++i) {
+    if (!unify(a.args[i], c.args[i], b)) return false;
+  }
+  return true;
+}
+
+ltm::Term substitute(const ltm::Term& t, const Bindings& b) {
+  const ltm::Term& r = resolve(t, b);
+  if (r.kind != ltm::Term::Kind::Compound) return r;
+  ltm::Term out = r;
+  for (ltm::Term& a : out.args) a = substitute(a, b);
+  return out;
+}
+
+ltm::Term action_term(const std::string& name, const std::vector<std::string>& arguments) {
+  std::vector<ltm::Term> args;
+  for (const std::string& a : arguments) args.push_back(ltm::Term::atom(a));
+  return ltm::Term::compound(name, std::move(args));
+}
+
+std::string atom_text(const ltm::Term& t) {
+  if (t.kind == ltm::Term::Kind::Atom || t.kind == ltm::Term::Kind::String) return t.name;
+  return t.to_text();
+}
+
+std::optional<double> number_of(const ltm::Term& t) {
+  if (t.kind == ltm::Term::Kind::Integer) return double(t.integer);
+  if (t.kind == ltm::Term::Kind::Float) return t.real;
+  return std::nullopt;
+}
+
+// --- Behaviour instances' arguments resolved against the world -----------------------------------------------
+
+struct Resolved {
+  const BehaviourSpec* spec = nullptr;
+  std::string agent;     // Robot / Agent role: who does it (the robot unless a human is named)
+  std::string object;    // Object role (or the object of a colour)
+  std::string human;     // Human role
+  std::string location;  // Location role
+  std::string slot;
+  std::string colour;
+  std::vector<double> numbers;
+  bool robot_does_it = true;
+};
+
+// Resolves `term`'s arguments by the behaviour's roles. Returns the reason when one names nothing of the world.
+std::optional<std::string> resolve_arguments(const BehaviourSpec& spec, const ltm::Term& term,
+                                             const world::World& world, Resolved& out) {
+  out.spec = &spec;
+  for (std::size_t i = 0; i < spec.parameters.size(); ++i) {
+    const ltm::Term& arg = term.args[i];
+    if (arg.kind == ltm::Term::Kind::Variable) {
+      if (spec.parameters[i] == Role::FromLocation) continue;  // where the plan thought the robot was: unused
+      return fmt::format("argument {} ({}) is unbound", i + 1, to_string(spec.parameters[i]));
+    }
+    std::string name = atom_text(arg);
+    switch (spec.parameters[i]) {
+      case Role::Robot:
+      case Role::Agent:
+        if (name != world.robot.name && world.find_human(name) == nullptr) {
+          return fmt::format("'{}' is neither the robot nor a human of the world", name);
+        }
+        out.agent = name;
+        out.robot_does_it = name == world.robot.name;
+        break;
+      case Role::Human:
+        if (world.find_human(name) == nullptr) return fmt::format("'{}' is no human of the world", name);
+        out.human = name;
+        break;
+      case Role::Object:
+        if (world.find_object(name) == nullptr) return fmt::format("'{}' is no object of the world", name);
+        out.object = name;
+        break;
+      case Role::Location:
+      case Role::FromLocation:
+        if (world.find_location(name) == nullptr) return fmt::format("'{}' is no location of the world", name);
+        if (spec.parameters[i] == Role::Location) out.location = name;
+        break;
+      case Role::Colour: {
+        out.colour = name;
+        for (const world::Object& o : world.objects) {
+          if (o.colour == name) {
+            out.object = o.name;
+            break;
+          }
+        }
+        if (out.object.empty()) return fmt::format("no object of the world is {}", name);
+        break;
+      }
+      case Role::Slot: out.slot = name; break;
+      case Role::Glue: break;
+      case Role::Number: {
+        std::optional<double> n = number_of(arg);
+        if (!n) return fmt::format("argument {} must be a number, not {}", i + 1, arg.to_text());
+        out.numbers.push_back(*n);
+        break;
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+double lambda_of(std::optional<double> a, const Parameters& p) {
+  if (!a) return 1.0;
+  double lambda = 0.1 + 0.9 * (*a - p.stimulus_min) / (p.stimulus_max - p.stimulus_min);
+  return std::clamp(lambda, p.lambda_min, 1.0);
+}
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// --- The executive of one trial --------------------------------------------------------------------------------
+
+constexpr std::uint32_t none = 0xffffffffu;
+
+struct Node {
+  std::uint64_t id = 0;
+  std::uint32_t parent = none;
+  std::vector<std::uint32_t> children;
+  ltm::Term instance;
+  std::string text;
+  double emphasis = 1;
+  Releaser releaser;
+  std::optional<Releaser> goal;
+  bool concrete = false;
+  bool counts = true;  // its completion is needed for its parent's (reflexes such as avoid are not)
+  bool expanded = false;
+  bool alive = true;
+  double bonus_g = 0;
+  double mu = 1;
+  std::uint32_t instance_index = none;
+  const plan::Decomposition* decomposition = nullptr;  // the plan's refinement of this task
+  int plan = -1;                                       // the plan whose subtree holds it
+  int step = -1;                                       // the plan step it carries, if any
+  double plan_bonus = 0;
+  std::uint64_t release_stamp = 0;
+  bool release_value = false;
+};
+
+struct Instance {
+  std::string text;
+  ltm::Term term;
+  Resolved args;
+  std::vector<std::uint32_t> nodes;
+  double lambda = 1, mu = 1, e = 1, period = 1;
+  std::optional<double> stimulus;
+  bool released = false;
+  bool in_contention = false;
+  double contention_key = 0;  // -e when it entered contention
+  std::uint32_t best_node = none;
+  std::uint64_t generation = 0;
+  bool alive = true;
+};
+
+struct Due {
+  double time;
+  std::uint64_t order;
+  std::uint32_t instance;
+  std::uint64_t generation;
+  bool operator>(const Due& o) const { return time != o.time ? time > o.time : order > o.order; }
+};
+
+struct PlanStep {
+  const plan::Action* action = nullptr;
+  std::uint32_t node = none;
+  bool done = false;
+};
+
+struct PlanState {
+  const PlanInput* input = nullptr;
+  std::vector<PlanStep> steps;
+  std::map<plan::StepId, std::size_t> step_of_action;
+  std::map<plan::StepId, const plan::Decomposition*> decomposition_of;
+  std::size_t next = 0;
+};
+
+// A dispatched behaviour.
+struct Running {
+  std::uint32_t instance = none;
+  world::ActionId action = 0;  // 0: timed or internal
+  double ends_at = -1;         // timed actions
+  int phase = 0;               // search: the location visited
+};
+
+class Executive {
+ public:
+  Executive(const Scenario& scenario, const Parameters& parameters, const TrialSpec& spec, Observer* observer)
+      : scenario_(scenario),
+        p_(parameters),
+        spec_(spec),
+        observer_(observer),
+        details_(observer != nullptr && observer->wants_details()),
+        world_(placed_world(scenario.world, spec.seed)),
+        sim_(world_, spec.seed, {parameters.at_tolerance, parameters.near_distance, parameters.reach},
+             static_cast<unsigned>(parameters.motion_iterations)),
+        oracle_(world_, parameters.at_tolerance),
+        wander_(core::RandomStreams(spec.seed).stream("wm.wander")) {}
+
+  TrialResult run() {
+    Clock::time_point started = Clock::now();
+    emit(trace::TrialBegin{0, spec_.trial, spec_.seed});
+    emit_placements();
+    assess();
+    allocate_root();
+    std::uint64_t supervision_every =
+        std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(p_.supervision_period / p_.tick)));
+    double idle = 0;
+    while (true) {
+      ++cycle_;
+      now_ = static_cast<double>(cycle_) * p_.tick;
+      step_world();
+      assess();
+      alive_process();
+      if (cycle_ % supervision_every == 0) decay_plan_bonuses();
+      sample_due();
+      contend();
+      poll_running();
+      if (root_done()) {
+        result_.outcome = "achieved";
+        break;
+      }
+      bool idle_now = !running_ && contention_.empty() && !has_unexpanded();
+      idle = idle_now ? idle + p_.tick : 0;
+      if (idle >= p_.stuck_time) {
+        result_.outcome = "stuck";
+        break;
+      }
+      if (now_ >= p_.time_limit) {
+        result_.outcome = "time-limit";
+        break;
+      }
+    }
+    result_.time = now_;
+    result_.cycles = cycle_;
+    result_.path = sim_.distance_driven();
+    emit(trace::TrialEnd{now_, spec_.trial, result_.outcome, result_.dispatches, sim_.distance_driven(), cycle_});
+    result_.executive_seconds = seconds_since(started) - result_.prolog_seconds - result_.world_seconds;
+    return result_;
+  }
+
+ private:
+  static world::World placed_world(world::World world, std::uint64_t seed) {
+    world::place_randomly(world, seed);
+    return world;
+  }
+
+  template <typename E>
+  void emit(E&& event) {
+    if (observer_ != nullptr) observer_->event(trace::Event(std::forward<E>(event)));
+  }
+
+  void emit_placements() {
+    for (const world::Location& l : world_.locations) {
+      emit(trace::Placement{0, l.name, "location", l.position.x, l.position.y});
+    }
+    for (const world::Object& o : world_.objects) emit(trace::Placement{0, o.name, "object", o.position.x, o.position.y});
+    emit(trace::Placement{0, world_.robot.name, "robot", world_.robot.start.x, world_.robot.start.y});
+    for (const world::Human& h : world_.humans) emit(trace::Placement{0, h.name, "human", h.position.x, h.position.y});
+  }
+
+  // --- the world and situation assessment ---
+
+  void step_world() {
+    Clock::time_point start = Clock::now();
+    std::vector<world::HumanEvent> events = sim_.step(p_.tick);
+    result_.world_seconds += seconds_since(start);
+    for (world::HumanEvent& e : events) emit(trace::WorldEvent{now_, e.human, e.what, std::move(e.arguments)});
+  }
+
+  void assess() {
+    Clock::time_point start = Clock::now();
+    std::vector<world::Fact> facts = sim_.assess();
+    result_.world_seconds += seconds_since(start);
+    if (fact_ids_.size() < facts.size()) fact_ids_.resize(facts.size());
+    for (std::size_t i = 0; i < facts.size(); ++i) {
+      auto& [cached, id] = fact_ids_[i];
+      const world::Fact& f = facts[i];
+      if (cached.property != f.property || cached.subject != f.subject || cached.arguments != f.arguments) {
+        cached = f;
+        id = wmv_.intern(variable_name(f.subject, f.property, f.arguments));
+      }
+      bool changed = wmv_.set(id, f.value);
+      if (changed && details_ && f.property != "dist") emit(trace::WmvChange{now_, wmv_.name(id), f.value});
+    }
+  }
+
+  void write_variable(const std::string& name, double value) {
+    VariableId id = wmv_.intern(name);
+    if (wmv_.set(id, value) && details_) emit(trace::WmvChange{now_, name, value});
+  }
+
+  // --- the WM tree ---
+
+  template <typename F>
+  auto timed_prolog(F&& query) {
+    Clock::time_point start = Clock::now();
+    auto result = query();
+    result_.prolog_seconds += seconds_since(start);
+    return result;
+  }
+
+  std::uint32_t new_node(std::uint32_t parent, ltm::Term instance, double emphasis, Releaser releaser, int plan) {
+    Node n;
+    n.id = next_id_++;
+    n.parent = parent;
+    n.instance = std::move(instance);
+    n.text = n.instance.to_text();
+    n.emphasis = emphasis;
+    n.releaser = std::move(releaser);
+    n.releaser.bind(wmv_);
+    n.plan = plan;
+    n.mu = parent == none ? emphasis : nodes_[parent].mu * emphasis;
+    std::optional<std::vector<ltm::Term>> goal = timed_prolog([&] { return scenario_.ltm->goal(n.instance); });
+    if (goal && !goal->empty()) {
+      n.goal = Releaser::from_terms(*goal, "goal of " + n.text);
+      n.goal->bind(wmv_);
+    }
+    std::uint32_t index = static_cast<std::uint32_t>(nodes_.size());
+    nodes_.push_back(std::move(n));
+    if (parent != none) nodes_[parent].children.push_back(index);
+    return index;
+  }
+
+  void emit_node(const std::string& op, std::uint32_t index, const std::string& detail) {
+    if (observer_ == nullptr) return;
+    const Node& n = nodes_[index];
+    emit(trace::NodeEvent{now_, op, n.id, n.parent == none ? 0 : nodes_[n.parent].id, n.text,
+                          n.concrete ? "concrete" : "abstract", n.emphasis, n.releaser.text(), detail});
+  }
+
+  void allocate_root() {
+    root_ = new_node(none, ltm::Term::atom("alive"), 1, Releaser(), -1);
+    nodes_[root_].expanded = true;
+    emit_node("allocated", root_, "");
+    for (std::size_t p = 0; p < scenario_.plans.size(); ++p) {
+      PlanState state;
+      state.input = &scenario_.plans[p];
+      const plan::Plan& plan = state.input->plan;
+      for (const plan::Action& a : plan.actions) {
+        state.step_of_action[a.id] = state.steps.size();
+        state.steps.push_back({&a, none, false});
+      }
+      for (const plan::Decomposition& d : plan.decompositions) state.decomposition_of[d.id] = &d;
+      plans_.push_back(std::move(state));
+    }
+    for (std::size_t p = 0; p < plans_.size(); ++p) {
+      const plan::Plan& plan = plans_[p].input->plan;
+      emit(trace::Supervision{now_, "goal", fmt::format("plan {} ({} steps)", plans_[p].input->name,
+                                                        plans_[p].steps.size())});
+      for (plan::StepId id : plan.root) allocate_plan_task(root_, id, static_cast<int>(p), 1, Releaser());
+    }
+    for (const ltm::Term& task : scenario_.tasks) {
+      std::uint32_t n = new_node(root_, task, 1, Releaser(), -1);
+      emit(trace::Supervision{now_, "goal", nodes_[n].text});
+      attach(n, "");
+    }
+    queue_children_depth_first(root_);
+    // The supervisor allocates the tasks and plans whole before the clock starts (the seed's section 3: the
+    // plans are "already loaded in the WM and ready for the execution"); the alive process then expands
+    // what later cycles add, one node per cycle.
+    while (has_unexpanded()) alive_process();
+    for (std::size_t p = 0; p < plans_.size(); ++p) advance_plan(p);
+  }
+
+  // A plan's task or action (by id) as a child of `parent`.
+  std::uint32_t allocate_plan_task(std::uint32_t parent, plan::StepId id, int plan, double emphasis,
+                                   Releaser releaser, std::optional<ltm::Term> ltm_instance = std::nullopt) {
+    PlanState& state = plans_[plan];
+    ltm::Term instance;
+    const plan::Decomposition* decomposition = nullptr;
+    int step = -1;
+    if (auto d = state.decomposition_of.find(id); d != state.decomposition_of.end()) {
+      decomposition = d->second;
+      instance = action_term(decomposition->task, decomposition->arguments);
+    } else {
+      std::size_t s = state.step_of_action.at(id);
+      const plan::Action& a = *state.steps[s].action;
+      instance = action_term(a.name, a.arguments);
+      step = static_cast<int>(s);
+    }
+    if (ltm_instance) instance = *ltm_instance;
+    std::uint32_t n = new_node(parent, instance, emphasis, std::move(releaser), plan);
+    nodes_[n].decomposition = decomposition;
+    nodes_[n].step = step;
+    if (step >= 0) state.steps[step].node = n;
+    attach(n, step >= 0 ? fmt::format("{}:{}", state.input->name, step + 1) : "");
+    if (step >= 0) advance_plan(static_cast<std::size_t>(plan));
+    return n;
+  }
+
+  // Makes a new node concrete (with its behaviour instance) or queues it for expansion.
+  void attach(std::uint32_t n, const std::string& detail) {
+    Node& node = nodes_[n];
+    const BehaviourSpec* spec = node.instance.kind == ltm::Term::Kind::Compound
+                                    ? find_behaviour(node.instance.name, node.instance.args.size())
+                                    : find_behaviour(node.instance.name, 0);
+    if (spec != nullptr) {
+      node.concrete = true;
+      node.expanded = true;
+      node.counts = spec->competes;
+      emit_node("allocated", n, detail);
+      Resolved args;
+      if (std::optional<std::string> why = resolve_arguments(*spec, node.instance, world_, args)) {
+        remove(n, "failed: " + *why);
+        return;
+      }
+      bind_instance(n, args);
+      return;
+    }
+    emit_node("allocated", n, detail);
+    unexpanded_.push_back(n);
+  }
+
+  void bind_instance(std::uint32_t n, const Resolved& args) {
+    const std::string& text = nodes_[n].text;
+    auto [it, inserted] = instance_of_.try_emplace(text, static_cast<std::uint32_t>(instances_.size()));
+    if (inserted || !instances_[it->second].alive) {
+      Instance inst;
+      inst.text = text;
+      inst.term = nodes_[n].instance;
+      inst.args = args;
+      it->second = static_cast<std::uint32_t>(instances_.size());
+      instances_.push_back(std::move(inst));
+    }
+    std::uint32_t i = it->second;
+    instances_[i].nodes.push_back(n);
+    nodes_[n].instance_index = i;
+    sample_now(i);
+  }
+
+  bool has_unexpanded() {
+    while (!unexpanded_.empty() && !nodes_[unexpanded_.back()].alive) unexpanded_.pop_back();
+    return !unexpanded_.empty();
+  }
+
+  // One expansion per cycle, depth first: the last node queued is a child of the latest expansion.
+  void alive_process() {
+    if (!has_unexpanded()) return;
+    std::uint32_t n = unexpanded_.back();
+    unexpanded_.pop_back();
+    expand(n);
+  }
+
+  void expand(std::uint32_t n) {
+    Node& node = nodes_[n];
+    node.expanded = true;
+    if (node.goal && node.goal->holds(wmv_)) {
+      accomplish(n);
+      return;
+    }
+    std::vector<std::vector<ltm::SubSchema>> alternatives =
+        timed_prolog([&] { return scenario_.ltm->schemata(nodes_[n].instance); });
+    if (nodes_[n].decomposition != nullptr) {
+      expand_by_plan(n, alternatives);
+      return;
+    }
+    if (alternatives.empty()) {
+      remove(n, "no-definition");
+      return;
+    }
+    // Without a plan, the first alternative that has something to do (a task's "already done" method is empty).
+    std::size_t chosen = 0;
+    while (chosen + 1 < alternatives.size() && alternatives[chosen].empty()) ++chosen;
+    emit_node("expanded", n, fmt::format("alternative {}", chosen + 1));
+    if (alternatives[chosen].empty()) {
+      accomplish(n);
+      return;
+    }
+    std::vector<std::uint32_t> abstract_children;
+    for (const ltm::SubSchema& sub : alternatives[chosen]) {
+      std::uint32_t child = new_node(n, sub.schema, sub.emphasis, releaser_of(sub, {}, n), nodes_[n].plan);
+      attach(child, "");
+    }
+    queue_children_depth_first(n);
+  }
+
+  Releaser releaser_of(const ltm::SubSchema& sub, const Bindings& bindings, std::uint32_t parent) {
+    std::vector<ltm::Term> terms;
+    for (const ltm::Term& t : sub.releaser) terms.push_back(substitute(t, bindings));
+    return Releaser::from_terms(terms, "schema of " + nodes_[parent].text);
+  }
+
+  // The plan chose a method: its subtasks are matched, in order, to the sub-schemata of the LTM alternative
+  // they unify with; the alternative's other sub-schemata (reflexes such as avoid) come along.
+  void expand_by_plan(std::uint32_t n, const std::vector<std::vector<ltm::SubSchema>>& alternatives) {
+    const plan::Decomposition& d = *nodes_[n].decomposition;
+    PlanState& state = plans_[nodes_[n].plan];
+    std::vector<ltm::Term> subtasks;
+    for (plan::StepId id : d.subtasks) {
+      if (auto dd = state.decomposition_of.find(id); dd != state.decomposition_of.end()) {
+        subtasks.push_back(action_term(dd->second->task, dd->second->arguments));
+      } else {
+        const plan::Action& a = *state.steps[state.step_of_action.at(id)].action;
+        subtasks.push_back(action_term(a.name, a.arguments));
+      }
+    }
+    for (std::size_t alt = 0; alt < alternatives.size(); ++alt) {
+      const std::vector<ltm::SubSchema>& subs = alternatives[alt];
+      Bindings bindings;
+      std::vector<int> matched(subs.size(), -1);
+      std::size_t from = 0;
+      bool ok = true;
+      for (std::size_t k = 0; k < subtasks.size() && ok; ++k) {
+        ok = false;
+        for (std::size_t j = from; j < subs.size(); ++j) {
+          Bindings trial = bindings;
+          if (unify(subs[j].schema, subtasks[k], trial)) {
+            bindings = std::move(trial);
+            matched[j] = static_cast<int>(k);
+            from = j + 1;
+            ok = true;
+            break;
+          }
+        }
+      }
+      if (!ok || (subtasks.empty() && !subs.empty())) continue;
+      emit_node("expanded", n, fmt::format("alternative {} (plan method {})", alt + 1, d.method));
+      if (subs.empty()) {
+        accomplish(n);
+        return;
+      }
+      for (std::size_t j = 0; j < subs.size(); ++j) {
+        Releaser releaser = releaser_of(subs[j], bindings, n);
+        ltm::Term instance = substitute(subs[j].schema, bindings);
+        if (matched[j] >= 0) {
+          allocate_plan_task(n, d.subtasks[matched[j]], nodes_[n].plan, subs[j].emphasis, std::move(releaser),
+                             instance);
+        } else {
+          std::uint32_t child = new_node(n, instance, subs[j].emphasis, std::move(releaser), nodes_[n].plan);
+          attach(child, "");
+        }
+      }
+      queue_children_depth_first(n);
+      return;
+    }
+    // No LTM schema matches the plan's method: the plan's subtasks, as they are, always released.
+    emit_node("expanded", n, fmt::format("plan method {} (no LTM schema matches it)", d.method));
+    if (d.subtasks.empty()) {
+      accomplish(n);
+      return;
+    }
+    for (plan::StepId id : d.subtasks) allocate_plan_task(n, id, nodes_[n].plan, 1, Releaser());
+    queue_children_depth_first(n);
+  }
+
+  // attach() queued the abstract children in order; the stack must pop the first one first.
+  void queue_children_depth_first(std::uint32_t n) {
+    std::size_t count = 0;
+    for (std::uint32_t c : nodes_[n].children) {
+      if (nodes_[c].alive && !nodes_[c].concrete && !nodes_[c].expanded) ++count;
+    }
+    if (count > 1) std::reverse(unexpanded_.end() - static_cast<std::ptrdiff_t>(count), unexpanded_.end());
+  }
+
+  // --- release, accomplishment and removal ---
+
+  bool released(std::uint32_t n) {
+    Node& node = nodes_[n];
+    if (!node.alive) return false;
+    if (node.release_stamp == cycle_ + 1) return node.release_value;
+    bool value = node.releaser.holds(wmv_) && !(node.goal && node.goal->holds(wmv_)) &&
+                 (node.parent == none || released(node.parent));
+    node.release_stamp = cycle_ + 1;
+    node.release_value = value;
+    return value;
+  }
+
+  void remove(std::uint32_t n, const std::string& reason) {
+    Node& node = nodes_[n];
+    if (!node.alive) return;
+    bool accomplished = reason == "accomplished" || reason == "parent-accomplished";
+    for (std::uint32_t c : node.children) {
+      if (nodes_[c].alive) remove(c, accomplished ? "parent-accomplished" : "parent-removed");
+    }
+    node.alive = false;
+    emit_node("removed", n, reason);
+    if (node.instance_index != none) {
+      Instance& inst = instances_[node.instance_index];
+      inst.nodes.erase(std::remove(inst.nodes.begin(), inst.nodes.end(), n), inst.nodes.end());
+      if (inst.nodes.empty()) retire(node.instance_index);
+    }
+    if (node.step >= 0) {
+      PlanState& state = plans_[node.plan];
+      if (accomplished) state.steps[node.step].done = true;
+      state.steps[node.step].node = none;
+      advance_plan(static_cast<std::size_t>(node.plan));
+    }
+    std::uint32_t parent = node.parent;
+    if (parent != none && nodes_[parent].alive && parent != root_) check_parent(parent);
+  }
+
+  void retire(std::uint32_t i) {
+    Instance& inst = instances_[i];
+    inst.alive = false;
+    leave_contention(i);
+    if (running_ && running_->instance == i) {
+      if (running_->action != 0) sim_.cancel(running_->action);
+      emit(trace::Completion{now_, inst.text, 0, "interrupted", "its nodes left the WM"});
+      running_.reset();
+      after_resource_freed();
+    }
+  }
+
+  // A task whose counted children are all gone is accomplished; so is one whose goal holds.
+  void check_parent(std::uint32_t n) {
+    Node& node = nodes_[n];
+    if (!node.expanded) return;
+    if (node.goal && node.goal->holds(wmv_)) {
+      accomplish(n);
+      return;
+    }
+    for (std::uint32_t c : node.children) {
+      if (nodes_[c].alive && nodes_[c].counts) return;
+    }
+    accomplish(n);
+  }
+
+  void accomplish(std::uint32_t n) {
+    std::uint32_t parent = nodes_[n].parent;
+    if (parent != none && nodes_[parent].alive && p_.k_g > 0) {
+      nodes_[parent].bonus_g += p_.k_g;
+      emit_node("goal-bonus", parent, fmt::format("{}", nodes_[parent].bonus_g));
+      refresh_mu(parent);
+    }
+    remove(n, "accomplished");
+  }
+
+  void refresh_mu(std::uint32_t n) {
+    Node& node = nodes_[n];
+    double parent_mu = node.parent == none ? 1.0 : nodes_[node.parent].mu;
+    node.mu = parent_mu * node.emphasis + node.bonus_g;
+    if (node.instance_index != none) sample_now(node.instance_index);
+    for (std::uint32_t c : node.children) {
+      if (nodes_[c].alive) refresh_mu(c);
+    }
+  }
+
+  bool root_done() const {
+    for (std::uint32_t c : nodes_[root_].children) {
+      if (nodes_[c].alive && nodes_[c].counts) return false;
+    }
+    return true;
+  }
+
+  // --- plan guidance ---
+
+  void advance_plan(std::size_t p) {
+    PlanState& state = plans_[p];
+    std::size_t next = 0;
+    while (next < state.steps.size() && state.steps[next].done) ++next;
+    bool changed = next != state.next;
+    state.next = next;
+    if (next >= state.steps.size()) {
+      if (changed) emit(trace::Supervision{now_, "plan-done", state.input->name});
+      return;
+    }
+    std::uint32_t n = state.steps[next].node;
+    if (n == none || !nodes_[n].alive || nodes_[n].plan_bonus > 0 || (!changed && granted_[p] == n)) return;
+    nodes_[n].plan_bonus = p_.k_p;
+    granted_[p] = n;
+    emit(trace::Supervision{now_, "plan-step",
+                            fmt::format("{}:{} node {} gains k_p", state.input->name, next + 1, nodes_[n].id)});
+    if (nodes_[n].instance_index != none) sample_now(nodes_[n].instance_index);
+  }
+
+  // A waiting plan step loses its pull only while it could have been taken: not while the robot is committed
+  // to an action nothing may interrupt. A taken step that can be interrupted (receive, waiting for the human)
+  // fades too, so that an idle partner lets another behaviour win.
+  void decay_plan_bonuses() {
+    if (running_ && !instances_[running_->instance].args.spec->interruptible) {
+      for (std::size_t p = 0; p < plans_.size(); ++p) advance_plan(p);
+      return;
+    }
+    double loss = p_.plan_decay * p_.supervision_period;
+    for (std::size_t p = 0; p < plans_.size(); ++p) {
+      PlanState& state = plans_[p];
+      for (std::size_t s = 0; s < state.steps.size(); ++s) {
+        std::uint32_t n = state.steps[s].node;
+        if (n == none || nodes_[n].plan_bonus <= 0) continue;
+        nodes_[n].plan_bonus = std::max(0.0, nodes_[n].plan_bonus - loss);
+        if (nodes_[n].instance_index != none) sample_now(nodes_[n].instance_index);
+      }
+    }
+    // A step that became next before its node existed gets its k_p once the node is allocated.
+    for (std::size_t p = 0; p < plans_.size(); ++p) advance_plan(p);
+  }
+
+  // --- the behaviours' clocks ---
+
+  void sample_now(std::uint32_t i) { schedule(i, now_); }
+
+  void schedule(std::uint32_t i, double at) {
+    Instance& inst = instances_[i];
+    ++inst.generation;
+    due_.push(Due{at, order_++, i, inst.generation});
+  }
+
+  void sample_due() {
+    while (!due_.empty() && due_.top().time <= now_ + 1e-9) {
+      Due d = due_.top();
+      due_.pop();
+      Instance& inst = instances_[d.instance];
+      if (!inst.alive || d.generation != inst.generation) continue;
+      sample(d.instance);
+    }
+  }
+
+  void sample(std::uint32_t i) {
+    // Goals first: a node whose goal holds is accomplished without acting.
+    std::vector<std::uint32_t> accomplished;
+    bool acting = running_ && running_->instance == i;  // its own completion will accomplish it
+    for (std::uint32_t n : instances_[i].nodes) {
+      if (!acting && nodes_[n].goal && nodes_[n].goal->holds(wmv_)) accomplished.push_back(n);
+    }
+    for (std::uint32_t n : accomplished) accomplish(n);
+    Instance& inst = instances_[i];
+    if (!inst.alive) return;
+    double best_mu = 0;
+    std::uint32_t best_node = none;
+    for (std::uint32_t n : inst.nodes) {
+      if (!released(n)) continue;
+      double mu = nodes_[n].mu + nodes_[n].plan_bonus;
+      if (best_node == none || mu > best_mu) {
+        best_mu = mu;
+        best_node = n;
+      }
+    }
+    inst.released = best_node != none;
+    inst.best_node = best_node;
+    inst.mu = best_node != none ? best_mu : 1.0;
+    inst.stimulus = stimulus_of(inst);
+    inst.lambda = lambda_of(inst.stimulus, p_);
+    inst.e = inst.mu / inst.lambda;
+    inst.period = std::clamp(inst.lambda / inst.mu, p_.period_min, p_.period_max);
+    if (inst.released && inst.args.spec->competes && inst.args.robot_does_it) {
+      enter_contention(i);
+    } else {
+      leave_contention(i);
+    }
+    if (details_) {
+      emit(trace::Activation{now_, inst.text, best_node == none ? 0 : nodes_[best_node].id, inst.lambda, inst.mu,
+                             inst.e, inst.period, inst.released, inst.stimulus});
+    }
+    schedule(i, now_ + inst.period);
+  }
+
+  std::optional<double> stimulus_of(const Instance& inst) const {
+    if (inst.args.spec->stimulus.empty()) return std::nullopt;
+    world::Point robot = sim_.robot_position();
+    std::optional<world::Point> target;
+    switch (inst.args.spec->kind) {
+      case BehaviourKind::Give:
+      case BehaviourKind::Receive:
+        if (!inst.args.human.empty()) target = sim_.human_position(inst.args.human);
+        break;
+      case BehaviourKind::GotoXY:
+        if (inst.args.numbers.size() == 2) target = world::Point{inst.args.numbers[0], inst.args.numbers[1]};
+        break;
+      default:
+        if (!inst.args.location.empty()) {
+          target = sim_.location_position(inst.args.location);
+        } else if (!inst.args.object.empty()) {
+          target = sim_.object_position(inst.args.object);
+        }
+    }
+    if (!target) return std::nullopt;
+    return world::distance(robot, *target);
+  }
+
+  // --- contention for the robot ---
+
+  void enter_contention(std::uint32_t i) {
+    leave_contention(i);
+    instances_[i].contention_key = -instances_[i].e;
+    contention_.insert({instances_[i].contention_key, i});
+    instances_[i].in_contention = true;
+  }
+
+  void leave_contention(std::uint32_t i) {
+    if (!instances_[i].in_contention) return;
+    contention_.erase({instances_[i].contention_key, i});
+    instances_[i].in_contention = false;
+  }
+
+  void contend() {
+    std::uint32_t winner = none;
+    if (!contention_.empty()) {
+      auto top = contention_.begin();
+      auto second = std::next(top);
+      if (second == contention_.end() || second->first != top->first) winner = top->second;
+    }
+    if (winner != winner_) {
+      winner_ = winner;
+      held_ = winner == none ? 0 : 1;
+      emit_contention();
+    } else if (winner != none) {
+      ++held_;
+    }
+    if (winner == none || held_ < static_cast<int>(p_.hold_cycles)) return;
+    if (running_) {
+      if (running_->instance == winner) return;
+      if (!instances_[running_->instance].args.spec->interruptible) return;
+      interrupt("another behaviour won: " + instances_[winner].text);
+    }
+    dispatch(winner);
+  }
+
+  void emit_contention() {
+    if (!details_) return;
+    trace::Contention c{now_, "robot.action", {}, winner_ == none ? "" : instances_[winner_].text, held_};
+    for (const auto& [key, i] : contention_) {
+      const Instance& inst = instances_[i];
+      c.candidates.push_back({inst.text, inst.best_node == none ? 0 : nodes_[inst.best_node].id, inst.e,
+                              inst.released, inst.lambda < 1});
+    }
+    emit(std::move(c));
+  }
+
+  void interrupt(const std::string& why) {
+    Instance& inst = instances_[running_->instance];
+    if (running_->action != 0) sim_.cancel(running_->action);
+    emit(trace::Completion{now_, inst.text, inst.best_node == none ? 0 : nodes_[inst.best_node].id, "interrupted", why});
+    running_.reset();
+  }
+
+  std::string plan_step_of(std::uint32_t node) const {
+    const Node& n = nodes_[node];
+    if (n.step < 0) return "";
+    return fmt::format("{}:{}", plans_[n.plan].input->name, n.step + 1);
+  }
+
+  void dispatch(std::uint32_t i) {
+    Instance& inst = instances_[i];
+    std::uint32_t node = inst.best_node;
+    if (node == none || !released(node)) {
+      sample_now(i);
+      return;
+    }
+    if (nodes_[node].step >= 0) judge_decision(i);
+    ++result_.dispatches;
+    emit(trace::Dispatch{now_, inst.text, nodes_[node].id, plan_step_of(node)});
+    running_ = Running{i, 0, -1, 0};
+    start(*running_);
+    winner_ = none;
+    held_ = 0;
+  }
+
+  void start(Running& run) {
+    const Instance& inst = instances_[run.instance];
+    const Resolved& a = inst.args;
+    Clock::time_point started = Clock::now();
+    switch (a.spec->kind) {
+      case BehaviourKind::Go: run.action = sim_.move_to(sim_.location_position(a.location)); break;
+      case BehaviourKind::GotoXY: run.action = sim_.move_to({a.numbers[0], a.numbers[1]}); break;
+      case BehaviourKind::Reach:
+      case BehaviourKind::Follow: run.action = sim_.move_to(sim_.object_position(a.object)); break;
+      case BehaviourKind::Wander: run.action = sim_.move_to(random_free_point()); break;
+      case BehaviourKind::Search:
+        run.phase = 0;
+        if (!world_.locations.empty()) run.action = sim_.move_to(world_.locations[0].position);
+        break;
+      case BehaviourKind::Pick:
+        run.action = sim_.pick(a.object);
+        run.ends_at = now_ + p_.manipulation_time;
+        break;
+      case BehaviourKind::Place:
+        run.action = sim_.place(a.object, a.location.empty() ? std::nullopt : std::optional(a.location));
+        run.ends_at = now_ + p_.manipulation_time;
+        break;
+      case BehaviourKind::Give: run.action = sim_.give(a.object, a.human); break;
+      case BehaviourKind::Receive: run.action = sim_.receive(a.human, a.object); break;
+      case BehaviourKind::Clean:
+      case BehaviourKind::Glue:
+      case BehaviourKind::Attach: run.ends_at = now_ + p_.manipulation_time; break;
+      case BehaviourKind::Wait: run.ends_at = a.numbers.empty() ? -1 : now_ + a.numbers[0]; break;
+      case BehaviourKind::Avoid: break;
+    }
+    result_.world_seconds += seconds_since(started);
+  }
+
+  world::Point random_free_point() {
+    std::uniform_real_distribution<double> x(0, world_.width), y(0, world_.height);
+    for (int attempt = 0; attempt < 1000; ++attempt) {
+      world::Point p{x(wander_), y(wander_)};
+      if (world::is_reachable_point(world_, p)) return p;
+    }
+    return sim_.robot_position();
+  }
+
+  void poll_running() {
+    if (!running_) return;
+    Running& run = *running_;
+    const Resolved& a = instances_[run.instance].args;
+    world::ActionStatus status = world::ActionStatus::Running;
+    if (run.action != 0) status = sim_.status(run.action);
+    if (status == world::ActionStatus::Failed) {
+      finish(false, sim_.failure(run.action));
+      return;
+    }
+    bool sim_done = run.action == 0 || status == world::ActionStatus::Done;
+    switch (a.spec->kind) {
+      case BehaviourKind::Search:
+        if (world::distance(sim_.robot_position(), sim_.object_position(a.object)) <= p_.near_distance) {
+          if (run.action != 0) sim_.cancel(run.action);
+          finish(true, "");
+          return;
+        }
+        if (sim_done && !world_.locations.empty()) {
+          run.phase = (run.phase + 1) % static_cast<int>(world_.locations.size());
+          run.action = sim_.move_to(world_.locations[run.phase].position);
+        }
+        return;
+      case BehaviourKind::Follow:
+        if (sim_done) run.action = sim_.move_to(sim_.object_position(a.object));
+        return;
+      case BehaviourKind::Wander:
+        if (sim_done) run.action = sim_.move_to(random_free_point());
+        return;
+      case BehaviourKind::Wait:
+        if (run.ends_at >= 0 && now_ + 1e-9 >= run.ends_at) finish(true, "");
+        return;
+      default: break;
+    }
+    if (!sim_done) return;
+    if (run.ends_at >= 0 && now_ + 1e-9 < run.ends_at) return;
+    switch (a.spec->kind) {
+      case BehaviourKind::Clean: write_variable(variable_name(a.slot, "cleaned"), 1); break;
+      case BehaviourKind::Glue: write_variable(variable_name(a.slot, "pasted"), 1); break;
+      case BehaviourKind::Attach: write_variable(variable_name(a.slot, "installed"), 1); break;
+      case BehaviourKind::GotoXY: write_variable(ltm::Term::compound(".", {instances_[run.instance].term,
+                                                                          ltm::Term::atom("arrived")})
+                                                     .to_text(),
+                                                 1);
+        break;
+      default: break;
+    }
+    assess();
+    finish(true, "");
+  }
+
+  void finish(bool done, const std::string& why) {
+    std::uint32_t i = running_->instance;
+    running_.reset();
+    Instance& inst = instances_[i];
+    emit(trace::Completion{now_, inst.text, inst.best_node == none ? 0 : nodes_[inst.best_node].id,
+                           done ? "done" : "failed", why});
+    std::vector<std::uint32_t> carriers = inst.nodes;  // every node carrying it: the act is done for each
+    for (std::uint32_t n : carriers) {
+      if (!nodes_[n].alive) continue;
+      if (done) {
+        accomplish(n);
+      } else {
+        remove(n, "failed: " + why);
+      }
+    }
+    after_resource_freed();
+  }
+
+  // The robot is free: every competing behaviour looks at the world afresh before the next decision.
+  void after_resource_freed() {
+    winner_ = none;
+    held_ = 0;
+    for (std::uint32_t i = 0; i < instances_.size(); ++i) {
+      if (instances_[i].alive && instances_[i].args.spec->competes) sample_now(i);
+    }
+  }
+
+  // --- the oracle's judgement of a plan step's dispatch (DESIGN §5) ---
+
+  void judge_decision(std::uint32_t selected) {
+    if (observer_ == nullptr) return;
+    OracleState state;
+    state.robot = sim_.robot_position();
+    state.held = sim_.held_objects();
+    for (const world::Object& o : world_.objects) {
+      if (std::find(state.held.begin(), state.held.end(), o.name) == state.held.end()) {
+        state.objects.emplace_back(o.name, sim_.object_position(o.name));
+      }
+    }
+    std::map<std::uint32_t, StepRef> ref_of;  // instance -> its plan step
+    for (std::size_t p = 0; p < plans_.size(); ++p) {
+      state.plans.emplace_back();
+      state.done.emplace_back();
+      for (std::size_t s = 0; s < plans_[p].steps.size(); ++s) {
+        const PlanStep& step = plans_[p].steps[s];
+        const plan::Action& a = *step.action;
+        const BehaviourSpec* spec = find_behaviour(a.name, a.arguments.size());
+        if (spec == nullptr || !CompletionOracle::models(spec->kind)) return;  // not a geometric plan
+        Resolved r;
+        if (resolve_arguments(*spec, action_term(a.name, a.arguments), world_, r)) return;
+        state.plans[p].push_back({spec->kind, r.object, r.location});
+        state.done[p].push_back(step.done);
+        if (step.node != none && nodes_[step.node].instance_index != none) {
+          ref_of[nodes_[step.node].instance_index] = {p, s};
+        }
+      }
+    }
+    if (!ref_of.count(selected)) return;
+    trace::Decision decision;
+    decision.t = now_;
+    decision.selected = instances_[selected].text;
+    double optimum = oracle_.optimum(state);
+    decision.optimum = std::isfinite(optimum) ? optimum : -1;
+    StepRef s = ref_of[selected];
+    decision.violation = s.step != plans_[s.plan].next;
+    double after = oracle_.after(state, s);
+    decision.after = std::isfinite(after) ? after : -1;
+    decision.worse = !std::isfinite(after) || after > optimum + 1e-6;
+    std::vector<std::uint32_t> candidates;
+    for (const auto& [key, i] : contention_) {
+      if (ref_of.count(i)) candidates.push_back(i);
+    }
+    if (std::find(candidates.begin(), candidates.end(), selected) == candidates.end()) candidates.push_back(selected);
+    for (std::uint32_t i : candidates) {
+      StepRef r = ref_of[i];
+      bool in_order = r.step == plans_[r.plan].next;
+      double if_taken = in_order ? oracle_.after(state, r) : no_completion;
+      bool best = std::isfinite(optimum) && std::isfinite(if_taken) && if_taken <= optimum + 1e-6;
+      decision.candidates.push_back({instances_[i].text, fmt::format("{}:{}", plans_[r.plan].input->name, r.step + 1),
+                                     instances_[i].e, instances_[i].lambda < 1, best});
+    }
+    ++result_.decisions;
+    emit(std::move(decision));
+  }
+
+  const Scenario& scenario_;
+  const Parameters& p_;
+  TrialSpec spec_;
+  Observer* observer_;
+  bool details_;
+  world::World world_;
+  world::Simulation sim_;
+  CompletionOracle oracle_;
+  std::mt19937_64 wander_;
+
+  Variables wmv_;
+  std::vector<std::pair<world::Fact, VariableId>> fact_ids_;
+  std::vector<Node> nodes_;
+  std::uint64_t next_id_ = 1;
+  std::uint32_t root_ = none;
+  std::vector<std::uint32_t> unexpanded_;
+  std::vector<Instance> instances_;
+  std::map<std::string, std::uint32_t> instance_of_;
+  std::priority_queue<Due, std::vector<Due>, std::greater<>> due_;
+  std::uint64_t order_ = 0;
+  std::set<std::pair<double, std::uint32_t>> contention_;
+  std::uint32_t winner_ = none;
+  int held_ = 0;
+  std::optional<Running> running_;
+  std::vector<PlanState> plans_;
+  std::map<std::size_t, std::uint32_t> granted_;
+  std::uint64_t cycle_ = 0;
+  double now_ = 0;
+  TrialResult result_;
+};
+
+}  // namespace
+
+TrialResult run_trial(const Scenario& scenario, const Parameters& parameters, const TrialSpec& spec,
+                      Observer* observer) {
+  Executive executive(scenario, parameters, spec, observer);
+  return executive.run();
+}
+
+}  // namespace saphari::wm

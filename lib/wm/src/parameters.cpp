@@ -1,0 +1,101 @@
+#include "saphari/wm/parameters.hpp"
+
+#include <fmt/format.h>
+
+#include <stdexcept>
+#include <toml++/toml.h>
+
+#include "saphari/core/diagnostic.hpp"
+
+namespace saphari::wm {
+
+const std::vector<ParameterInfo>& parameter_table() {
+  static const std::vector<ParameterInfo> table{
+      {"stimulus_min", &Parameters::stimulus_min, "a_min: a stimulus at or below it gives lambda_min (m)", 0},
+      {"stimulus_max", &Parameters::stimulus_max, "a_max: a stimulus at or above it gives lambda 1 (m)", 0},
+      {"lambda_min", &Parameters::lambda_min, "the smallest lambda, for the strongest stimulus", 1e-6},
+      {"k_g", &Parameters::k_g, "mu a task gains when one of its subgoals is accomplished", 0},
+      {"k_p", &Parameters::k_p, "mu a plan's next step gains when it becomes next", 0},
+      {"plan_decay", &Parameters::plan_decay, "k_p a waiting plan step loses per second", 0},
+      {"supervision_period", &Parameters::supervision_period, "s between plan-guidance updates", 1e-6},
+      {"period_min", &Parameters::period_min, "shortest clock period of a behaviour (s)", 1e-6},
+      {"period_max", &Parameters::period_max, "longest clock period of a behaviour (s)", 1e-6},
+      {"tick", &Parameters::tick, "virtual time of one executive cycle (s)", 1e-6},
+      {"hold_cycles", &Parameters::hold_cycles, "cycles a contention winner holds before dispatch", 1},
+      {"at_tolerance", &Parameters::at_tolerance, "distance within which a thing is at a location (m)", 0},
+      {"near_distance", &Parameters::near_distance, "distance within which a thing is near the robot (m)", 0},
+      {"reach", &Parameters::reach, "distance within which the robot picks, places and hands over (m)", 0},
+      {"manipulation_time", &Parameters::manipulation_time, "s that pick, place, clean, glue, attach take", 0},
+      {"motion_iterations", &Parameters::motion_iterations, "RRTConnect iterations per move", 1},
+      {"time_limit", &Parameters::time_limit, "virtual s before a trial ends time-limit", 1e-6},
+      {"stuck_time", &Parameters::stuck_time, "virtual s with nothing to do before a trial ends stuck", 1e-6},
+  };
+  return table;
+}
+
+namespace {
+
+const ParameterInfo* find(std::string_view name) {
+  for (const ParameterInfo& info : parameter_table()) {
+    if (info.name == name) return &info;
+  }
+  return nullptr;
+}
+
+std::string known_names() {
+  std::string names;
+  for (const ParameterInfo& info : parameter_table()) names += (names.empty() ? "" : ", ") + std::string(info.name);
+  return names;
+}
+
+}  // namespace
+
+void set_parameter(Parameters& parameters, std::string_view name, double value) {
+  const ParameterInfo* info = find(name);
+  if (info == nullptr) {
+    throw std::invalid_argument(fmt::format("unknown parameter '{}' (known: {})", name, known_names()));
+  }
+  if (!(value >= info->minimum)) {
+    throw std::invalid_argument(fmt::format("parameter '{}' must be at least {}, not {}", name, info->minimum, value));
+  }
+  parameters.*(info->member) = value;
+}
+
+void check_parameters(const Parameters& p) {
+  if (!(p.stimulus_min < p.stimulus_max)) throw std::invalid_argument("stimulus_min must be below stimulus_max");
+  if (!(p.lambda_min <= 1)) throw std::invalid_argument("lambda_min must be at most 1");
+  if (!(p.period_min <= p.period_max)) throw std::invalid_argument("period_min must not exceed period_max");
+}
+
+void read_parameters_file(const std::string& path, Parameters& parameters) {
+  toml::table root;
+  try {
+    root = toml::parse_file(path);
+  } catch (const toml::parse_error& error) {
+    const toml::source_region& where = error.source();
+    throw core::InputError({path, where.begin.line, where.begin.column}, std::string(error.description()));
+  }
+  const toml::node* executive = root.get("executive");
+  if (executive == nullptr) return;
+  auto location = [&](const toml::node& node) {
+    return core::SourceLocation{path, node.source().begin.line, node.source().begin.column};
+  };
+  const toml::table* table = executive->as_table();
+  if (table == nullptr) throw core::InputError(location(*executive), "'executive' must be a table");
+  for (const auto& [key, value] : *table) {
+    std::optional<double> number = value.value<double>();
+    if (!number) throw core::InputError(location(value), fmt::format("'{}' must be a number", key.str()));
+    try {
+      set_parameter(parameters, key.str(), *number);
+    } catch (const std::invalid_argument& error) {
+      throw core::InputError(location(value), error.what());
+    }
+  }
+  try {
+    check_parameters(parameters);
+  } catch (const std::invalid_argument& error) {
+    throw core::InputError(location(*executive), error.what());
+  }
+}
+
+}  // namespace saphari::wm
