@@ -34,11 +34,18 @@ class TraceReplayCli : public ::testing::Test {
                                      std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(scratch_);
     fs::create_directories(scratch_);
+    // An empty standard input of our own: /dev/null is not always the device it should be.
+    empty_input_ = scratch_.string() + ".stdin";
+    std::ofstream{empty_input_};
   }
-  void TearDown() override { fs::remove_all(scratch_); }
+  void TearDown() override {
+    fs::remove_all(scratch_);
+    fs::remove(empty_input_);
+  }
 
   // Runs trace-replay from the repository root, so that diagnostics name files as the tests give them.
-  ToolRun trace_replay(const std::string& arguments, const std::string& input = "/dev/null") {
+  ToolRun trace_replay(const std::string& arguments, std::string input = "") {
+    if (input.empty()) input = empty_input_;
     fs::path out = scratch_ / "stdout";
     fs::path err = scratch_ / "stderr";
     std::string command = "cd '" + std::string(SAPHARI_SOURCE_DIR) + "' && '" + TRACE_REPLAY_EXECUTABLE + "' " +
@@ -54,6 +61,7 @@ class TraceReplayCli : public ::testing::Test {
   std::string scratch(const std::string& name) const { return (scratch_ / name).string(); }
 
   fs::path scratch_;
+  std::string empty_input_;
 };
 
 const char* two_trials_table =
@@ -92,6 +100,15 @@ TEST_F(TraceReplayCli, MetricsReadsStandardInputAndWritesTsv) {
   EXPECT_EQ(run.status, 0) << run.err;
   EXPECT_EQ(run.out.rfind("metric\tvalue\ntrials\t2\nachieved\t1\nstuck\t0\ntime-limit\t1\ndecisions\t3\n", 0), 0u);
   EXPECT_NE(run.out.find("\nprecision\t0.666667\n"), std::string::npos);
+}
+
+TEST_F(TraceReplayCli, NamesStandardInputStdinInDiagnostics) {
+  ToolRun run = trace_replay("check -");
+  EXPECT_EQ(run.status, 30);
+  EXPECT_EQ(run.err, "<stdin>:1:1: error: empty file: expected the trace header\n");
+  ToolRun good = trace_replay("check -", SAPHARI_SOURCE_DIR "/tests/data/trace/two-trials.trace");
+  EXPECT_EQ(good.status, 0);
+  EXPECT_EQ(good.err, "trace-replay: <stdin>: well formed and consistent (2 trials, 25 events)\n");
 }
 
 TEST_F(TraceReplayCli, MetricsRefusesATrialInTwoInputsWith30NamingBoth) {
