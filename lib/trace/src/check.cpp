@@ -137,7 +137,7 @@ class Checker {
 
   void on(const Completion& e) {
     time(e.t);
-    alive(e.node, fmt::format("the completion of {}", e.behaviour));
+    // A completion without its dispatch is one error, whatever its node; with it, the node must still be alive.
     auto it = pending_.find(e.node);
     if (it == pending_.end() || it->second.empty()) {
       error(fmt::format("completion of {} (node {}), which was not dispatched", e.behaviour, e.node));
@@ -151,6 +151,7 @@ class Checker {
                         dispatch.behaviour),
             dispatch.line, "the dispatch is here");
     }
+    alive(e.node, fmt::format("the completion of {}", e.behaviour));
   }
 
   void on(const Decision& e) {
