@@ -25,8 +25,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> settings;
   app.add_option("--set", settings, "NAME=VALUE: set one parameter (after --config); repeatable");
   app.add_option("--seed", options.seed, "seed of trial 0; trial k uses seed + k");
-  auto* trials = app.add_option("--trials", options.trial_count, "number of trials, from trial 0")
-                     ->check(CLI::PositiveNumber);
+  auto* trials =
+      app.add_option("--trials", options.trial_count, "number of trials, from trial 0")->check(CLI::PositiveNumber);
   std::string range;
   app.add_option("--trial-range", range, "A:B: run trials A to B-1 only (to split a batch)")->excludes(trials);
   std::string events = "all";

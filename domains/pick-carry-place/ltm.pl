@@ -10,10 +10,13 @@
 :- op(600, fx, '-').
 
 % Carry a cube: go where it lies, pick it, go to the destination, place it. Picking needs the robot and the
-% cube at the same place; placing needs the cube in hand and the robot at the destination.
+% cube at the same place; placing needs the cube in hand and the robot at the destination. The robot can hold
+% several cubes, so fetching (going to the cube and picking it) is emphasised over delivering (4 against 1): with a cube in hand, going for the
+% other plan's cube first and delivering both never drives farther than delivering first (the triangle
+% inequality), and attention should see it so unless the destination is much nearer.
 schema(carry(C,To),[
-    ['go-to'(R,From),1,["TRUE"]],
-    [pick(R,C,From),1,[R.at(From), C.at(From)]],
+    ['go-to'(R,From),4,["TRUE"]],
+    [pick(R,C,From),4,[R.at(From), C.at(From)]],
     ['go-to'(R,To),1,["TRUE"]],
     [place(R,C,To),1,[R.at(To), hand.C]]]).
 

@@ -171,9 +171,7 @@ double lambda_of(std::optional<double> a, const Parameters& p) {
   return std::clamp(lambda, p.lambda_min, 1.0);
 }
 
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 // --- The executive of one trial --------------------------------------------------------------------------------
 
@@ -319,7 +317,8 @@ class Executive {
     for (const world::Location& l : world_.locations) {
       emit(trace::Placement{0, l.name, "location", l.position.x, l.position.y});
     }
-    for (const world::Object& o : world_.objects) emit(trace::Placement{0, o.name, "object", o.position.x, o.position.y});
+    for (const world::Object& o : world_.objects)
+      emit(trace::Placement{0, o.name, "object", o.position.x, o.position.y});
     emit(trace::Placement{0, world_.robot.name, "robot", world_.robot.start.x, world_.robot.start.y});
     for (const world::Human& h : world_.humans) emit(trace::Placement{0, h.name, "human", h.position.x, h.position.y});
   }
@@ -411,8 +410,8 @@ class Executive {
     }
     for (std::size_t p = 0; p < plans_.size(); ++p) {
       const plan::Plan& plan = plans_[p].input->plan;
-      emit(trace::Supervision{now_, "goal", fmt::format("plan {} ({} steps)", plans_[p].input->name,
-                                                        plans_[p].steps.size())});
+      emit(trace::Supervision{now_, "goal",
+                              fmt::format("plan {} ({} steps)", plans_[p].input->name, plans_[p].steps.size())});
       for (plan::StepId id : plan.root) allocate_plan_task(root_, id, static_cast<int>(p), 1, Releaser());
     }
     for (const ltm::Term& task : scenario_.tasks) {
@@ -429,8 +428,8 @@ class Executive {
   }
 
   // A plan's task or action (by id) as a child of `parent`.
-  std::uint32_t allocate_plan_task(std::uint32_t parent, plan::StepId id, int plan, double emphasis,
-                                   Releaser releaser, std::optional<ltm::Term> ltm_instance = std::nullopt) {
+  std::uint32_t allocate_plan_task(std::uint32_t parent, plan::StepId id, int plan, double emphasis, Releaser releaser,
+                                   std::optional<ltm::Term> ltm_instance = std::nullopt) {
     PlanState& state = plans_[plan];
     ltm::Term instance;
     const plan::Decomposition* decomposition = nullptr;
@@ -683,7 +682,7 @@ class Executive {
 
   void accomplish(std::uint32_t n) {
     std::uint32_t parent = nodes_[n].parent;
-    if (parent != none && nodes_[parent].alive && p_.k_g > 0) {
+    if (parent != none && parent != root_ && nodes_[parent].alive && p_.k_g > 0) {
       nodes_[parent].bonus_g += p_.k_g;
       emit_node("goal-bonus", parent, fmt::format("{}", nodes_[parent].bonus_g));
       refresh_mu(parent);
@@ -716,6 +715,13 @@ class Executive {
     while (next < state.steps.size() && state.steps[next].done) ++next;
     bool changed = next != state.next;
     state.next = next;
+    if (changed && p_.plan_order != 1) {
+      for (const PlanStep& step : state.steps) {
+        if (step.node != none && nodes_[step.node].alive && nodes_[step.node].instance_index != none) {
+          sample_now(nodes_[step.node].instance_index);
+        }
+      }
+    }
     if (next >= state.steps.size()) {
       if (changed) emit(trace::Supervision{now_, "plan-done", state.input->name});
       return;
@@ -785,7 +791,7 @@ class Executive {
     std::uint32_t best_node = none;
     for (std::uint32_t n : inst.nodes) {
       if (!released(n)) continue;
-      double mu = nodes_[n].mu + nodes_[n].plan_bonus;
+      double mu = (nodes_[n].mu + nodes_[n].plan_bonus) * plan_order_factor(n);
       if (best_node == none || mu > best_mu) {
         best_mu = mu;
         best_node = n;
@@ -808,6 +814,17 @@ class Executive {
                              inst.e, inst.period, inst.released, inst.stimulus});
     }
     schedule(i, now_ + inst.period);
+  }
+
+  // Plan-order emphasis: a plan step k steps behind its plan's next step has its mu times plan_order^k.
+  double plan_order_factor(std::uint32_t n) const {
+    const Node& node = nodes_[n];
+    if (node.step < 0 || p_.plan_order == 1) return 1;
+    const PlanState& state = plans_[node.plan];
+    int behind = 0;
+    for (std::size_t s = state.next; s < static_cast<std::size_t>(node.step); ++s)
+      behind += state.steps[s].done ? 0 : 1;
+    return std::pow(p_.plan_order, behind);
   }
 
   std::optional<double> stimulus_of(const Instance& inst) const {
@@ -849,12 +866,10 @@ class Executive {
   }
 
   void contend() {
-    std::uint32_t winner = none;
-    if (!contention_.empty()) {
-      auto top = contention_.begin();
-      auto second = std::next(top);
-      if (second == contention_.end() || second->first != top->first) winner = top->second;
-    }
+    // The most emphasised released candidate wins; an exact tie goes to the behaviour instantiated first (the
+    // set orders by -e, then by instance). DESIGN's "a tie gives no winner" would stop the robot for good
+    // whenever two plans hold the same move: equal stimuli never stop being equal.
+    std::uint32_t winner = contention_.empty() ? none : contention_.begin()->second;
     if (winner != winner_) {
       winner_ = winner;
       held_ = winner == none ? 0 : 1;
@@ -876,8 +891,8 @@ class Executive {
     trace::Contention c{now_, "robot.action", {}, winner_ == none ? "" : instances_[winner_].text, held_};
     for (const auto& [key, i] : contention_) {
       const Instance& inst = instances_[i];
-      c.candidates.push_back({inst.text, inst.best_node == none ? 0 : nodes_[inst.best_node].id, inst.e,
-                              inst.released, inst.lambda < 1});
+      c.candidates.push_back(
+          {inst.text, inst.best_node == none ? 0 : nodes_[inst.best_node].id, inst.e, inst.released, inst.lambda < 1});
     }
     emit(std::move(c));
   }
@@ -885,7 +900,8 @@ class Executive {
   void interrupt(const std::string& why) {
     Instance& inst = instances_[running_->instance];
     if (running_->action != 0) sim_.cancel(running_->action);
-    emit(trace::Completion{now_, inst.text, inst.best_node == none ? 0 : nodes_[inst.best_node].id, "interrupted", why});
+    emit(
+        trace::Completion{now_, inst.text, inst.best_node == none ? 0 : nodes_[inst.best_node].id, "interrupted", why});
     running_.reset();
   }
 
@@ -993,10 +1009,9 @@ class Executive {
       case BehaviourKind::Clean: write_variable(variable_name(a.slot, "cleaned"), 1); break;
       case BehaviourKind::Glue: write_variable(variable_name(a.slot, "pasted"), 1); break;
       case BehaviourKind::Attach: write_variable(variable_name(a.slot, "installed"), 1); break;
-      case BehaviourKind::GotoXY: write_variable(ltm::Term::compound(".", {instances_[run.instance].term,
-                                                                          ltm::Term::atom("arrived")})
-                                                     .to_text(),
-                                                 1);
+      case BehaviourKind::GotoXY:
+        write_variable(ltm::Term::compound(".", {instances_[run.instance].term, ltm::Term::atom("arrived")}).to_text(),
+                       1);
         break;
       default: break;
     }

@@ -25,7 +25,7 @@ namespace saphari::wm {
 struct CommandOptions {
   ScenarioFiles files;
   std::string output_path = "-";
-  std::string config_path;                                 ///< TOML with an [executive] table, optional
+  std::string config_path;                               ///< TOML with an [executive] table, optional
   std::vector<std::pair<std::string, double>> settings;  ///< --set NAME=VALUE, applied after the config
   std::uint64_t seed = 0;
   std::uint64_t first_trial = 0;

@@ -35,10 +35,10 @@ struct OracleStep {
 /// The steps of every plan, in order, and which are done (possibly out of order).
 struct OracleState {
   world::Point robot;
-  std::vector<std::string> held;                                 ///< objects in the robot's gripper
-  std::vector<std::pair<std::string, world::Point>> objects;     ///< where the others lie
+  std::vector<std::string> held;                              ///< objects in the robot's gripper
+  std::vector<std::pair<std::string, world::Point>> objects;  ///< where the others lie
   std::vector<std::vector<OracleStep>> plans;
-  std::vector<std::vector<bool>> done;                           ///< same shape as plans
+  std::vector<std::vector<bool>> done;  ///< same shape as plans
 };
 
 struct StepRef {
