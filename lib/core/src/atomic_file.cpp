@@ -22,6 +22,17 @@ AtomicOutput::AtomicOutput(std::string path) : path_(std::move(path)) {
     return;
   }
   std::filesystem::path target(path_);
+  // A device or a pipe (/dev/null, /dev/stdout, a FIFO) cannot be replaced by a rename, and must not be:
+  // renaming over /dev/null as root turns the device into a plain file. Such a target is written directly.
+  std::error_code status_error;
+  std::filesystem::file_status status = std::filesystem::status(target, status_error);
+  if (!status_error && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+    if (std::filesystem::is_directory(status)) throw OutputError("cannot write '" + path_ + "': it is a directory");
+    direct_ = true;
+    file_.open(path_, std::ios::binary);
+    if (!file_) throw OutputError("cannot write '" + path_ + "'");
+    return;
+  }
   std::string pattern = (target.has_parent_path() ? target.parent_path().string() + "/" : std::string()) + "." +
                         target.filename().string() + ".tmp.XXXXXX";
   std::vector<char> buffer(pattern.begin(), pattern.end());
@@ -42,7 +53,7 @@ AtomicOutput::AtomicOutput(std::string path) : path_(std::move(path)) {
 }
 
 AtomicOutput::~AtomicOutput() {
-  if (!to_stdout_ && !committed_) {
+  if (!to_stdout_ && !direct_ && !committed_) {
     file_.close();
     std::remove(temporary_path_.c_str());
   }
@@ -61,6 +72,10 @@ void AtomicOutput::commit() {
   bool written = static_cast<bool>(file_);
   file_.close();
   if (!written || file_.fail()) throw OutputError("cannot write '" + path_ + "' (disk full?)");
+  if (direct_) {
+    committed_ = true;
+    return;
+  }
   if (std::rename(temporary_path_.c_str(), path_.c_str()) != 0) {
     throw OutputError("cannot write '" + path_ + "': " + std::strerror(errno));
   }

@@ -241,6 +241,7 @@ struct PlanState {
 // A dispatched behaviour.
 struct Running {
   std::uint32_t instance = none;
+  std::uint64_t node = 0;      // the id of the node it was dispatched for
   world::ActionId action = 0;  // 0: timed or internal
   double ends_at = -1;         // timed actions
   int phase = 0;               // search: the location visited
@@ -660,7 +661,7 @@ class Executive {
     leave_contention(i);
     if (running_ && running_->instance == i) {
       if (running_->action != 0) sim_.cancel(running_->action);
-      emit(trace::Completion{now_, inst.text, 0, "interrupted", "its nodes left the WM"});
+      emit(trace::Completion{now_, inst.text, running_->node, "interrupted", "its nodes left the WM"});
       running_.reset();
       after_resource_freed();
     }
@@ -900,8 +901,7 @@ class Executive {
   void interrupt(const std::string& why) {
     Instance& inst = instances_[running_->instance];
     if (running_->action != 0) sim_.cancel(running_->action);
-    emit(
-        trace::Completion{now_, inst.text, inst.best_node == none ? 0 : nodes_[inst.best_node].id, "interrupted", why});
+    emit(trace::Completion{now_, inst.text, running_->node, "interrupted", why});
     running_.reset();
   }
 
@@ -921,7 +921,7 @@ class Executive {
     if (nodes_[node].step >= 0) judge_decision(i);
     ++result_.dispatches;
     emit(trace::Dispatch{now_, inst.text, nodes_[node].id, plan_step_of(node)});
-    running_ = Running{i, 0, -1, 0};
+    running_ = Running{i, nodes_[node].id, 0, -1, 0};
     start(*running_);
     winner_ = none;
     held_ = 0;
@@ -1021,10 +1021,10 @@ class Executive {
 
   void finish(bool done, const std::string& why) {
     std::uint32_t i = running_->instance;
+    std::uint64_t node = running_->node;
     running_.reset();
     Instance& inst = instances_[i];
-    emit(trace::Completion{now_, inst.text, inst.best_node == none ? 0 : nodes_[inst.best_node].id,
-                           done ? "done" : "failed", why});
+    emit(trace::Completion{now_, inst.text, node, done ? "done" : "failed", why});
     std::vector<std::uint32_t> carriers = inst.nodes;  // every node carrying it: the act is done for each
     for (std::uint32_t n : carriers) {
       if (!nodes_[n].alive) continue;

@@ -1,6 +1,9 @@
 #include "saphari/core/atomic_file.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <thread>
 #include <unistd.h>
 
 #include <filesystem>
@@ -70,6 +73,23 @@ TEST_F(AtomicOutputTest, WithoutCommitKeepsTheOldTarget) {
 
 TEST_F(AtomicOutputTest, MissingDirectoryFailsBeforeAnyWork) {
   EXPECT_THROW(AtomicOutput((directory_ / "no" / "such" / "out.plan").string()), OutputError);
+}
+
+// Renaming over a FIFO (or /dev/null, as root) would replace the special file by a plain one.
+TEST_F(AtomicOutputTest, WritesAFifoInPlaceInsteadOfReplacingIt) {
+  fs::path fifo = directory_ / "pipe";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::string received;
+  std::thread reader([&] { received = contents(fifo); });
+  {
+    AtomicOutput out(fifo.string());
+    out.stream() << "through the pipe\n";
+    out.commit();
+  }
+  reader.join();
+  EXPECT_EQ(received, "through the pipe\n");
+  EXPECT_TRUE(fs::is_fifo(fifo)) << "the FIFO must still be a FIFO";
+  EXPECT_EQ(files_in_directory(), 1u);
 }
 
 TEST(ReadTextFile, RejectsABinaryFileWithThePositionOfTheNulByte) {

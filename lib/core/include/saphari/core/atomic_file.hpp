@@ -3,7 +3,8 @@
 ///
 /// AtomicOutput writes into a temporary file beside the target and renames it over the target on commit(),
 /// so a crash, a signal or an error never leaves a partial file. Without commit() the temporary file is
-/// removed. The path "-" (or an empty path) means standard output, written directly.
+/// removed. The path "-" (or an empty path) means standard output, written directly; so is a target that exists
+/// and is no regular file (/dev/null, a FIFO), which a rename would replace.
 ///
 ///     core::AtomicOutput out(options.output_path);
 ///     write_plan(out.stream(), plan);
@@ -42,6 +43,7 @@ class AtomicOutput {
   std::string temporary_path_;
   std::ofstream file_;
   bool to_stdout_ = false;
+  bool direct_ = false;  // the target is a device or a pipe: written in place
   bool committed_ = false;
 };
 
