@@ -10,3 +10,10 @@ grep -o '"[^"]*|[^"]*"' tests/golden/plans.cmake | tr -d '"' | while IFS='|' rea
   "$planner" "$domain" "$problem" $flags -q -o "tests/golden/plans/$name.plan"
   echo "tests/golden/plans/$name.plan"
 done
+executive="${1:-build}/apps/wm-run/wm-run"
+[ -x "$executive" ] || { echo "regenerate-golden: no wm-run at $executive (build it first)" >&2; exit 31; }
+grep -o '"[^"]*|[^"]*"' tests/golden/traces.cmake | tr -d '"' | while IFS='|' read -r name flags; do
+  # shellcheck disable=SC2086  # the flags are words
+  "$executive" $flags -q -o "traces/$name.trace"
+  echo "traces/$name.trace"
+done

@@ -39,3 +39,23 @@ foreach(entry IN LISTS SAPHARI_GOLDEN_PLANS)
                    -DACTUAL=${CMAKE_CURRENT_BINARY_DIR}/golden/${name}.plan
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/diff_plan.cmake)
 endforeach()
+
+# Golden traces (traces/, listed in tests/golden/traces.cmake), rerun with wm-run and diffed.
+include(${CMAKE_CURRENT_SOURCE_DIR}/golden/traces.cmake)
+foreach(entry IN LISTS SAPHARI_GOLDEN_TRACES)
+  string(REPLACE "|" ";" fields "${entry}")
+  list(GET fields 0 name)
+  list(GET fields 1 flags)
+  string(REPLACE " " ";" flags "${flags}")
+  string(REPLACE ";" "\\;" flags "${flags}")
+  add_test(NAME golden-trace/${name}
+           COMMAND ${CMAKE_COMMAND} -DEXECUTIVE=$<TARGET_FILE:wm-run> -DSOURCE=${CMAKE_SOURCE_DIR} -DFLAGS=${flags}
+                   -DEXPECTED=${CMAKE_SOURCE_DIR}/traces/${name}.trace
+                   -DACTUAL=${CMAKE_CURRENT_BINARY_DIR}/golden/${name}.trace
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/diff_trace.cmake)
+endforeach()
+foreach(entry IN LISTS SAPHARI_GOLDEN_TRACES)
+  string(REPLACE "|" ";" fields "${entry}")
+  list(GET fields 0 name)
+  add_test(NAME golden-trace-check/${name} COMMAND trace-replay -q check ${CMAKE_SOURCE_DIR}/traces/${name}.trace)
+endforeach()

@@ -1,0 +1,5 @@
+# Golden traces: name|wm-run flags (paths relative to the source directory). Each is rerun and diffed in CI;
+# scripts/regenerate-golden.sh rewrites traces/NAME.trace.
+set(SAPHARI_GOLDEN_TRACES
+  "pick-carry-place-2|--ltm domains/pick-carry-place/ltm.pl --plan tests/golden/plans/pick-carry-place-red.plan --plan tests/golden/plans/pick-carry-place-blue.plan --world domains/pick-carry-place/world.toml --config domains/pick-carry-place/executive.toml --trials 2 --seed 1"
+)
