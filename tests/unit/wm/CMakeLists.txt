@@ -1,3 +1,3 @@
 saphari_unit_test(wm
-  SOURCES releaser_test.cpp
-  DEPENDS saphari::wm)
+  SOURCES releaser_test.cpp oracle_test.cpp executive_test.cpp
+  DEPENDS saphari::wm saphari::world saphari::trace)

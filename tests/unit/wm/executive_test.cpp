@@ -1,0 +1,249 @@
+#include "saphari/wm/executive.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+
+#include "saphari/core/diagnostic.hpp"
+#include "saphari/trace/writer.hpp"
+#include "saphari/wm/behaviours.hpp"
+#include "saphari/wm/parameters.hpp"
+#include "test_paths.hpp"
+
+namespace saphari::wm {
+namespace {
+
+class Recorder : public Observer {
+ public:
+  void event(const trace::Event& e) override {
+    events.push_back(e);
+    lines.push_back(trace::to_line(e));
+  }
+  template <typename E>
+  std::vector<E> all() const {
+    std::vector<E> out;
+    for (const trace::Event& e : events) {
+      if (const E* x = std::get_if<E>(&e)) out.push_back(*x);
+    }
+    return out;
+  }
+  std::vector<trace::Event> events;
+  std::vector<std::string> lines;
+};
+
+ScenarioFiles multiple_plans() {
+  return {{test::source_path("domains/pick-carry-place/ltm.pl")},
+          {test::source_path("tests/golden/plans/pick-carry-place-red.plan"),
+           test::source_path("tests/golden/plans/pick-carry-place-blue.plan")},
+          test::source_path("domains/pick-carry-place/world.toml"),
+          {}};
+}
+
+Parameters experiment_parameters() {
+  Parameters p;
+  read_parameters_file(test::source_path("domains/pick-carry-place/executive.toml"), p);
+  return p;
+}
+
+TEST(Executive, TheSameScenarioAndSeedGiveTheSameEvents) {
+  Scenario scenario = load_scenario(multiple_plans());
+  Parameters p = experiment_parameters();
+  Recorder first, second;
+  run_trial(scenario, p, {0, 7}, &first);
+  run_trial(scenario, p, {0, 7}, &second);
+  EXPECT_EQ(first.lines, second.lines);
+  Recorder other;
+  run_trial(scenario, p, {0, 8}, &other);
+  EXPECT_NE(first.lines, other.lines) << "another seed places the cubes elsewhere";
+}
+
+TEST(Executive, CompletesBothPlansEachInItsOrder) {
+  Scenario scenario = load_scenario(multiple_plans());
+  Parameters p = experiment_parameters();
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    Recorder r;
+    TrialResult result = run_trial(scenario, p, {0, seed}, &r);
+    EXPECT_EQ(result.outcome, "achieved") << "seed " << seed;
+    std::map<std::string, int> last_step;
+    std::vector<trace::Dispatch> dispatches = r.all<trace::Dispatch>();
+    EXPECT_EQ(dispatches.size(), 8u);
+    for (const trace::Dispatch& d : dispatches) {
+      std::string plan = d.plan_step.substr(0, d.plan_step.find(':'));
+      int step = std::stoi(d.plan_step.substr(d.plan_step.find(':') + 1));
+      EXPECT_EQ(step, last_step[plan] + 1) << "seed " << seed << ": " << d.plan_step << " out of order";
+      last_step[plan] = step;
+    }
+    EXPECT_EQ(r.all<trace::Decision>().size(), 8u) << "every plan step's dispatch is judged";
+  }
+}
+
+TEST(Executive, PicksOnlyWhenTheReleaserHolds) {
+  Scenario scenario = load_scenario(multiple_plans());
+  Recorder r;
+  run_trial(scenario, experiment_parameters(), {0, 3}, &r);
+  // A pick is dispatched right after the go to its cube's spot completed: its releaser needs the robot there.
+  std::string last_done;
+  for (const trace::Event& e : r.events) {
+    if (const auto* c = std::get_if<trace::Completion>(&e)) last_done = c->behaviour;
+    if (const auto* d = std::get_if<trace::Dispatch>(&e); d && d->behaviour.rfind("pick(", 0) == 0) {
+      std::string spot = d->behaviour.substr(d->behaviour.rfind(',') + 1);
+      spot.pop_back();
+      EXPECT_EQ(last_done.substr(last_done.rfind(',') + 1, spot.size()), spot)
+          << d->behaviour << " after " << last_done;
+    }
+  }
+}
+
+TEST(Executive, AWinnerIsDispatchedAfterHoldingTheResourceForTheHoldCycles) {
+  Scenario scenario = load_scenario(multiple_plans());
+  for (double hold : {3.0, 12.0}) {
+    Parameters p = experiment_parameters();
+    p.hold_cycles = hold;
+    Recorder r;
+    run_trial(scenario, p, {0, 1}, &r);
+    ASSERT_FALSE(r.all<trace::Dispatch>().empty());
+    EXPECT_NEAR(r.all<trace::Dispatch>().front().t, hold * p.tick, 1e-9);
+  }
+}
+
+TEST(Executive, EmphasisIsMuOverLambdaAndThePeriodItsClippedInverse) {
+  Scenario scenario = load_scenario(multiple_plans());
+  Parameters p = experiment_parameters();
+  Recorder r;
+  run_trial(scenario, p, {0, 2}, &r);
+  std::vector<trace::Activation> activations = r.all<trace::Activation>();
+  ASSERT_GT(activations.size(), 50u);
+  for (const trace::Activation& a : activations) {
+    EXPECT_NEAR(a.e, trace::round6(a.mu / a.lambda), 2e-6);
+    EXPECT_NEAR(a.period, trace::round6(std::clamp(a.lambda / a.mu, p.period_min, p.period_max)), 2e-6);
+    if (a.stimulus) {
+      double expected = 0.1 + 0.9 * (*a.stimulus - p.stimulus_min) / (p.stimulus_max - p.stimulus_min);
+      EXPECT_NEAR(a.lambda, trace::round6(std::clamp(expected, p.lambda_min, 1.0)), 2e-6);
+    } else {
+      EXPECT_EQ(a.lambda, 1);
+    }
+  }
+}
+
+TEST(Executive, TheNextPlanStepGainsKpThatDecaysWhileTheRobotIsFree) {
+  Scenario scenario = load_scenario(multiple_plans());
+  Parameters p = experiment_parameters();
+  p.hold_cycles = 1000;  // nothing is dispatched for 10 s: the next steps wait with the robot free
+  p.k_p = 2;
+  p.plan_decay = 1;  // per second
+  p.time_limit = 6;
+  Recorder r;
+  run_trial(scenario, p, {0, 4}, &r);
+  double mu_early = 0, mu_late = 0;
+  for (const trace::Activation& a : r.all<trace::Activation>()) {
+    if (a.behaviour.rfind("go(robot1,start,'spot-red')", 0) != 0) continue;
+    if (a.t < 0.1) mu_early = a.mu;
+    if (a.t > 3.5 && a.t < 4.5) mu_late = a.mu;
+  }
+  EXPECT_NEAR(mu_early, 4 + 2, 1e-6) << "the LTM's fetch emphasis 4 plus k_p";
+  EXPECT_NEAR(mu_late, 4, 1e-6) << "k_p is gone after 2 s at 1 per second";
+}
+
+TEST(Executive, RemovesNodesWithoutADefinitionAndKeepsTheBehaviours) {
+  ScenarioFiles files{{test::source_path("domains/pick-carry-place/seed-figure12.pl")},
+                      {},
+                      test::source_path("domains/pick-carry-place/world.toml"),
+                      {"alive", "goto(2,3)"}};
+  Scenario scenario = load_scenario(files);
+  Parameters p;
+  p.time_limit = 2;
+  Recorder r;
+  run_trial(scenario, p, {0, 1}, &r);
+  std::vector<std::string> removed_without_definition, concrete;
+  for (const trace::NodeEvent& n : r.all<trace::NodeEvent>()) {
+    if (n.op == "removed" && n.detail == "no-definition") removed_without_definition.push_back(n.schema);
+    if (n.op == "allocated" && n.kind == "concrete") concrete.push_back(n.schema);
+  }
+  EXPECT_EQ(removed_without_definition,
+            (std::vector<std::string>{"sonarStream", "engineStream", "blobstream", "inputStream", "requestStream"}));
+  EXPECT_EQ(concrete, (std::vector<std::string>{"avoid", "gotoxy(2,3)"}));
+}
+
+TEST(Executive, GotoxyArrivesAndWritesItsVariable) {
+  ScenarioFiles files{{test::source_path("domains/pick-carry-place/seed-figure12.pl")},
+                      {},
+                      test::source_path("domains/pick-carry-place/world.toml"),
+                      {"goto(2,3)"}};
+  Scenario scenario = load_scenario(files);
+  Parameters p;
+  p.time_limit = 60;
+  Recorder r;
+  TrialResult result = run_trial(scenario, p, {0, 1}, &r);
+  EXPECT_EQ(result.outcome, "achieved");
+  bool arrived = false;
+  for (const trace::WmvChange& w : r.all<trace::WmvChange>())
+    arrived |= w.name == "gotoxy(2,3).arrived" && w.value == 1;
+  EXPECT_TRUE(arrived);
+}
+
+TEST(LoadScenario, RefusesAPlanActionThatIsNoBehaviourNorPrimitive) {
+  ScenarioFiles files = multiple_plans();
+  files.plans = {test::source_path("tests/data/wm/unknown-action.plan")};
+  try {
+    load_scenario(files);
+    FAIL() << "no error";
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(core::format(e.diagnostic()),
+              test::source_path("tests/data/wm/unknown-action.plan") +
+                  ":13:1: error: action fly/3 is neither a behaviour of wm-run nor a primitive of the LTM (wm-run "
+                  "--list-behaviours lists the behaviours)");
+  }
+}
+
+TEST(LoadScenario, RefusesAPlanNamingALocationTheWorldLacks) {
+  ScenarioFiles files = multiple_plans();
+  files.plans = {test::source_path("tests/data/wm/unknown-location.plan")};
+  EXPECT_THROW(load_scenario(files), core::InputError);
+}
+
+TEST(LoadScenario, RefusesAnUnknownTask) {
+  ScenarioFiles files = multiple_plans();
+  files.tasks = {"juggle(red-cube)"};
+  EXPECT_THROW(load_scenario(files), core::InputError);
+}
+
+TEST(Parameters, ConfigErrorsAreLocatedAndUnknownNamesRefused) {
+  Parameters p;
+  EXPECT_THROW(set_parameter(p, "k_q", 1), std::invalid_argument);
+  EXPECT_THROW(set_parameter(p, "tick", 0), std::invalid_argument);
+  set_parameter(p, "k_p", 6);
+  EXPECT_EQ(p.k_p, 6);
+  try {
+    read_parameters_file(test::source_path("tests/data/wm/bad-config.toml"), p);
+    FAIL() << "no error";
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(core::format(e.diagnostic()),
+              test::source_path("tests/data/wm/bad-config.toml") + ":3:7: error: 'k_p' must be a number");
+  }
+}
+
+TEST(Behaviours, EveryPrimitiveOfTheSeedHasABehaviour) {
+  for (auto [name, arity] : std::vector<std::pair<const char*, std::size_t>>{{"goto", 1},
+                                                                             {"gotoxy", 2},
+                                                                             {"avoid", 0},
+                                                                             {"wander", 0},
+                                                                             {"search", 1},
+                                                                             {"reachColor", 1},
+                                                                             {"followColor", 1},
+                                                                             {"take", 1},
+                                                                             {"pick", 3},
+                                                                             {"place", 2},
+                                                                             {"give", 2},
+                                                                             {"receive", 2},
+                                                                             {"clean", 1},
+                                                                             {"glue", 2},
+                                                                             {"attach", 2},
+                                                                             {"wait", 1}}) {
+    EXPECT_NE(find_behaviour(name, arity), nullptr) << name << "/" << arity;
+  }
+  EXPECT_EQ(find_behaviour("pick", 2), nullptr);
+}
+
+}  // namespace
+}  // namespace saphari::wm
