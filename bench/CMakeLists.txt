@@ -5,3 +5,8 @@ saphari_app(hddl-suite SOURCES hddl_suite.cpp DEPENDS fmt::fmt CLI11::CLI11)
 target_compile_definitions(hddl-suite PRIVATE SAPHARI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The suite runs the hatp-plan built beside it, so building the suite builds the planner.
 add_dependencies(hddl-suite hatp-plan)
+
+# wm-executive: trial times of the multiple-plans experiment and the executive's cycles per second with 10,000
+# behaviours in the WM.
+saphari_app(wm-executive SOURCES wm_executive.cpp DEPENDS saphari::wm fmt::fmt CLI11::CLI11)
+target_compile_definitions(wm-executive PRIVATE SAPHARI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
