@@ -72,18 +72,29 @@ void bench_cycles(const std::string& source, int behaviours, double virtual_seco
   wm::Scenario scenario =
       wm::load_scenario({{ltm.string()}, {}, source + "/domains/pick-carry-place/world.toml", {"many"}});
   std::filesystem::remove(ltm);
+  // Default parameters but no goal bonus: each arrival would raise the task's mu by k_g and so the sampling
+  // rate of all 10,000 behaviours; without it the load is steady and the rate comparable between runs.
   wm::Parameters parameters;
+  parameters.k_g = 0;
+  struct Run {
+    double wall, cycles, activations;
+  };
   auto run = [&](double limit) {
     parameters.time_limit = limit;
     auto start = std::chrono::steady_clock::now();
     wm::TrialResult r = wm::run_trial(scenario, parameters, {0, 1}, nullptr);
-    return std::pair{seconds(start), static_cast<double>(r.cycles)};
+    return Run{seconds(start), static_cast<double>(r.cycles), static_cast<double>(r.activations)};
   };
-  auto [short_wall, short_cycles] = run(1);
-  auto [long_wall, long_cycles] = run(1 + virtual_seconds);
-  double rate = (long_cycles - short_cycles) / (long_wall - short_wall);
-  fmt::print("{} behaviours in the WM: {:.0f} cycles per second ({:.1f} us per cycle; allocation {:.2f} s)\n",
-             behaviours, rate, 1e6 / rate, short_wall - short_cycles / rate);
+  Run short_run = run(1);
+  Run long_run = run(1 + virtual_seconds);
+  double cycles = long_run.cycles - short_run.cycles;
+  double wall = long_run.wall - short_run.wall;
+  double activations = long_run.activations - short_run.activations;
+  fmt::print(
+      "{} behaviours in the WM: {:.0f} cycles per second ({:.1f} us per cycle, {:.1f} activations per "
+      "cycle, {:.0f} ns per activation; allocation {:.2f} s)\n",
+      behaviours, cycles / wall, 1e6 * wall / cycles, activations / cycles, 1e9 * wall / activations,
+      short_run.wall - short_run.cycles * wall / cycles);
 }
 
 }  // namespace
@@ -96,7 +107,7 @@ int main(int argc, char** argv) {
   app.add_option("--source", source, "the repository (its domains/ and tests/golden/plans/)");
   app.add_option("--trials", trials, "multiple-plans trials to time")->check(CLI::PositiveNumber);
   app.add_option("--behaviours", behaviours, "behaviours in the large WM")->check(CLI::PositiveNumber);
-  double virtual_seconds = 10;
+  double virtual_seconds = 100;
   app.add_option("--seconds", virtual_seconds, "virtual seconds the large WM runs for")->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
   bench_trials(source, trials);

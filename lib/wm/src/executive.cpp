@@ -187,11 +187,13 @@ struct Node {
   Releaser releaser;
   std::optional<Releaser> goal;
   bool concrete = false;
-  bool counts = true;  // its completion is needed for its parent's (reflexes such as avoid are not)
+  bool counts = true;                  // its completion is needed for its parent's (reflexes such as avoid are not)
+  std::uint32_t counted_children = 0;  // alive children that count
   bool expanded = false;
   bool alive = true;
   double bonus_g = 0;
   double mu = 1;
+  std::uint64_t mu_epoch = 0;  // mu is valid while it equals the executive's epoch
   std::uint32_t instance_index = none;
   const plan::Decomposition* decomposition = nullptr;  // the plan's refinement of this task
   int plan = -1;                                       // the plan whose subtree holds it
@@ -210,7 +212,6 @@ struct Instance {
   std::optional<double> stimulus;
   bool released = false;
   bool in_contention = false;
-  double contention_key = 0;  // -e when it entered contention
   std::uint32_t best_node = none;
   std::uint64_t generation = 0;
   bool alive = true;
@@ -245,6 +246,74 @@ struct Running {
   world::ActionId action = 0;  // 0: timed or internal
   double ends_at = -1;         // timed actions
   int phase = 0;               // search: the location visited
+};
+
+// The released candidates for the robot, most emphasised first (ties: the earlier instance). A binary heap
+// with lazy deletion: put() pushes a fresh entry and outdates the instance's older ones, which top() drops
+// when they surface, so an update costs O(log n) and no allocation per node; the heap is rebuilt from the live
+// entries when the outdated ones outnumber them.
+class CandidateHeap {
+ public:
+  void put(std::uint32_t instance, double e) {
+    grow(instance);
+    if (!present_[instance]) ++live_;
+    present_[instance] = 1;
+    emphasis_[instance] = e;
+    heap_.push_back({e, instance, ++version_[instance]});
+    std::push_heap(heap_.begin(), heap_.end(), less);
+    if (heap_.size() > 4 * live_ + 64) rebuild();
+  }
+  void remove(std::uint32_t instance) {
+    if (instance >= present_.size() || !present_[instance]) return;
+    present_[instance] = 0;
+    ++version_[instance];
+    --live_;
+  }
+  bool empty() const { return live_ == 0; }
+  std::uint32_t top() {
+    while (!heap_.empty() && stale(heap_.front())) {
+      std::pop_heap(heap_.begin(), heap_.end(), less);
+      heap_.pop_back();
+    }
+    return heap_.empty() ? none : heap_.front().instance;
+  }
+  /// The live candidates, best first (for the trace and the oracle: O(n log n), never per cycle).
+  std::vector<std::uint32_t> ordered() const {
+    std::vector<std::uint32_t> out;
+    for (std::uint32_t i = 0; i < present_.size(); ++i) {
+      if (present_[i]) out.push_back(i);
+    }
+    std::sort(out.begin(), out.end(), [&](std::uint32_t a, std::uint32_t b) {
+      return emphasis_[a] != emphasis_[b] ? emphasis_[a] > emphasis_[b] : a < b;
+    });
+    return out;
+  }
+
+ private:
+  struct Entry {
+    double e;
+    std::uint32_t instance;
+    std::uint64_t version;
+  };
+  static bool less(const Entry& a, const Entry& b) { return a.e != b.e ? a.e < b.e : a.instance > b.instance; }
+  bool stale(const Entry& entry) const {
+    return !present_[entry.instance] || entry.version != version_[entry.instance];
+  }
+  void grow(std::uint32_t instance) {
+    if (instance < present_.size()) return;
+    present_.resize(instance + 1, 0);
+    version_.resize(instance + 1, 0);
+    emphasis_.resize(instance + 1, 0);
+  }
+  void rebuild() {
+    heap_.erase(std::remove_if(heap_.begin(), heap_.end(), [&](const Entry& e) { return stale(e); }), heap_.end());
+    std::make_heap(heap_.begin(), heap_.end(), less);
+  }
+  std::vector<Entry> heap_;
+  std::vector<char> present_;
+  std::vector<std::uint64_t> version_;
+  std::vector<double> emphasis_;
+  std::size_t live_ = 0;
 };
 
 class Executive {
@@ -464,6 +533,9 @@ class Executive {
       node.concrete = true;
       node.expanded = true;
       node.counts = spec->competes;
+    }
+    if (node.counts && node.parent != none) ++nodes_[node.parent].counted_children;
+    if (spec != nullptr) {
       emit_node("allocated", n, detail);
       Resolved args;
       if (std::optional<std::string> why = resolve_arguments(*spec, node.instance, world_, args)) {
@@ -635,10 +707,11 @@ class Executive {
     Node& node = nodes_[n];
     if (!node.alive) return;
     bool accomplished = reason == "accomplished" || reason == "parent-accomplished";
-    for (std::uint32_t c : node.children) {
+    node.alive = false;  // first: its children's removal must not find it alive and accomplish it again
+    for (std::uint32_t c : nodes_[n].children) {
       if (nodes_[c].alive) remove(c, accomplished ? "parent-accomplished" : "parent-removed");
     }
-    node.alive = false;
+    if (node.counts && node.parent != none) --nodes_[node.parent].counted_children;
     emit_node("removed", n, reason);
     if (node.instance_index != none) {
       Instance& inst = instances_[node.instance_index];
@@ -675,10 +748,7 @@ class Executive {
       accomplish(n);
       return;
     }
-    for (std::uint32_t c : node.children) {
-      if (nodes_[c].alive && nodes_[c].counts) return;
-    }
-    accomplish(n);
+    if (node.counted_children == 0) accomplish(n);
   }
 
   void accomplish(std::uint32_t n) {
@@ -691,22 +761,20 @@ class Executive {
     remove(n, "accomplished");
   }
 
-  void refresh_mu(std::uint32_t n) {
+  // A top-down change reaches the behaviours below at their next activation: mu is computed when sampled
+  // (memoised until the next change), so a goal bonus on a task with 10,000 behaviours costs nothing now.
+  void refresh_mu(std::uint32_t) { ++mu_epoch_; }
+
+  double mu_of(std::uint32_t n) {
     Node& node = nodes_[n];
-    double parent_mu = node.parent == none ? 1.0 : nodes_[node.parent].mu;
+    if (node.mu_epoch == mu_epoch_) return node.mu;
+    double parent_mu = node.parent == none ? 1.0 : mu_of(node.parent);
     node.mu = parent_mu * node.emphasis + node.bonus_g;
-    if (node.instance_index != none) sample_now(node.instance_index);
-    for (std::uint32_t c : node.children) {
-      if (nodes_[c].alive) refresh_mu(c);
-    }
+    node.mu_epoch = mu_epoch_;
+    return node.mu;
   }
 
-  bool root_done() const {
-    for (std::uint32_t c : nodes_[root_].children) {
-      if (nodes_[c].alive && nodes_[c].counts) return false;
-    }
-    return true;
-  }
+  bool root_done() const { return nodes_[root_].counted_children == 0; }
 
   // --- plan guidance ---
 
@@ -779,20 +847,28 @@ class Executive {
   }
 
   void sample(std::uint32_t i) {
+    ++result_.activations;
     // Goals first: a node whose goal holds is accomplished without acting.
-    std::vector<std::uint32_t> accomplished;
     bool acting = running_ && running_->instance == i;  // its own completion will accomplish it
-    for (std::uint32_t n : instances_[i].nodes) {
-      if (!acting && nodes_[n].goal && nodes_[n].goal->holds(wmv_)) accomplished.push_back(n);
+    if (!acting) {
+      std::size_t k = 0;
+      while (k < instances_[i].nodes.size()) {
+        std::uint32_t n = instances_[i].nodes[k];
+        if (nodes_[n].goal && nodes_[n].goal->holds(wmv_)) {
+          accomplish(n);  // removes n from the instance's nodes
+          if (!instances_[i].alive) return;
+          continue;
+        }
+        ++k;
+      }
     }
-    for (std::uint32_t n : accomplished) accomplish(n);
     Instance& inst = instances_[i];
     if (!inst.alive) return;
     double best_mu = 0;
     std::uint32_t best_node = none;
     for (std::uint32_t n : inst.nodes) {
       if (!released(n)) continue;
-      double mu = (nodes_[n].mu + nodes_[n].plan_bonus) * plan_order_factor(n);
+      double mu = (mu_of(n) + nodes_[n].plan_bonus) * plan_order_factor(n);
       if (best_node == none || mu > best_mu) {
         best_mu = mu;
         best_node = n;
@@ -854,15 +930,13 @@ class Executive {
   // --- contention for the robot ---
 
   void enter_contention(std::uint32_t i) {
-    leave_contention(i);
-    instances_[i].contention_key = -instances_[i].e;
-    contention_.insert({instances_[i].contention_key, i});
+    contention_.put(i, instances_[i].e);
     instances_[i].in_contention = true;
   }
 
   void leave_contention(std::uint32_t i) {
     if (!instances_[i].in_contention) return;
-    contention_.erase({instances_[i].contention_key, i});
+    contention_.remove(i);
     instances_[i].in_contention = false;
   }
 
@@ -870,7 +944,7 @@ class Executive {
     // The most emphasised released candidate wins; an exact tie goes to the behaviour instantiated first (the
     // set orders by -e, then by instance). DESIGN's "a tie gives no winner" would stop the robot for good
     // whenever two plans hold the same move: equal stimuli never stop being equal.
-    std::uint32_t winner = contention_.empty() ? none : contention_.begin()->second;
+    std::uint32_t winner = contention_.top();
     if (winner != winner_) {
       winner_ = winner;
       held_ = winner == none ? 0 : 1;
@@ -890,7 +964,7 @@ class Executive {
   void emit_contention() {
     if (!details_) return;
     trace::Contention c{now_, "robot.action", {}, winner_ == none ? "" : instances_[winner_].text, held_};
-    for (const auto& [key, i] : contention_) {
+    for (std::uint32_t i : contention_.ordered()) {
       const Instance& inst = instances_[i];
       c.candidates.push_back(
           {inst.text, inst.best_node == none ? 0 : nodes_[inst.best_node].id, inst.e, inst.released, inst.lambda < 1});
@@ -1037,12 +1111,17 @@ class Executive {
     after_resource_freed();
   }
 
-  // The robot is free: every competing behaviour looks at the world afresh before the next decision.
+  // The robot is free: the plan steps look at the world afresh before the next decision (the others keep
+  // their clocks: attention samples a less emphasised behaviour less often, and a cycle stays cheap).
   void after_resource_freed() {
     winner_ = none;
     held_ = 0;
-    for (std::uint32_t i = 0; i < instances_.size(); ++i) {
-      if (instances_[i].alive && instances_[i].args.spec->competes) sample_now(i);
+    for (const PlanState& state : plans_) {
+      for (const PlanStep& step : state.steps) {
+        if (step.node != none && nodes_[step.node].alive && nodes_[step.node].instance_index != none) {
+          sample_now(nodes_[step.node].instance_index);
+        }
+      }
     }
   }
 
@@ -1088,7 +1167,7 @@ class Executive {
     decision.after = std::isfinite(after) ? after : -1;
     decision.worse = !std::isfinite(after) || after > optimum + 1e-6;
     std::vector<std::uint32_t> candidates;
-    for (const auto& [key, i] : contention_) {
+    for (std::uint32_t i : contention_.ordered()) {
       if (ref_of.count(i)) candidates.push_back(i);
     }
     if (std::find(candidates.begin(), candidates.end(), selected) == candidates.end()) candidates.push_back(selected);
@@ -1124,13 +1203,14 @@ class Executive {
   std::map<std::string, std::uint32_t> instance_of_;
   std::priority_queue<Due, std::vector<Due>, std::greater<>> due_;
   std::uint64_t order_ = 0;
-  std::set<std::pair<double, std::uint32_t>> contention_;
+  CandidateHeap contention_;
   std::uint32_t winner_ = none;
   int held_ = 0;
   std::optional<Running> running_;
   std::vector<PlanState> plans_;
   std::map<std::size_t, std::uint32_t> granted_;
   std::uint64_t cycle_ = 0;
+  std::uint64_t mu_epoch_ = 1;
   double now_ = 0;
   TrialResult result_;
 };

@@ -75,6 +75,7 @@ struct TrialResult {
   double time = 0;
   std::uint64_t dispatches = 0;
   std::uint64_t cycles = 0;
+  std::uint64_t activations = 0;  ///< behaviour samplings (clocks that fired)
   double path = 0;
   std::uint64_t decisions = 0;
   /// Wall-clock seconds spent in Prolog (LTM queries), in the world (motion planning and stepping) and in the
