@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds saphari and runs the main job on the Airbus co-working case:
 # hatp-plan plans the three-slot problem for the robot and the human (the plan of least cost, proven), and the
-# plan is validated.
+# plan is validated. Then the executive: hatp-plan plans the two carry tasks of the seed's section 3, wm-run
+# executes both plans at once under attention over 10 random layouts, and the decision metrics (Figures 6-7)
+# are printed from the trace by trace-replay.
 # Usage: scripts/demo.sh [OUTPUT_DIR]         (default: out/demo)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -10,7 +12,7 @@ build=build-release
 
 bash scripts/install-deps.sh
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DSAPHARI_BUILD_TESTS=OFF -DSAPHARI_BUILD_BENCH=OFF > /dev/null
-cmake --build "$build" -j2 --target hatp-plan > /dev/null
+cmake --build "$build" -j2 --target hatp-plan wm-run trace-replay > /dev/null
 mkdir -p "$out"
 planner="$build/apps/hatp-plan/hatp-plan"
 
@@ -28,3 +30,19 @@ echo "== the actions, with their schedule and the other agent's actions each wai
 grep '^action ' "$out/airbus-p3.plan" | sed 's/^action /  /'
 echo
 echo "Plan files: $out/airbus-p3.plan (saphari format), $out/airbus-p3.ipc.plan (IPC format)."
+
+echo
+echo "== wm-run: the seed's section 3, two four-action plans executed at once by attention, 10 random layouts"
+pcp=domains/pick-carry-place
+for colour in red blue; do
+  "$planner" "$pcp/domain.hddl" "problems/pick-carry-place/$colour.hddl" --mode optimal -q -o "$out/$colour.plan"
+done
+"$build/apps/wm-run/wm-run" --ltm "$pcp/ltm.pl" --plan "$out/red.plan" --plan "$out/blue.plan" \
+  --world "$pcp/world.toml" --config "$pcp/executive.toml" --trials 10 --seed 1 -o "$out/multiple-plans.trace"
+trace_replay="$build/apps/trace-replay/trace-replay"
+"$trace_replay" check "$out/multiple-plans.trace"
+echo
+echo "== trace-replay metrics: the executive's choices against the least total path (the seed: accuracy 0.9439)"
+"$trace_replay" metrics "$out/multiple-plans.trace"
+echo
+echo "Trace: $out/multiple-plans.trace (JSON Lines; man -l man/saphari-formats.5)."

@@ -385,6 +385,7 @@ std::vector<std::vector<SubSchema>> Memory::schemata(const Term& instance) const
       if (!parts || parts->size() != 3) malformed(solution, query_text, which + " is not [Name,Emphasis,Releaser]");
       SubSchema sub;
       sub.schema = (*parts)[0];
+      sub.location = solution.location;
       const Term& emphasis = (*parts)[1];
       if (emphasis.kind == Term::Kind::Integer) {
         sub.emphasis = static_cast<double>(emphasis.integer);
@@ -404,9 +405,15 @@ std::vector<std::vector<SubSchema>> Memory::schemata(const Term& instance) const
 }
 
 std::optional<std::vector<Term>> Memory::goal(const Term& instance) const {
+  core::SourceLocation where;
+  return goal(instance, where);
+}
+
+std::optional<std::vector<Term>> Memory::goal(const Term& instance, core::SourceLocation& where) const {
   const std::string query_text = "goal(" + instance.to_text() + ",_)";
   std::vector<Solution> solutions = solve(state_->module, "$ltm_goal", instance, query_text, true);
   if (solutions.empty()) return std::nullopt;
+  where = solutions.front().location;
   auto elements = solutions.front().list.list_elements();
   if (!elements) malformed(solutions.front(), query_text, "the goal is not a list");
   return elements;

@@ -445,9 +445,11 @@ class Executive {
     n.releaser.bind(wmv_);
     n.plan = plan;
     n.mu = parent == none ? emphasis : nodes_[parent].mu * emphasis;
-    std::optional<std::vector<ltm::Term>> goal = timed_prolog([&] { return scenario_.ltm->goal(n.instance); });
+    core::SourceLocation goal_clause;
+    std::optional<std::vector<ltm::Term>> goal =
+        timed_prolog([&] { return scenario_.ltm->goal(n.instance, goal_clause); });
     if (goal && !goal->empty()) {
-      n.goal = Releaser::from_terms(*goal, "goal of " + n.text);
+      n.goal = Releaser::from_terms(*goal, goal_clause, "the goal of " + n.text);
       n.goal->bind(wmv_);
     }
     std::uint32_t index = static_cast<std::uint32_t>(nodes_.size());
@@ -615,7 +617,7 @@ class Executive {
   Releaser releaser_of(const ltm::SubSchema& sub, const Bindings& bindings, std::uint32_t parent) {
     std::vector<ltm::Term> terms;
     for (const ltm::Term& t : sub.releaser) terms.push_back(substitute(t, bindings));
-    return Releaser::from_terms(terms, "schema of " + nodes_[parent].text);
+    return Releaser::from_terms(terms, sub.location, "the schema of " + nodes_[parent].text);
   }
 
   // The plan chose a method: its subtasks are matched, in order, to the sub-schemata of the LTM alternative

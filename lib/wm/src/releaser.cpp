@@ -96,13 +96,20 @@ bool has_variable(const ltm::Term& t) {
   return false;
 }
 
-[[noreturn]] void refuse(const std::string& source, const ltm::Term& literal, const std::string& why) {
-  throw core::InputError({source, 0, 0}, fmt::format("malformed releaser literal {}: {}", literal.to_text(), why));
+[[noreturn]] void refuse(const core::SourceLocation& where, const std::string& context, const ltm::Term& literal,
+                         const std::string& why) {
+  throw core::InputError(where, fmt::format("malformed releaser literal {}{}: {}", literal.to_text(),
+                                            context.empty() ? "" : " in " + context, why));
 }
 
 }  // namespace
 
 Releaser Releaser::from_terms(const std::vector<ltm::Term>& terms, const std::string& source) {
+  return from_terms(terms, core::SourceLocation{source, 0, 0}, "");
+}
+
+Releaser Releaser::from_terms(const std::vector<ltm::Term>& terms, const core::SourceLocation& where,
+                              const std::string& context) {
   Releaser releaser;
   for (const ltm::Term& original : terms) {
     const ltm::Term* t = &original;
@@ -111,7 +118,7 @@ Releaser Releaser::from_terms(const std::vector<ltm::Term>& terms, const std::st
       literal.negated = true;
       t = &t->args[0];
     }
-    auto fail = [&](const std::string& why) { refuse(source, original, why); };
+    auto fail = [&](const std::string& why) { refuse(where, context, original, why); };
     if (has_variable(*t)) fail("an unbound variable (the schema's bindings did not reach it)");
     switch (t->kind) {
       case ltm::Term::Kind::String:

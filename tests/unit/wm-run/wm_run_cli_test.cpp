@@ -222,9 +222,6 @@ TEST_F(WmRunCli, RefusesANumberAsReleaserInAnLtmSchemaWith30AndWritesNoTrace) {
 }
 
 TEST_F(WmRunCli, RefusesANumberAsReleaserInAnLtmSchemaAtItsFileAndLine) {
-  GTEST_SKIP() << "wm-run reports \"schema of carry('red-cube',base): error: malformed releaser literal 3: a "
-                  "number is no variable\": Releaser::from_terms is given \"schema of ...\" as its source, with "
-                  "line and column 0, not the LTM clause's file and position";
   // The sub-schema is on line 19 of its clause at line 18: either position names the file at fault.
   expect_bad_input(scenario(data + "bad-releaser.ltm.pl"), data + "bad-releaser.ltm.pl");
 }

@@ -36,15 +36,17 @@
 #include <string>
 #include <vector>
 
+#include "saphari/core/diagnostic.hpp"
 #include "saphari/ltm/term.hpp"
 
 namespace saphari::ltm {
 
 /// One element `[Name, Emphasis, Releaser]` of a schema's list.
 struct SubSchema {
-  Term schema;                 ///< The sub-schema instance, e.g. explorexy(1,2).
-  double emphasis = 1.0;       ///< Its default emphasis.
-  std::vector<Term> releaser;  ///< An AND of literals, e.g. [-red.present]; ["TRUE"] always holds.
+  Term schema;                    ///< The sub-schema instance, e.g. explorexy(1,2).
+  double emphasis = 1.0;          ///< Its default emphasis.
+  std::vector<Term> releaser;     ///< An AND of literals, e.g. [-red.present]; ["TRUE"] always holds.
+  core::SourceLocation location;  ///< where its schema/2 clause begins, for diagnostics about it
 };
 
 class Memory {
@@ -69,6 +71,8 @@ class Memory {
   /// The list of the first solution of goal(instance, List), nullopt when there is none. Throws
   /// core::InputError like schemata().
   std::optional<std::vector<Term>> goal(const Term& instance) const;
+  /// As goal(), and sets `where` to the position of the goal/2 clause that gave the list.
+  std::optional<std::vector<Term>> goal(const Term& instance, core::SourceLocation& where) const;
   /// Whether primitive(instance) holds: the LTM that `hatp-plan --emit-ltm` writes has one such fact per
   /// action. False when no file defines primitive/1. Throws core::InputError when a primitive/1 clause throws.
   bool primitive(const Term& instance) const;

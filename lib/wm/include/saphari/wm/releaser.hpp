@@ -20,6 +20,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "saphari/core/diagnostic.hpp"
 #include "saphari/ltm/term.hpp"
 
 namespace saphari::wm {
@@ -73,6 +74,10 @@ class Releaser {
   /// From a sub-schema's releaser list (ltm::SubSchema::releaser). Throws core::InputError naming `source`
   /// for a term that is no literal (e.g. a number, or a comparison without a constant on its right).
   static Releaser from_terms(const std::vector<ltm::Term>& terms, const std::string& source);
+  /// As above, with the diagnostic at `where` (the LTM clause) and `context` (e.g. "the schema of carry(c,b)")
+  /// in its message.
+  static Releaser from_terms(const std::vector<ltm::Term>& terms, const core::SourceLocation& where,
+                             const std::string& context);
   bool holds(const Variables& wmv) const;
   /// Resolves the literals' variables to slots of `wmv` (interning them), so that holds(wmv) reads by index.
   void bind(Variables& wmv);
