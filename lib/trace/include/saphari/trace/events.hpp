@@ -125,7 +125,8 @@ struct Candidate {
 };
 
 /// A contention decision on a resource whose winner changed (or lost its hold): the released candidates, the
-/// winner (empty on a tie or with no candidate), and how many consecutive cycles it has held.
+/// winner (empty with no candidate; an exact tie goes to the behaviour instantiated first), and how many
+/// consecutive cycles it has held.
 struct Contention {
   double t = 0;
   std::string resource{};  ///< "robot.action"
@@ -157,7 +158,8 @@ struct Completion {
   bool operator==(const Completion&) const = default;
 };
 
-/// A working-memory variable changed (situation assessment or a behaviour wrote it).
+/// A working-memory variable changed (situation assessment or a behaviour wrote it). Distances (`dist(a,b)`),
+/// which change at every cycle while anything moves, are not traced.
 struct WmvChange {
   double t = 0;
   std::string name{};  ///< red.present, dist(robot1,human1), hand.'red-cube'
