@@ -246,6 +246,7 @@ struct Running {
   world::ActionId action = 0;  // 0: timed or internal
   double ends_at = -1;         // timed actions
   int phase = 0;               // search: the location visited
+  bool approaching = false;    // pick, place, give, receive: driving within reach first
 };
 
 // The released candidates for the robot, most emphasised first (ties: the earlier instance). A binary heap
@@ -1018,6 +1019,44 @@ class Executive {
         if (!world_.locations.empty()) run.action = sim_.move_to(world_.locations[0].position);
         break;
       case BehaviourKind::Pick:
+      case BehaviourKind::Place:
+      case BehaviourKind::Give:
+      case BehaviourKind::Receive:
+        if (!within_reach(a)) {
+          run.approaching = true;
+          run.action = sim_.move_to(reach_target(a));
+        } else {
+          act(run);
+        }
+        break;
+      case BehaviourKind::Clean:
+      case BehaviourKind::Glue:
+      case BehaviourKind::Attach: run.ends_at = now_ + p_.manipulation_time; break;
+      case BehaviourKind::Wait: run.ends_at = a.numbers.empty() ? -1 : now_ + a.numbers[0]; break;
+      case BehaviourKind::Avoid: break;
+    }
+    result_.world_seconds += seconds_since(started);
+  }
+
+  // Pick, place, give and receive act within reach of their target: out of it, the robot drives there first.
+
+  world::Point reach_target(const Resolved& a) const {
+    switch (a.spec->kind) {
+      case BehaviourKind::Pick: return sim_.object_position(a.object);
+      case BehaviourKind::Place: return a.location.empty() ? sim_.robot_position() : sim_.location_position(a.location);
+      default: return sim_.human_position(a.human);
+    }
+  }
+
+  bool within_reach(const Resolved& a) const {
+    return world::distance(sim_.robot_position(), reach_target(a)) <= p_.reach;
+  }
+
+  void act(Running& run) {
+    const Resolved& a = instances_[run.instance].args;
+    run.approaching = false;
+    switch (a.spec->kind) {
+      case BehaviourKind::Pick:
         run.action = sim_.pick(a.object);
         run.ends_at = now_ + p_.manipulation_time;
         break;
@@ -1027,13 +1066,8 @@ class Executive {
         break;
       case BehaviourKind::Give: run.action = sim_.give(a.object, a.human); break;
       case BehaviourKind::Receive: run.action = sim_.receive(a.human, a.object); break;
-      case BehaviourKind::Clean:
-      case BehaviourKind::Glue:
-      case BehaviourKind::Attach: run.ends_at = now_ + p_.manipulation_time; break;
-      case BehaviourKind::Wait: run.ends_at = a.numbers.empty() ? -1 : now_ + a.numbers[0]; break;
-      case BehaviourKind::Avoid: break;
+      default: break;
     }
-    result_.world_seconds += seconds_since(started);
   }
 
   world::Point random_free_point() {
@@ -1056,6 +1090,15 @@ class Executive {
       return;
     }
     bool sim_done = run.action == 0 || status == world::ActionStatus::Done;
+    if (run.approaching) {
+      if (within_reach(a)) {
+        if (!sim_done) sim_.cancel(run.action);
+        act(run);
+      } else if (sim_done) {
+        run.action = sim_.move_to(reach_target(a));  // the target moved (a walking human): follow it
+      }
+      return;
+    }
     switch (a.spec->kind) {
       case BehaviourKind::Search:
         if (world::distance(sim_.robot_position(), sim_.object_position(a.object)) <= p_.near_distance) {

@@ -182,6 +182,27 @@ TEST(Executive, GotoxyArrivesAndWritesItsVariable) {
   EXPECT_TRUE(arrived);
 }
 
+TEST(Executive, TakesAnObjectOutOfReachAndHandsItToTheReceivingHuman) {
+  ScenarioFiles files{{test::source_path("tests/data/wm/handover.pl")},
+                      {},
+                      test::source_path("tests/data/wm/handover.world.toml"),
+                      {"handover(bracket1,human1)"}};
+  Scenario scenario = load_scenario(files);
+  Parameters p;
+  p.time_limit = 60;
+  Recorder r;
+  TrialResult result = run_trial(scenario, p, {0, 1}, &r);
+  EXPECT_EQ(result.outcome, "achieved");
+  std::vector<std::string> done;
+  for (const trace::Completion& c : r.all<trace::Completion>()) done.push_back(c.behaviour + " " + c.outcome);
+  EXPECT_EQ(done, (std::vector<std::string>{"take(bracket1) done", "give(bracket1,human1) done"}));
+  bool human_holds = false;
+  for (const trace::WmvChange& w : r.all<trace::WmvChange>())
+    human_holds |= w.name == "bracket1.human1" && w.value == 1;
+  EXPECT_TRUE(human_holds);
+  EXPECT_GT(result.path, 2.0 + 2.0) << "it drove to the table, then to the human";
+}
+
 TEST(LoadScenario, RefusesAPlanActionThatIsNoBehaviourNorPrimitive) {
   ScenarioFiles files = multiple_plans();
   files.plans = {test::source_path("tests/data/wm/unknown-action.plan")};
