@@ -7,53 +7,18 @@
 #include <fstream>
 #include <sstream>
 
+#include "cli_test.hpp"
 #include "test_paths.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
+using saphari::test::read_file;
+using saphari::test::ToolRun;
 
-struct ToolRun {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-class HatpPlanCli : public ::testing::Test {
+class HatpPlanCli : public saphari::test::CliTest {
  protected:
-  void SetUp() override {
-    scratch_ =
-        fs::temp_directory_path() / ("saphari-cli-" + std::to_string(::getpid()) + "-" +
-                                     std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(scratch_);
-    fs::create_directories(scratch_);
-  }
-  void TearDown() override { fs::remove_all(scratch_); }
-
-  // Runs hatp-plan from the repository root, so that diagnostics name files as the tests give them.
-  ToolRun hatp_plan(const std::string& arguments) {
-    fs::path out = scratch_ / "stdout";
-    fs::path err = scratch_ / "stderr";
-    std::string command = "cd '" + std::string(SAPHARI_SOURCE_DIR) + "' && '" + HATP_PLAN_EXECUTABLE + "' " +
-                          arguments + " > '" + out.string() + "' 2> '" + err.string() + "' < /dev/null";
-    int raw = std::system(command.c_str());
-    ToolRun run;
-    run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    run.out = read_file(out);
-    run.err = read_file(err);
-    return run;
-  }
-
-  std::string scratch(const std::string& name) const { return (scratch_ / name).string(); }
-
-  fs::path scratch_;
+  ToolRun hatp_plan(const std::string& arguments) { return run(HATP_PLAN_EXECUTABLE, arguments); }
 };
 
 const char* airbus = "domains/airbus/domain.hddl problems/airbus/p1.hddl";
@@ -76,7 +41,8 @@ TEST_F(HatpPlanCli, EveryBadInputCaseExitsWith30WithItsExactDiagnosticAndWritesN
     ++cases;
   }
   EXPECT_GE(cases, 15);
-  EXPECT_EQ(std::distance(fs::directory_iterator(scratch_), fs::directory_iterator()), 2) << "only stdout and stderr";
+  EXPECT_EQ(std::distance(fs::directory_iterator(scratch_), fs::directory_iterator()), 3)
+      << "only stdin, stdout and stderr";
 }
 
 TEST_F(HatpPlanCli, WritesAPlanAndExitsWith0) {

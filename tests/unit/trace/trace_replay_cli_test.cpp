@@ -7,61 +7,20 @@
 #include <fstream>
 #include <sstream>
 
+#include "cli_test.hpp"
 #include "test_paths.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
+using saphari::test::read_file;
+using saphari::test::ToolRun;
 
-struct ToolRun {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-class TraceReplayCli : public ::testing::Test {
+class TraceReplayCli : public saphari::test::CliTest {
  protected:
-  void SetUp() override {
-    scratch_ =
-        fs::temp_directory_path() / ("saphari-trace-cli-" + std::to_string(::getpid()) + "-" +
-                                     std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(scratch_);
-    fs::create_directories(scratch_);
-    // An empty standard input of our own: /dev/null is not always the device it should be.
-    empty_input_ = scratch_.string() + ".stdin";
-    std::ofstream{empty_input_};
+  ToolRun trace_replay(const std::string& arguments, const std::string& input = "") {
+    return run(TRACE_REPLAY_EXECUTABLE, arguments, input);
   }
-  void TearDown() override {
-    fs::remove_all(scratch_);
-    fs::remove(empty_input_);
-  }
-
-  // Runs trace-replay from the repository root, so that diagnostics name files as the tests give them.
-  ToolRun trace_replay(const std::string& arguments, std::string input = "") {
-    if (input.empty()) input = empty_input_;
-    fs::path out = scratch_ / "stdout";
-    fs::path err = scratch_ / "stderr";
-    std::string command = "cd '" + std::string(SAPHARI_SOURCE_DIR) + "' && '" + TRACE_REPLAY_EXECUTABLE + "' " +
-                          arguments + " > '" + out.string() + "' 2> '" + err.string() + "' < '" + input + "'";
-    int raw = std::system(command.c_str());
-    ToolRun run;
-    run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    run.out = read_file(out);
-    run.err = read_file(err);
-    return run;
-  }
-
-  std::string scratch(const std::string& name) const { return (scratch_ / name).string(); }
-
-  fs::path scratch_;
-  std::string empty_input_;
 };
 
 const char* two_trials_table =
@@ -142,7 +101,8 @@ TEST_F(TraceReplayCli, EveryBadInputExitsWith30WithItsExactDiagnosticAndLeavesNo
     ++cases;
   }
   EXPECT_GE(cases, 20);
-  EXPECT_EQ(std::distance(fs::directory_iterator(scratch_), fs::directory_iterator()), 2) << "only stdout and stderr";
+  EXPECT_EQ(std::distance(fs::directory_iterator(scratch_), fs::directory_iterator()), 3)
+      << "only stdin, stdout and stderr";
 }
 
 TEST_F(TraceReplayCli, BadInputLeavesAnExistingOutputFileAsItWas) {

@@ -12,24 +12,14 @@
 #include <string>
 #include <vector>
 
+#include "cli_test.hpp"
 #include "test_paths.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-
-struct ToolRun {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using saphari::test::read_file;
+using saphari::test::ToolRun;
 
 // Every line of a trace but its header (which names the batch's trials): the trials' events.
 std::vector<std::string> trial_lines(const std::string& trace) {
@@ -58,35 +48,10 @@ std::string scenario(const std::string& ltm_file = ltm, const std::string& red_p
          config_file;
 }
 
-class WmRunCli : public ::testing::Test {
+class WmRunCli : public saphari::test::CliTest {
  protected:
-  void SetUp() override {
-    scratch_ =
-        fs::temp_directory_path() / ("saphari-wm-run-cli-" + std::to_string(::getpid()) + "-" +
-                                     std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(scratch_);
-    fs::create_directories(scratch_);
-    std::ofstream(scratch_ / "stdin").flush();  // an empty standard input of our own
-  }
-  void TearDown() override { fs::remove_all(scratch_); }
-
-  // Runs a tool from the repository root, so that diagnostics name files as the tests give them.
-  ToolRun run(const std::string& executable, const std::string& arguments) {
-    fs::path out = scratch_ / "stdout";
-    fs::path err = scratch_ / "stderr";
-    std::string command = "cd '" + std::string(SAPHARI_SOURCE_DIR) + "' && '" + executable + "' " + arguments + " > '" +
-                          out.string() + "' 2> '" + err.string() + "' < '" + (scratch_ / "stdin").string() + "'";
-    int raw = std::system(command.c_str());
-    ToolRun result;
-    result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    result.out = read_file(out);
-    result.err = read_file(err);
-    return result;
-  }
   ToolRun wm_run(const std::string& arguments) { return run(WM_RUN_EXECUTABLE, arguments); }
   ToolRun trace_replay(const std::string& arguments) { return run(TRACE_REPLAY_EXECUTABLE, arguments); }
-
-  std::string scratch(const std::string& name) const { return (scratch_ / name).string(); }
 
   // Exit 30, a diagnostic `file:line:col: error: ` naming `file` first (at `line:col` when given), and no trace
   // (nor a temporary) left.
@@ -103,8 +68,6 @@ class WmRunCli : public ::testing::Test {
     EXPECT_EQ(std::distance(fs::directory_iterator(scratch_), fs::directory_iterator()), 3)
         << "only stdin, stdout and stderr in the scratch folder";
   }
-
-  fs::path scratch_;
 };
 
 TEST_F(WmRunCli, ListsTheBehavioursAndExitsWith0) {
