@@ -171,6 +171,10 @@ void place_randomly(World& world, std::uint64_t seed) {
     if (!object.location) continue;
     if (const Location* location = world.find_location(*object.location)) object.position = location->position;
   }
+  for (Slot& slot : world.slots) {
+    if (!slot.location) continue;
+    if (const Location* location = world.find_location(*slot.location)) slot.position = location->position;
+  }
 }
 
 }  // namespace saphari::world

@@ -129,7 +129,7 @@ class WorldReader {
 
   World read() {
     TableReader top(file_, root_, "the world file",
-                    {"map", "obstacle", "location", "object", "robot", "human", "script", "observation"});
+                    {"map", "obstacle", "location", "object", "slot", "robot", "human", "script", "observation"});
     world_.file = file_;
     read_map();
     for (const toml::table* table : tables("obstacle")) read_obstacle(*table);
@@ -137,6 +137,8 @@ class WorldReader {
     for (const toml::table* table : tables("object")) read_object(*table);
     read_robot();
     for (const toml::table* table : tables("human")) read_human(*table);
+    // After the robot and the humans: a slot's name must differ from theirs too.
+    for (const toml::table* table : tables("slot")) read_slot(*table);
     for (const toml::table* table : tables("script")) read_script(*table);
     for (const toml::table* table : tables("observation")) read_observation(*table);
     std::stable_sort(world_.script.begin(), world_.script.end(),
@@ -267,6 +269,38 @@ class WorldReader {
     world_.objects.push_back(std::move(object));
   }
 
+  void read_slot(const toml::table& t) {
+    TableReader table(file_, t, "[[slot]]", {"name", "location", "x", "y"});
+    Slot slot;
+    slot.source = table.where();
+    slot.name = table.string("name");
+    check_unique(world_.slots, table, "slot", slot.name);
+    if (world_.find_location(slot.name) != nullptr) {
+      table.fail("name", fmt::format("slot '{}' has the name of a location", slot.name));
+    }
+    if (world_.find_object(slot.name) != nullptr) {
+      table.fail("name", fmt::format("slot '{}' has the name of an object", slot.name));
+    }
+    if (slot.name == world_.robot.name) table.fail("name", fmt::format("slot '{}' has the robot's name", slot.name));
+    if (world_.find_human(slot.name) != nullptr) {
+      table.fail("name", fmt::format("slot '{}' has the name of a human", slot.name));
+    }
+    slot.location = table.optional_string("location");
+    const bool coordinates = table.has("x") || table.has("y");
+    if (slot.location.has_value() == coordinates) {
+      throw core::InputError(table.where(), fmt::format("slot '{}' needs either 'location' or 'x' and 'y'", slot.name));
+    }
+    if (slot.location) {
+      const Location* location = world_.find_location(*slot.location);
+      if (location == nullptr) table.fail("location", fmt::format("unknown location '{}'", *slot.location));
+      slot.position = location->position;
+    } else {
+      slot.position = point(table);
+      check_place(table, "x", fmt::format("slot '{}'", slot.name), slot.position);
+    }
+    world_.slots.push_back(std::move(slot));
+  }
+
   void read_robot() {
     TableReader table(file_, required_table("robot"), "[robot]", {"name", "speed", "radius", "x", "y"});
     Robot& robot = world_.robot;
@@ -318,8 +352,10 @@ class WorldReader {
     std::string action = table.string("action");
     std::optional<HumanAction> parsed = parse_human_action(action);
     if (!parsed) {
-      table.fail("action",
-                 fmt::format("unknown action '{}' (idle, move, take, give, receive, place or leave)", action));
+      table.fail(
+          "action",
+          fmt::format("unknown action '{}' (idle, move, take, give, receive, place, leave, clean, glue or attach)",
+                      action));
     }
     entry.action = *parsed;
     std::vector<core::SourceLocation> places;
@@ -333,9 +369,16 @@ class WorldReader {
     const std::vector<ArgumentKind> kinds = argument_kinds(entry.action);
     if (entry.arguments.size() != kinds.size()) {
       std::string wanted = "no arguments";
-      if (kinds.size() == 1)
-        wanted = kinds[0] == ArgumentKind::Location ? "1 argument (a location)" : "1 argument (an object)";
-      if (kinds.size() == 2) wanted = "2 arguments (an object and a location)";
+      if (!kinds.empty()) {
+        std::string what;
+        for (std::size_t i = 0; i < kinds.size(); ++i) {
+          if (i > 0) what += " and ";
+          what += kinds[i] == ArgumentKind::Location ? "a location"
+                  : kinds[i] == ArgumentKind::Object ? "an object"
+                                                     : "a slot";
+        }
+        wanted = fmt::format("{} argument{} ({})", kinds.size(), kinds.size() == 1 ? "" : "s", what);
+      }
       const std::string message =
           fmt::format("'{}' takes {}, not {}", to_string(entry.action), wanted, entry.arguments.size());
       if (table.has("arguments")) table.fail("arguments", message);
@@ -348,6 +391,9 @@ class WorldReader {
       }
       if (kinds[i] == ArgumentKind::Object && world_.find_object(name) == nullptr) {
         throw core::InputError(places[i], fmt::format("unknown object '{}'", name));
+      }
+      if (kinds[i] == ArgumentKind::Slot && world_.find_slot(name) == nullptr) {
+        throw core::InputError(places[i], fmt::format("unknown slot '{}'", name));
       }
     }
   }

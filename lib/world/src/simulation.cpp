@@ -62,8 +62,12 @@ void check_script(const World& world) {
     const std::vector<ArgumentKind> kinds = argument_kinds(entry.action);
     bool good = entry.arguments.size() == kinds.size();
     for (std::size_t i = 0; good && i < kinds.size(); ++i) {
-      good = kinds[i] == ArgumentKind::Location ? world.find_location(entry.arguments[i]) != nullptr
-                                                : world.find_object(entry.arguments[i]) != nullptr;
+      const std::string& name = entry.arguments[i];
+      switch (kinds[i]) {
+        case ArgumentKind::Location: good = world.find_location(name) != nullptr; break;
+        case ArgumentKind::Object: good = world.find_object(name) != nullptr; break;
+        case ArgumentKind::Slot: good = world.find_slot(name) != nullptr; break;
+      }
     }
     if (!good) {
       throw std::invalid_argument(
@@ -211,6 +215,9 @@ struct Simulation::State {
         if (!human_holds(h, *object_index(entry.arguments[0]))) human.doing.reset();
         break;
       case HumanAction::Receive: break;  // stands ready until a robot give completes or the script moves on
+      case HumanAction::Clean:
+      case HumanAction::Glue:
+      case HumanAction::Attach: human.doing.reset(); break;
     }
   }
 
@@ -273,7 +280,10 @@ struct Simulation::State {
       case HumanAction::Idle:
       case HumanAction::Give:
       case HumanAction::Receive:
-      case HumanAction::Leave: break;
+      case HumanAction::Leave:
+      case HumanAction::Clean:
+      case HumanAction::Glue:
+      case HumanAction::Attach: break;
     }
   }
 

@@ -6,7 +6,7 @@
 namespace saphari::world {
 namespace {
 
-constexpr std::array<std::pair<HumanAction, std::string_view>, 7> action_names{{
+constexpr std::array<std::pair<HumanAction, std::string_view>, 10> action_names{{
     {HumanAction::Idle, "idle"},
     {HumanAction::Move, "move"},
     {HumanAction::Take, "take"},
@@ -14,6 +14,9 @@ constexpr std::array<std::pair<HumanAction, std::string_view>, 7> action_names{{
     {HumanAction::Receive, "receive"},
     {HumanAction::Place, "place"},
     {HumanAction::Leave, "leave"},
+    {HumanAction::Clean, "clean"},
+    {HumanAction::Glue, "glue"},
+    {HumanAction::Attach, "attach"},
 }};
 
 template <typename Named>
@@ -57,6 +60,9 @@ std::vector<ArgumentKind> argument_kinds(HumanAction action) {
     case HumanAction::Give:
     case HumanAction::Receive: return {ArgumentKind::Object};
     case HumanAction::Place: return {ArgumentKind::Object, ArgumentKind::Location};
+    case HumanAction::Clean:
+    case HumanAction::Glue: return {ArgumentKind::Slot};
+    case HumanAction::Attach: return {ArgumentKind::Object, ArgumentKind::Slot};
     case HumanAction::Idle:
     case HumanAction::Leave: break;
   }
@@ -66,6 +72,7 @@ std::vector<ArgumentKind> argument_kinds(HumanAction action) {
 const Location* World::find_location(std::string_view name) const { return find_named(locations, name); }
 const Object* World::find_object(std::string_view name) const { return find_named(objects, name); }
 const Human* World::find_human(std::string_view name) const { return find_named(humans, name); }
+const Slot* World::find_slot(std::string_view name) const { return find_named(slots, name); }
 
 std::vector<Rectangle> World::inflated_obstacles() const {
   std::vector<Rectangle> boxes;

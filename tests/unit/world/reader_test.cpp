@@ -89,7 +89,8 @@ TEST(WorldReader, SortsTheScriptByTimeAndDefaultsToTheOnlyHuman) {
 }
 
 TEST(WorldReader, SpellsEveryHumanActionBothWays) {
-  for (std::string_view name : {"idle", "move", "take", "give", "receive", "place", "leave"}) {
+  for (std::string_view name :
+       {"idle", "move", "take", "give", "receive", "place", "leave", "clean", "glue", "attach"}) {
     std::optional<HumanAction> action = parse_human_action(name);
     ASSERT_TRUE(action.has_value()) << name;
     EXPECT_EQ(to_string(*action), name);
@@ -161,9 +162,11 @@ TEST(WorldReader, ReportsAnObjectPlacedTwice) {
 }
 
 TEST(WorldReader, ReportsAnUnknownScriptAction) {
-  EXPECT_EQ(diagnostic_of(minimal + "\n[[human]]\nname = \"human\"\nx = 8\ny = 6\n\n[[script]]\ntime = 1\naction = "
-                                    "\"dance\"\n"),
-            "bad.world.toml:30:10: error: unknown action 'dance' (idle, move, take, give, receive, place or leave)");
+  EXPECT_EQ(
+      diagnostic_of(minimal + "\n[[human]]\nname = \"human\"\nx = 8\ny = 6\n\n[[script]]\ntime = 1\naction = "
+                              "\"dance\"\n"),
+      "bad.world.toml:30:10: error: unknown action 'dance' (idle, move, take, give, receive, place, leave, clean, "
+      "glue or attach)");
 }
 
 TEST(WorldReader, ReportsADuplicateLocation) {
@@ -250,6 +253,80 @@ TEST(WorldReader, ReportsTheWrongNumberOfScriptArguments) {
             "bad.world.toml:42:13: error: 'leave' takes no arguments, not 1");
   EXPECT_EQ(diagnostic_of(with_script("action = \"take\"\n")),
             "bad.world.toml:39:1: error: 'take' takes 1 argument (an object), not 0");
+}
+
+// with_script's world with slot1 at the table and slot2 at (5, 5), and `script` as the entry at 1 s.
+std::string with_slots(const std::string& script) {
+  return with_script(script) +
+         "\n[[slot]]\nname = \"slot1\"\nlocation = \"table\"\n"
+         "\n[[slot]]\nname = \"slot2\"\nx = 5\ny = 5\n";
+}
+
+TEST(WorldReader, ReadsSlotsAtALocationOrAPoint) {
+  World world = read_world(with_slots("action = \"idle\"\n"), "good.world.toml");
+  ASSERT_EQ(world.slots.size(), 2u);
+  EXPECT_EQ(world.slots[0].name, "slot1");
+  EXPECT_EQ(world.slots[0].location, "table");
+  EXPECT_EQ(world.slots[0].position, (Point{1, 6.5}));
+  EXPECT_EQ(world.slots[0].source.line, 43u);
+  EXPECT_FALSE(world.slots[1].location.has_value());
+  EXPECT_EQ(world.slots[1].position, (Point{5, 5}));
+  EXPECT_EQ(world.find_slot("slot2"), &world.slots[1]);
+  EXPECT_EQ(world.find_slot("table"), nullptr);
+}
+
+TEST(WorldReader, ReadsTheWorkActionsWithTheirArguments) {
+  World world = read_world(with_slots("action = \"clean\"\narguments = [\"slot1\"]\n"
+                                      "\n[[script]]\ntime = 2\naction = \"glue\"\narguments = [\"slot1\"]\n"
+                                      "\n[[script]]\ntime = 3\naction = \"attach\"\narguments = [\"red-cube\", "
+                                      "\"slot1\"]\n"),
+                           "good.world.toml");
+  ASSERT_EQ(world.script.size(), 3u);
+  EXPECT_EQ(world.script[0].action, HumanAction::Clean);
+  EXPECT_EQ(world.script[1].action, HumanAction::Glue);
+  EXPECT_EQ(world.script[2].action, HumanAction::Attach);
+  EXPECT_EQ(world.script[2].arguments, (std::vector<std::string>{"red-cube", "slot1"}));
+}
+
+TEST(WorldReader, ReportsAnUnknownSlotInTheScriptAtTheArgument) {
+  EXPECT_EQ(diagnostic_of(with_slots("action = \"clean\"\narguments = [\"slot3\"]\n")),
+            "bad.world.toml:42:14: error: unknown slot 'slot3'");
+  EXPECT_EQ(diagnostic_of(with_slots("action = \"attach\"\narguments = [\"red-cube\", \"table\"]\n")),
+            "bad.world.toml:42:26: error: unknown slot 'table'");
+}
+
+TEST(WorldReader, ReportsTheWrongNumberOfWorkArguments) {
+  EXPECT_EQ(diagnostic_of(with_slots("action = \"glue\"\narguments = [\"slot1\", \"slot2\"]\n")),
+            "bad.world.toml:42:13: error: 'glue' takes 1 argument (a slot), not 2");
+  EXPECT_EQ(diagnostic_of(with_slots("action = \"attach\"\narguments = [\"slot1\"]\n")),
+            "bad.world.toml:42:13: error: 'attach' takes 2 arguments (an object and a slot), not 1");
+}
+
+TEST(WorldReader, ReportsASlotWithBothOrNeitherPlace) {
+  EXPECT_EQ(diagnostic_of(minimal + "\n[[slot]]\nname = \"slot1\"\nlocation = \"table\"\nx = 3\n"),
+            "bad.world.toml:23:1: error: slot 'slot1' needs either 'location' or 'x' and 'y'");
+  EXPECT_EQ(diagnostic_of(minimal + "\n[[slot]]\nname = \"slot1\"\n"),
+            "bad.world.toml:23:1: error: slot 'slot1' needs either 'location' or 'x' and 'y'");
+}
+
+TEST(WorldReader, ReportsASlotAtAnUnknownLocationOrInsideAnObstacle) {
+  EXPECT_EQ(diagnostic_of(minimal + "\n[[slot]]\nname = \"slot1\"\nlocation = \"tabel\"\n"),
+            "bad.world.toml:25:12: error: unknown location 'tabel'");
+  EXPECT_EQ(diagnostic_of(minimal + "\n[[slot]]\nname = \"slot1\"\nx = 2.5\ny = 2\n"),
+            "bad.world.toml:25:5: error: slot 'slot1' at (2.5, 2) lies inside obstacle 'shelf'");
+}
+
+TEST(WorldReader, ReportsASlotNamedLikeAnotherThing) {
+  EXPECT_EQ(diagnostic_of(with_slots("action = \"idle\"\n") + "\n[[slot]]\nname = \"slot1\"\nx = 5\ny = 6\n"),
+            "bad.world.toml:53:8: error: duplicate slot 'slot1'");
+  EXPECT_EQ(diagnostic_of(minimal + "\n[[slot]]\nname = \"table\"\nx = 5\ny = 6\n"),
+            "bad.world.toml:24:8: error: slot 'table' has the name of a location");
+  EXPECT_EQ(diagnostic_of(with_script("action = \"idle\"\n") + "\n[[slot]]\nname = \"red-cube\"\nx = 5\ny = 6\n"),
+            "bad.world.toml:44:8: error: slot 'red-cube' has the name of an object");
+  EXPECT_EQ(diagnostic_of(minimal + "\n[[slot]]\nname = \"robot\"\nx = 5\ny = 6\n"),
+            "bad.world.toml:24:8: error: slot 'robot' has the robot's name");
+  EXPECT_EQ(diagnostic_of(with_script("action = \"idle\"\n") + "\n[[slot]]\nname = \"human\"\nx = 5\ny = 6\n"),
+            "bad.world.toml:44:8: error: slot 'human' has the name of a human");
 }
 
 TEST(WorldReader, ReadsARandomLocationAndAHumansSpeed) {

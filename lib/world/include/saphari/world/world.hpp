@@ -1,6 +1,7 @@
 #pragma once
 /// The scripted 2D world of wm-run: a rectangular map with rectangular obstacles, named locations, coloured objects,
-/// one robot and the humans, the humans' timed script and the dialogue observations.
+/// slots to work on (clean, glue, attach a bracket), one robot and the humans, the humans' timed script and the
+/// dialogue observations.
 ///
 /// A World is read from a `*.world.toml` file; positions drawn at random (`random = true`, for locations and
 /// objects) are filled in later from a seed by place_randomly() (geometry.hpp), which also moves an object that
@@ -34,6 +35,10 @@
 ///     colour = "red"
 ///     location = "table"          # exactly one of: location = NAME | x = .., y = .. | random = true
 ///
+///     [[slot]]                    # any number; where a bracket is fixed (Airbus co-working); slots never move
+///     name = "slot1"              # unique among the slots, objects, locations, the robot and the humans
+///     location = "fuselage"       # exactly one of: location = NAME | x = .., y = ..
+///
 ///     [robot]                     # required
 ///     name = "robot"
 ///     speed = 0.5                 # m/s, > 0
@@ -50,7 +55,7 @@
 ///     [[script]]                  # the humans' timed actions, in any order (kept sorted by time, stably)
 ///     time = 2.0                  # s, >= 0
 ///     human = "human"             # optional when there is exactly one human
-///     action = "move"             # idle | move | take | give | receive | place | leave
+///     action = "move"             # idle | move | take | give | receive | place | leave | clean | glue | attach
 ///     arguments = ["table"]       # strings, as the action needs (below); optional when it needs none
 ///
 ///     [[observation]]             # dialogue observations, in any order (kept sorted by time, stably)
@@ -59,11 +64,13 @@
 ///     confidence = 0.8            # in [0, 1]
 ///
 /// The script's arguments: `idle` and `leave` take none; `move` a location; `take`, `give` and `receive` an
-/// object; `place` an object and a location (simulation.hpp says what each does). The number of arguments and
-/// every name are checked: an unknown location or object is reported at the argument.
+/// object; `place` an object and a location; `clean` and `glue` a slot; `attach` an object (the bracket) and a
+/// slot (simulation.hpp says what each does). The number of arguments and every name are checked: an unknown
+/// location, object or slot is reported at the argument.
 ///
-/// Every position given by the file (locations, fixed objects, the robot, the humans) must lie in the map and
-/// outside every obstacle; a location named by an object must exist. Bad input throws core::InputError located at
+/// Every position given by the file (locations, fixed objects, slots, the robot, the humans) must lie in the map
+/// and outside every obstacle; a location named by an object or a slot must exist. A slot at a random location
+/// takes its position when place_randomly() has run. Bad input throws core::InputError located at
 /// the key or value at fault (`world.toml:12:5: error: ...`), at the table when a key is missing.
 
 #include <optional>
@@ -129,6 +136,17 @@ struct Object {
   core::SourceLocation source;
 };
 
+/// A place where a bracket is fixed: cleaned, then glued, then the bracket attached (simulation.hpp).
+struct Slot {
+  std::string name;
+  /// Where the slot is; a slot at a random location has its position once place_randomly() has run.
+  Point position;
+  /// The location the slot lies at, when the file names one.
+  std::optional<std::string> location;
+  /// Where the slot's table starts in the file (for diagnostics about it).
+  core::SourceLocation source;
+};
+
 struct Robot {
   std::string name = "robot";
   double speed = 0.0;   ///< m/s
@@ -143,7 +161,7 @@ struct Human {
 };
 
 /// What a human does in the script.
-enum class HumanAction { Idle, Move, Take, Give, Receive, Place, Leave };
+enum class HumanAction { Idle, Move, Take, Give, Receive, Place, Leave, Clean, Glue, Attach };
 
 /// The script's spelling of an action (`idle`, `move`, ...).
 std::string_view to_string(HumanAction action);
@@ -151,10 +169,11 @@ std::string_view to_string(HumanAction action);
 std::optional<HumanAction> parse_human_action(std::string_view text);
 
 /// What a script argument names.
-enum class ArgumentKind { Location, Object };
+enum class ArgumentKind { Location, Object, Slot };
 
 /// The arguments an action takes, in order: `move` a location; `take`, `give` and `receive` an object; `place` an
-/// object and a location; `idle` and `leave` none.
+/// object and a location; `clean` and `glue` a slot; `attach` an object (the bracket) and a slot; `idle` and
+/// `leave` none.
 std::vector<ArgumentKind> argument_kinds(HumanAction action);
 
 struct ScriptEntry {
@@ -178,6 +197,7 @@ struct World {
   std::vector<Obstacle> obstacles;
   std::vector<Location> locations;
   std::vector<Object> objects;
+  std::vector<Slot> slots;  ///< in file order
   Robot robot;
   std::vector<Human> humans;
   std::vector<ScriptEntry> script;        ///< sorted by time, stably
@@ -186,6 +206,7 @@ struct World {
   const Location* find_location(std::string_view name) const;
   const Object* find_object(std::string_view name) const;
   const Human* find_human(std::string_view name) const;
+  const Slot* find_slot(std::string_view name) const;
   /// The obstacles' boxes grown by the robot's radius: where the robot's centre may not be.
   std::vector<Rectangle> inflated_obstacles() const;
   /// True when p lies in the map (boundary included) and outside every obstacle (their boundaries are free).
