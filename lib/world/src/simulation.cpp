@@ -17,14 +17,24 @@ namespace {
 // 1.0 a rounding error early or late.
 constexpr double clock_tolerance = 1e-9;
 
-enum class ActionKind { Move, Pick, Place, Give, Receive };
+enum class ActionKind { Move, Pick, Place, Give, Receive, Work };
 
 struct RobotAction {
   ActionKind kind = ActionKind::Move;
   ActionStatus status = ActionStatus::Running;
   std::string failure;
-  std::string object;
+  std::string object;  ///< for work: the item, empty when none
   std::string human;
+  // Work only.
+  WorkKind work = WorkKind::Clean;
+  std::size_t slot = 0;
+  double ends = 0;  ///< the clock when the work is done
+};
+
+struct SlotState {
+  bool cleaned = false;
+  bool glued = false;
+  std::optional<std::size_t> bracket;  ///< the installed bracket's object index
 };
 
 enum class Holder { Nobody, Robot, Human };
@@ -33,6 +43,8 @@ struct ObjectState {
   Point position;  ///< where it lies while nobody holds it
   Holder holder = Holder::Nobody;
   std::size_t human = 0;  ///< the holder's index when a human holds it
+  /// The slot it is installed on, for a bracket attached there: it lies at the slot for good.
+  std::optional<std::size_t> installed_on;
 };
 
 struct HumanState {
@@ -45,7 +57,19 @@ struct HumanState {
   Path walk;
   /// Where the walk leads (a take follows its object when the object moves).
   Point goal;
+  /// For clean, glue and attach: the clock when the work is done, once the human is within reach of the slot.
+  std::optional<double> work_ends;
 };
+
+std::optional<WorkKind> work_kind(HumanAction action) {
+  switch (action) {
+    case HumanAction::Clean: return WorkKind::Clean;
+    case HumanAction::Glue: return WorkKind::Glue;
+    case HumanAction::Attach: return WorkKind::Attach;
+    default: break;
+  }
+  return std::nullopt;
+}
 
 // How far a walking human keeps from the obstacles. A point would slip along a wall's side where the wall
 // touches the map's edge or another obstacle (boundaries are free); a centimetre closes such zero-width gaps.
@@ -87,6 +111,7 @@ struct Simulation::State {
   World walkers;  // the world as the humans walk it: the obstacles grown by human_clearance only
   World points;   // the same with the obstacles not grown, for walks that end on an obstacle's side
   AssessmentSettings settings;
+  WorkDurations durations;
   unsigned motion_iterations = 0;
   std::uint64_t motion_seed = 0;
 
@@ -99,6 +124,8 @@ struct Simulation::State {
   std::vector<ObjectState> objects;  // in the world's order
   std::vector<std::string> held;     // by the robot, in pick order
   std::vector<HumanState> humans;    // in the world's order
+  std::vector<SlotState> slots;      // in the world's order
+  std::optional<ActionId> working;   // the robot's running work
   std::size_t next_entry = 0;        // the first script entry not yet started
   std::vector<RobotAction> actions;  // ActionId n is actions[n - 1]
 
@@ -112,6 +139,7 @@ struct Simulation::State {
   std::optional<std::size_t> object_index(std::string_view name) const { return index_of(world.objects, name); }
   std::optional<std::size_t> human_index(std::string_view name) const { return index_of(world.humans, name); }
   std::optional<std::size_t> location_index(std::string_view name) const { return index_of(world.locations, name); }
+  std::optional<std::size_t> slot_index(std::string_view name) const { return index_of(world.slots, name); }
 
   Point object_position(std::size_t i) const {
     const ObjectState& object = objects[i];
@@ -145,6 +173,64 @@ struct Simulation::State {
     move.reset();
     path = Path{0.0, {robot}};
   }
+
+  // ---- work on the slots ----
+
+  double duration(WorkKind kind) const {
+    switch (kind) {
+      case WorkKind::Clean: return durations.clean;
+      case WorkKind::Glue: return durations.glue;
+      case WorkKind::Attach: break;
+    }
+    return durations.attach;
+  }
+  // Why the slot's state forbids the work, or "" when it allows it: glue needs a cleaned slot, attach a glued
+  // slot without a bracket.
+  std::string slot_refusal(WorkKind kind, std::size_t slot) const {
+    const SlotState& state = slots[slot];
+    const std::string& name = world.slots[slot].name;
+    if (kind == WorkKind::Glue && !state.cleaned) return fmt::format("{} is not cleaned", name);
+    if (kind == WorkKind::Attach && state.bracket) return fmt::format("{} already has a bracket", name);
+    if (kind == WorkKind::Attach && !state.glued) return fmt::format("{} is not glued", name);
+    return {};
+  }
+  // Why the robot cannot do the work now, or "" when it can.
+  std::string robot_refusal(WorkKind kind, std::size_t slot, const std::string& item) const {
+    const Slot& where = world.slots[slot];
+    if (distance(robot, where.position) > settings.reach) return fmt::format("{} is out of reach", where.name);
+    if (!item.empty() && objects[*object_index(item)].holder != Holder::Robot) {
+      return fmt::format("{} does not hold {}", world.robot.name, item);
+    }
+    return slot_refusal(kind, slot);
+  }
+  void apply_work(WorkKind kind, std::size_t slot, std::optional<std::size_t> bracket) {
+    SlotState& state = slots[slot];
+    switch (kind) {
+      case WorkKind::Clean: state.cleaned = true; break;
+      case WorkKind::Glue: state.glued = true; break;
+      case WorkKind::Attach:
+        put_down(*bracket, world.slots[slot].position);
+        objects[*bracket].installed_on = slot;
+        state.bracket = *bracket;
+        break;
+    }
+  }
+  void finish_work(ActionId id) {
+    const RobotAction& action = actions[id - 1];
+    if (time < action.ends - clock_tolerance) return;
+    if (working == id) working.reset();
+    std::string refusal = robot_refusal(action.work, action.slot, action.object);
+    if (!refusal.empty()) {
+      finish(id, ActionStatus::Failed, std::move(refusal));
+      return;
+    }
+    std::optional<std::size_t> item;
+    if (!action.object.empty()) item = object_index(action.object);
+    apply_work(action.work, action.slot, item);
+    finish(id, ActionStatus::Done);
+  }
+  // Nobody holds the object and it is not installed on a slot.
+  bool takeable(std::size_t o) const { return objects[o].holder == Holder::Nobody && !objects[o].installed_on; }
 
   void hand_to_robot(std::size_t o) {
     objects[o].holder = Holder::Robot;
@@ -197,8 +283,8 @@ struct Simulation::State {
       case HumanAction::Move: walk_to(h, location(entry.arguments[0]), events); break;
       case HumanAction::Take: {
         const std::size_t o = *object_index(entry.arguments[0]);
-        if (objects[o].holder != Holder::Nobody) {
-          human.doing.reset();  // the robot or a human has it: nothing to take
+        if (!takeable(o)) {
+          human.doing.reset();  // the robot or a human has it, or it is installed: nothing to take
         } else {
           walk_to(h, object_position(o), events);
         }
@@ -217,7 +303,18 @@ struct Simulation::State {
       case HumanAction::Receive: break;  // stands ready until a robot give completes or the script moves on
       case HumanAction::Clean:
       case HumanAction::Glue:
-      case HumanAction::Attach: human.doing.reset(); break;
+      case HumanAction::Attach: {
+        human.work_ends.reset();
+        const std::size_t slot = *slot_index(entry.arguments.back());
+        const bool holds = entry.action != HumanAction::Attach || human_holds(h, *object_index(entry.arguments[0]));
+        if (!holds || !slot_refusal(*work_kind(entry.action), slot).empty()) {
+          event(events, h, "blocked", human.arguments);
+          human.doing.reset();
+        } else {
+          walk_to(h, world.slots[slot].position, events);
+        }
+        break;
+      }
     }
   }
 
@@ -266,8 +363,8 @@ struct Simulation::State {
         break;
       case HumanAction::Take: {
         const std::size_t o = *object_index(human.arguments[0]);
-        if (objects[o].holder != Holder::Nobody) {
-          human.doing.reset();  // taken by someone else on the way
+        if (!takeable(o)) {
+          human.doing.reset();  // taken by someone else, or installed, on the way
           human.walk = {};
           break;
         }
@@ -277,14 +374,47 @@ struct Simulation::State {
         try_take(h, o, events);
         break;
       }
+      case HumanAction::Clean:
+      case HumanAction::Glue:
+      case HumanAction::Attach: work(h, dt, events); break;
       case HumanAction::Idle:
       case HumanAction::Give:
       case HumanAction::Receive:
-      case HumanAction::Leave:
-      case HumanAction::Clean:
-      case HumanAction::Glue:
-      case HumanAction::Attach: break;
+      case HumanAction::Leave: break;
     }
+  }
+
+  // A human's clean, glue or attach: walks to within reach of the slot, works there for the kind's duration, then
+  // the effect, or `blocked` when the slot or the bracket no longer allows it.
+  void work(std::size_t h, double dt, std::vector<HumanEvent>& events) {
+    HumanState& human = humans[h];
+    const WorkKind kind = *work_kind(*human.doing);
+    const std::size_t slot = *slot_index(human.arguments.back());
+    const Point where = world.slots[slot].position;
+    if (!human.work_ends) {
+      if (distance(human.position, where) > settings.reach) walk(h, dt);
+      if (distance(human.position, where) > settings.reach) {
+        if (arrived(h)) {  // cannot happen for a slot on the map, kept for a World built by hand
+          event(events, h, "blocked", human.arguments);
+          human.doing.reset();
+        }
+        return;
+      }
+      human.walk = {};
+      human.work_ends = time + duration(kind);
+    }
+    if (time < *human.work_ends - clock_tolerance) return;
+    const std::vector<std::string> arguments = human.arguments;
+    human.doing.reset();
+    human.work_ends.reset();
+    std::optional<std::size_t> bracket;
+    if (kind == WorkKind::Attach) bracket = object_index(arguments[0]);
+    if ((bracket && !human_holds(h, *bracket)) || !slot_refusal(kind, slot).empty()) {
+      event(events, h, "blocked", arguments);
+      return;
+    }
+    apply_work(kind, slot, bracket);
+    event(events, h, "worked", arguments);
   }
 
   // ---- hand-overs between the robot and the humans ----
@@ -325,10 +455,28 @@ struct Simulation::State {
   }
 };
 
+std::string_view to_string(WorkKind kind) {
+  switch (kind) {
+    case WorkKind::Clean: return "clean";
+    case WorkKind::Glue: return "glue";
+    case WorkKind::Attach: break;
+  }
+  return "attach";
+}
+
 Simulation::Simulation(World world, std::uint64_t seed, AssessmentSettings settings, unsigned motion_iterations)
+    : Simulation(std::move(world), seed, settings, WorkDurations{}, motion_iterations) {}
+
+Simulation::Simulation(World world, std::uint64_t seed, AssessmentSettings settings, WorkDurations durations,
+                       unsigned motion_iterations)
     : state_(std::make_unique<State>()) {
   check_script(world);
+  if (!(durations.clean >= 0 && durations.glue >= 0 && durations.attach >= 0)) {
+    throw std::invalid_argument(fmt::format("work durations must not be negative (clean {}, glue {}, attach {})",
+                                            durations.clean, durations.glue, durations.attach));
+  }
   State& s = *state_;
+  s.durations = durations;
   s.world = std::move(world);
   s.walkers = s.world;
   s.walkers.robot.radius = human_clearance;
@@ -339,8 +487,9 @@ Simulation::Simulation(World world, std::uint64_t seed, AssessmentSettings setti
   s.motion_seed = core::RandomStreams(seed).stream_seed("world.motion");
   s.robot = s.world.robot.start;
   s.path = Path{0.0, {s.robot}};
-  for (const Object& object : s.world.objects) s.objects.push_back({object.position, Holder::Nobody, 0});
-  for (const Human& human : s.world.humans) s.humans.push_back({human.position, true, std::nullopt, {}, {}, {}});
+  for (const Object& object : s.world.objects) s.objects.push_back({object.position, Holder::Nobody, 0, {}});
+  for (const Human& human : s.world.humans) s.humans.push_back({human.position, true, std::nullopt, {}, {}, {}, {}});
+  s.slots.resize(s.world.slots.size());
 }
 
 Simulation::~Simulation() = default;
@@ -370,6 +519,7 @@ std::vector<HumanEvent> Simulation::step(double dt) {
     const RobotAction& action = s.actions[id - 1];
     if (action.status != ActionStatus::Running) continue;
     if (action.kind == ActionKind::Give || action.kind == ActionKind::Receive) s.hand_over(id, events);
+    if (action.kind == ActionKind::Work) s.finish_work(id);
   }
   return events;
 }
@@ -408,6 +558,10 @@ ActionId Simulation::pick(const std::string& object) {
   if (state.holder == Holder::Human) {
     return s.finish(id, ActionStatus::Failed,
                     fmt::format("{} is held by {}", object, s.world.humans[state.human].name));
+  }
+  if (state.installed_on) {
+    return s.finish(id, ActionStatus::Failed,
+                    fmt::format("{} is installed on {}", object, s.world.slots[*state.installed_on].name));
   }
   if (distance(s.robot, state.position) > s.settings.reach) {
     return s.finish(id, ActionStatus::Failed, fmt::format("{} is out of reach", object));
@@ -464,9 +618,34 @@ ActionId Simulation::receive(const std::string& human, const std::string& object
   return id;
 }
 
+ActionId Simulation::work(WorkKind kind, const std::string& slot, const std::optional<std::string>& item) {
+  State& s = *state_;
+  if (s.working) cancel(*s.working);
+  const ActionId id = s.add(ActionKind::Work, item.value_or(""));
+  RobotAction& action = s.actions[id - 1];
+  action.work = kind;
+  const std::optional<std::size_t> where = s.slot_index(slot);
+  if (!where) return s.finish(id, ActionStatus::Failed, fmt::format("unknown slot '{}'", slot));
+  action.slot = *where;
+  if (item && !s.object_index(*item))
+    return s.finish(id, ActionStatus::Failed, fmt::format("unknown object '{}'", *item));
+  if (!item && kind != WorkKind::Clean) {
+    return s.finish(id, ActionStatus::Failed,
+                    fmt::format("{} on {} needs {}", to_string(kind), slot,
+                                kind == WorkKind::Glue ? "the glue bottle" : "the bracket"));
+  }
+  std::string refusal = s.robot_refusal(kind, *where, action.object);
+  if (!refusal.empty()) return s.finish(id, ActionStatus::Failed, std::move(refusal));
+  action.ends = s.time + s.duration(kind);
+  s.working = id;
+  if (s.duration(kind) == 0) s.finish_work(id);
+  return id;
+}
+
 void Simulation::cancel(ActionId action) {
   State& s = *state_;
   if (s.action(action).status != ActionStatus::Running) return;
+  if (s.working == action) s.working.reset();
   if (s.move == action) {
     s.stop_moving();
   } else {
@@ -523,6 +702,15 @@ std::vector<Fact> Simulation::assess() const {
             s.objects[o].holder == Holder::Nobody && at(s.objects[o].position, location));
     }
   }
+
+  for (std::size_t i = 0; i < world.slots.size(); ++i) {
+    const std::string& name = world.slots[i].name;
+    const SlotState& slot = s.slots[i];
+    truth(name, "cleaned", {}, slot.cleaned);
+    truth(name, "pasted", {}, slot.glued);  // the seed's LTM says pasted for glued
+    truth(name, "installed", {}, slot.bracket.has_value());
+    if (slot.bracket) truth(world.objects[*slot.bracket].name, "installed", {}, true);
+  }
   return facts;
 }
 
@@ -540,6 +728,12 @@ Point Simulation::location_position(const std::string& location) const {
   const std::optional<std::size_t> l = state_->location_index(location);
   if (!l) throw std::out_of_range(fmt::format("unknown location '{}'", location));
   return state_->world.locations[*l].position;
+}
+
+Point Simulation::slot_position(const std::string& slot) const {
+  const std::optional<std::size_t> i = state_->slot_index(slot);
+  if (!i) throw std::out_of_range(fmt::format("unknown slot '{}'", slot));
+  return state_->world.slots[*i].position;
 }
 
 Point Simulation::human_position(const std::string& human) const {

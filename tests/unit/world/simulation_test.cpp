@@ -403,5 +403,256 @@ TEST(Simulation, RefusesANonPositiveStepAndUnknownActions) {
   EXPECT_THROW(sim.object_position("green-cube"), std::out_of_range);
 }
 
+// ---- work on the slots ----
+
+// small_world with the glue bottle and two brackets on the table, slot1 half a metre above the robot and slot2
+// behind the wall.
+World work_world(Point human = {2, 7}) {
+  World world = small_world(human);
+  for (const char* name : {"glue", "bracket1", "bracket2"}) world.objects.push_back(object_at(name, world, "table"));
+  world.slots = {{"slot1", {1, 1.5}, std::nullopt, {}}, {"slot2", {8, 3}, std::nullopt, {}}};
+  return world;
+}
+
+// Runs the work to its end and expects it Done.
+void expect_work_done(Simulation& sim, WorkKind kind, const std::string& slot, std::optional<std::string> item) {
+  ActionId work = sim.work(kind, slot, item);
+  EXPECT_EQ(sim.status(work), ActionStatus::Running) << sim.failure(work);
+  run_while_running(sim, work);
+  EXPECT_EQ(sim.status(work), ActionStatus::Done) << sim.failure(work);
+}
+
+double slot_fact(const Simulation& sim, const std::string& subject, const std::string& property) {
+  return fact_value(sim.assess(), {subject, property, {}, 0}).value_or(-1);
+}
+
+TEST(SimulationWork, RobotCleansGluesAndAttachesABracketWhichStaysAtTheSlot) {
+  Simulation sim(work_world(), 1);
+  ASSERT_EQ(sim.status(sim.pick("glue")), ActionStatus::Done);
+  ASSERT_EQ(sim.status(sim.pick("bracket1")), ActionStatus::Done);
+  expect_work_done(sim, WorkKind::Clean, "slot1", std::nullopt);
+  EXPECT_EQ(slot_fact(sim, "slot1", "cleaned"), 1.0);
+  EXPECT_EQ(slot_fact(sim, "slot1", "pasted"), 0.0);
+  expect_work_done(sim, WorkKind::Glue, "slot1", "glue");
+  EXPECT_EQ(slot_fact(sim, "slot1", "pasted"), 1.0);
+  EXPECT_EQ(slot_fact(sim, "slot1", "installed"), 0.0);
+  EXPECT_EQ(slot_fact(sim, "bracket1", "installed"), -1.0);  // no fact before it is installed
+  expect_work_done(sim, WorkKind::Attach, "slot1", "bracket1");
+  EXPECT_NEAR(sim.time(), 3 + 3 + 4, 1e-9) << "the default durations";
+  EXPECT_EQ(slot_fact(sim, "slot1", "installed"), 1.0);
+  EXPECT_EQ(slot_fact(sim, "bracket1", "installed"), 1.0);
+  EXPECT_EQ(slot_fact(sim, "hand", "bracket1"), 0.0);
+  EXPECT_EQ(sim.held_objects(), std::vector<std::string>{"glue"});
+  EXPECT_EQ(sim.object_position("bracket1"), sim.slot_position("slot1"));
+  // Installed for good: it does not move with the robot and cannot be picked again.
+  ActionId pick = sim.pick("bracket1");
+  EXPECT_EQ(sim.failure(pick), "bracket1 is installed on slot1");
+  run_while_running(sim, sim.move_to({1, 3}));
+  EXPECT_EQ(sim.object_position("bracket1"), (Point{1, 1.5}));
+}
+
+TEST(SimulationWork, WorkIsRunningForItsKindsDuration) {
+  Simulation sim(work_world(), 1, {}, WorkDurations{1, 2, 0.5});
+  sim.pick("glue");
+  sim.pick("bracket1");
+  const std::vector<std::pair<WorkKind, std::optional<std::string>>> works{
+      {WorkKind::Clean, std::nullopt}, {WorkKind::Glue, "glue"}, {WorkKind::Attach, "bracket1"}};
+  const std::vector<int> ticks{10, 20, 5};
+  for (std::size_t i = 0; i < works.size(); ++i) {
+    ActionId work = sim.work(works[i].first, "slot1", works[i].second);
+    for (int t = 1; t < ticks[i]; ++t) {
+      sim.step(tick);
+      ASSERT_EQ(sim.status(work), ActionStatus::Running) << "work " << i << ", tick " << t;
+    }
+    sim.step(tick);
+    EXPECT_EQ(sim.status(work), ActionStatus::Done) << "work " << i << ": " << sim.failure(work);
+  }
+  EXPECT_EQ(slot_fact(sim, "slot1", "installed"), 1.0);
+}
+
+TEST(SimulationWork, ZeroDurationsAreDoneAtOnceAndNegativeOnesRefused) {
+  Simulation sim(work_world(), 1, {}, WorkDurations{0, 0, 0});
+  EXPECT_EQ(sim.status(sim.work(WorkKind::Clean, "slot1", std::nullopt)), ActionStatus::Done);
+  EXPECT_EQ(slot_fact(sim, "slot1", "cleaned"), 1.0);
+  EXPECT_THROW(Simulation(work_world(), 1, {}, WorkDurations{3, -1, 4}), std::invalid_argument);
+}
+
+TEST(SimulationWork, WorkOutOfReachFailsAtOnce) {
+  Simulation sim(work_world(), 1);
+  ActionId work = sim.work(WorkKind::Clean, "slot2", std::nullopt);
+  EXPECT_EQ(sim.status(work), ActionStatus::Failed);
+  EXPECT_EQ(sim.failure(work), "slot2 is out of reach");
+  EXPECT_EQ(sim.failure(sim.work(WorkKind::Clean, "slot3", std::nullopt)), "unknown slot 'slot3'");
+  EXPECT_EQ(sim.failure(sim.work(WorkKind::Glue, "slot1", "glu")), "unknown object 'glu'");
+}
+
+TEST(SimulationWork, GlueAndAttachFailAtOnceWithoutTheirHeldItem) {
+  Simulation sim(work_world(), 1);
+  expect_work_done(sim, WorkKind::Clean, "slot1", std::nullopt);
+  EXPECT_EQ(sim.failure(sim.work(WorkKind::Glue, "slot1", "glue")), "robot1 does not hold glue");
+  EXPECT_EQ(sim.failure(sim.work(WorkKind::Glue, "slot1", std::nullopt)), "glue on slot1 needs the glue bottle");
+  sim.pick("glue");
+  expect_work_done(sim, WorkKind::Glue, "slot1", "glue");
+  EXPECT_EQ(sim.failure(sim.work(WorkKind::Attach, "slot1", "bracket1")), "robot1 does not hold bracket1");
+  EXPECT_EQ(sim.failure(sim.work(WorkKind::Attach, "slot1", std::nullopt)), "attach on slot1 needs the bracket");
+  EXPECT_EQ(slot_fact(sim, "slot1", "installed"), 0.0);
+}
+
+TEST(SimulationWork, GlueBeforeCleanAndAttachBeforeGlueFailAtOnce) {
+  Simulation sim(work_world(), 1);
+  sim.pick("glue");
+  sim.pick("bracket1");
+  ActionId glue = sim.work(WorkKind::Glue, "slot1", "glue");
+  EXPECT_EQ(sim.status(glue), ActionStatus::Failed);
+  EXPECT_EQ(sim.failure(glue), "slot1 is not cleaned");
+  expect_work_done(sim, WorkKind::Clean, "slot1", std::nullopt);
+  ActionId attach = sim.work(WorkKind::Attach, "slot1", "bracket1");
+  EXPECT_EQ(sim.status(attach), ActionStatus::Failed);
+  EXPECT_EQ(sim.failure(attach), "slot1 is not glued");
+  EXPECT_EQ(sim.held_objects(), (std::vector<std::string>{"glue", "bracket1"}));
+}
+
+TEST(SimulationWork, ASecondBracketOnTheSameSlotFailsAtOnce) {
+  Simulation sim(work_world(), 1, {}, WorkDurations{0, 0, 0});
+  for (const char* name : {"glue", "bracket1", "bracket2"}) sim.pick(name);
+  sim.work(WorkKind::Clean, "slot1", std::nullopt);
+  sim.work(WorkKind::Glue, "slot1", "glue");
+  EXPECT_EQ(sim.status(sim.work(WorkKind::Attach, "slot1", "bracket1")), ActionStatus::Done);
+  ActionId second = sim.work(WorkKind::Attach, "slot1", "bracket2");
+  EXPECT_EQ(sim.status(second), ActionStatus::Failed);
+  EXPECT_EQ(sim.failure(second), "slot1 already has a bracket");
+  EXPECT_EQ(sim.held_objects(), (std::vector<std::string>{"glue", "bracket2"}));
+}
+
+TEST(SimulationWork, CancelAndANewWorkStopTheWorkWithoutEffect) {
+  Simulation sim(work_world(), 1);
+  ActionId clean = sim.work(WorkKind::Clean, "slot1", std::nullopt);
+  run_until(sim, 1.0);
+  sim.cancel(clean);
+  EXPECT_EQ(sim.status(clean), ActionStatus::Failed);
+  EXPECT_EQ(sim.failure(clean), "cancelled");
+  run_until(sim, 5.0);
+  EXPECT_EQ(slot_fact(sim, "slot1", "cleaned"), 0.0);
+
+  clean = sim.work(WorkKind::Clean, "slot1", std::nullopt);
+  sim.pick("glue");
+  ActionId glue = sim.work(WorkKind::Glue, "slot1", "glue");
+  EXPECT_EQ(sim.failure(clean), "cancelled");
+  EXPECT_EQ(sim.failure(glue), "slot1 is not cleaned");
+}
+
+TEST(SimulationWork, WorkFailsAtItsEndWhenTheRobotHasDrivenOutOfReach) {
+  Simulation sim(work_world(), 1);
+  ActionId clean = sim.work(WorkKind::Clean, "slot1", std::nullopt);
+  sim.move_to({3, 1});
+  run_while_running(sim, clean);
+  EXPECT_EQ(sim.status(clean), ActionStatus::Failed);
+  EXPECT_EQ(sim.failure(clean), "slot1 is out of reach");
+  EXPECT_EQ(slot_fact(sim, "slot1", "cleaned"), 0.0);
+}
+
+TEST(SimulationWork, HumanCleansGluesAndAttachesByTheScript) {
+  World world = work_world({2, 2});
+  world.script = {entry(0.0, HumanAction::Take, {"bracket1"}), entry(1.0, HumanAction::Clean, {"slot1"}),
+                  entry(6.0, HumanAction::Glue, {"slot1"}), entry(10.0, HumanAction::Attach, {"bracket1", "slot1"})};
+  Simulation sim(world, 1);
+  std::vector<HumanEvent> events = run_until(sim, 20.0);
+  ASSERT_EQ(happenings(events), (std::vector<Happening>{{"take", {"bracket1"}},
+                                                        {"took", {"bracket1"}},
+                                                        {"clean", {"slot1"}},
+                                                        {"worked", {"slot1"}},
+                                                        {"glue", {"slot1"}},
+                                                        {"worked", {"slot1"}},
+                                                        {"attach", {"bracket1", "slot1"}},
+                                                        {"worked", {"bracket1", "slot1"}}}));
+  // The human walks a few centimetres to within reach of slot1 (under 0.5 s), then cleans for 3 s; it stays
+  // within reach for the glue and the attach, which take their durations exactly.
+  EXPECT_GT(events[3].time, 4.0);
+  EXPECT_LT(events[3].time, 4.5);
+  EXPECT_NEAR(events[5].time, 6.0 + 3.0, 1e-9);
+  EXPECT_NEAR(events[7].time, 10.0 + 4.0, 1e-9);
+  EXPECT_LE(distance(sim.human_position("human1"), sim.slot_position("slot1")), 0.6);
+  EXPECT_EQ(slot_fact(sim, "slot1", "installed"), 1.0);
+  EXPECT_EQ(slot_fact(sim, "bracket1", "installed"), 1.0);
+  EXPECT_EQ(slot_fact(sim, "bracket1", "human1"), 0.0);
+  EXPECT_EQ(sim.object_position("bracket1"), (Point{1, 1.5}));
+}
+
+TEST(SimulationWork, HumanIsBlockedWhenTheSlotOrTheBracketDoesNotAllowTheWork) {
+  World world = work_world({2, 2});
+  world.script = {entry(0.0, HumanAction::Glue, {"slot1"}), entry(1.0, HumanAction::Attach, {"bracket1", "slot1"}),
+                  entry(2.0, HumanAction::Clean, {"slot1"}), entry(3.0, HumanAction::Idle)};
+  Simulation sim(world, 1);
+  std::vector<HumanEvent> events = run_until(sim, 10.0);
+  EXPECT_EQ(happenings(events), (std::vector<Happening>{{"glue", {"slot1"}},
+                                                        {"blocked", {"slot1"}},
+                                                        {"attach", {"bracket1", "slot1"}},
+                                                        {"blocked", {"bracket1", "slot1"}},
+                                                        {"clean", {"slot1"}},
+                                                        {"idle", {}}}));
+  EXPECT_EQ(slot_fact(sim, "slot1", "cleaned"), 0.0) << "the idle entry interrupted the cleaning";
+}
+
+TEST(SimulationWork, HumanTakesNoInstalledBracket) {
+  World world = work_world({2, 2});
+  world.script = {entry(1.0, HumanAction::Take, {"bracket1"})};
+  Simulation sim(world, 1, {}, WorkDurations{0, 0, 0});
+  sim.pick("glue");
+  sim.pick("bracket1");
+  sim.work(WorkKind::Clean, "slot1", std::nullopt);
+  sim.work(WorkKind::Glue, "slot1", "glue");
+  sim.work(WorkKind::Attach, "slot1", "bracket1");
+  std::vector<HumanEvent> events = run_until(sim, 3.0);
+  EXPECT_EQ(happenings(events), (std::vector<Happening>{{"take", {"bracket1"}}}));
+  EXPECT_EQ(sim.human_position("human1"), (Point{2, 2}));
+}
+
+TEST(SimulationWork, AssessesTheSlotsAfterTheLocations) {
+  World world = tiny_world();
+  world.slots = {{"s", {1, 1.5}, "spot", {}}};
+  Simulation sim(world, 1, {}, WorkDurations{0, 0, 0});
+  const std::vector<Fact> before = sim.assess();
+  ASSERT_EQ(before.size(), 16u);
+  EXPECT_EQ(std::vector<Fact>(before.end() - 4, before.end()), (std::vector<Fact>{
+                                                                   {"spot", "red-cube", {}, 1},
+                                                                   {"s", "cleaned", {}, 0},
+                                                                   {"s", "pasted", {}, 0},
+                                                                   {"s", "installed", {}, 0},
+                                                               }));
+  sim.pick("red-cube");
+  sim.work(WorkKind::Clean, "s", std::nullopt);
+  sim.work(WorkKind::Glue, "s", "red-cube");
+  sim.work(WorkKind::Attach, "s", "red-cube");
+  EXPECT_EQ(sim.assess(), (std::vector<Fact>{
+                              {"r", "at", {"spot"}, 0},
+                              {"r", "moving", {}, 0},
+                              {"red-cube", "present", {}, 1},
+                              {"red-cube", "at", {"spot"}, 1},
+                              {"red-cube", "near", {}, 1},
+                              {"", "dist", {"r", "red-cube"}, 0.5},
+                              {"hand", "red-cube", {}, 0},
+                              {"red-cube", "h", {}, 0},
+                              {"h", "present", {}, 1},
+                              {"", "dist", {"r", "h"}, 5},
+                              {"h", "near", {}, 0},
+                              {"h", "at", {"spot"}, 0},
+                              {"spot", "red-cube", {}, 1},
+                              {"s", "cleaned", {}, 1},
+                              {"s", "pasted", {}, 1},
+                              {"s", "installed", {}, 1},
+                              {"red-cube", "installed", {}, 1},
+                          }));
+}
+
+TEST(SimulationWork, RefusesAScriptNamingAnUnknownSlot) {
+  World world = work_world();
+  world.script = {entry(1.0, HumanAction::Clean, {"slot3"})};
+  EXPECT_THROW(Simulation(world, 1), std::invalid_argument);
+  world.script = {entry(1.0, HumanAction::Attach, {"slot1", "bracket1"})};
+  EXPECT_THROW(Simulation(world, 1), std::invalid_argument);
+  EXPECT_THROW(Simulation(work_world(), 1).slot_position("slot3"), std::out_of_range);
+  EXPECT_EQ(to_string(WorkKind::Glue), "glue");
+}
+
 }  // namespace
 }  // namespace saphari::world

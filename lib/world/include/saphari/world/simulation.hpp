@@ -3,7 +3,7 @@
 /// virtual clock advanced by the executive (lib/wm), and situation assessment turning it into facts.
 ///
 /// The executive owns the clock: it calls step(dt) once per cycle, starts robot actions (move_to, pick, place,
-/// give, receive) when it dispatches a behaviour, polls their status, and reads assess() to update its
+/// give, receive, work) when it dispatches a behaviour, polls their status, and reads assess() to update its
 /// working-memory variables. Nothing here is random but the motion planner, which draws on the seed's stream
 /// `world.motion` (one plan_path call per move, its seed derived from the seed and the move's number), so the
 /// same world, seed and calls give the same states.
@@ -23,6 +23,15 @@
 /// receive are hand-overs, Running until a later step() finds the human ready for them and the robot's centre
 /// within `reach` of the human's. An object the robot holds moves with it; one a human holds moves with the human.
 ///
+/// Work on the slots (World::slots, the Airbus co-working case): a slot is cleaned, then glued (`pasted`, as the
+/// seed's LTM says), then a bracket is attached, which installs it. work() checks at once and again when the
+/// kind's duration (WorkDurations) has passed that the robot's centre is within `reach` of the slot, that it holds
+/// the item (the glue bottle for glue, the bracket for attach; any held object serves, nothing checks its kind)
+/// and that the slot allows the work: glue needs a cleaned slot, attach a glued slot without a bracket. Cleaning
+/// or gluing again is allowed and changes nothing. An attached bracket leaves the hand and lies at the slot for
+/// good: nobody can pick or take it any more. The robot does one work at a time: a new work() cancels the one in
+/// progress; a move does not, but a robot that drives out of reach or puts its item down meanwhile fails at the end.
+///
 /// The humans' script (World::script). When the clock reaches an entry's time, its human starts the action,
 /// dropping whatever it was doing (a walk stops where it is). Humans walk at their speed along the shortest
 /// path among the obstacles themselves, keeping 1 cm from them (the straight line when it is free).
@@ -36,12 +45,17 @@
 ///   [O, L]).
 /// - `leave`: walks out of the workspace at once (`left`); the human and what it holds are no longer seen, and
 ///   later entries of that human are ignored.
+/// - `clean S`, `glue S`, `attach B S`: walks towards slot S until within `reach` of it (as for take), works there
+///   for the kind's duration, then the effect as for the robot's work (`worked` with the action's arguments);
+///   the human needs no item to glue but must hold the bracket B to attach it. `blocked` at the start, and at the
+///   end instead of `worked`, when the slot does not allow the work or the human does not hold B.
 /// When no walk leads to the goal the action is dropped (`blocked`, with the action's arguments).
 
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "saphari/world/geometry.hpp"
@@ -65,8 +79,21 @@ struct Fact {
 struct AssessmentSettings {
   double at_tolerance = 0.05;  ///< an agent or object is `at` a location within this distance of it
   double near_distance = 0.6;  ///< `X.near`: the robot's centre within this of X
-  double reach = 0.6;          ///< the robot can pick, place, give or receive within this distance
+  double reach = 0.6;          ///< the robot can pick, place, give, receive or work on a slot within this distance
 };
+
+/// How long each work on a slot takes, in seconds (>= 0; 0 is done at once), for the robot and the humans alike.
+struct WorkDurations {
+  double clean = 3;
+  double glue = 3;
+  double attach = 4;
+};
+
+/// The works on a slot, in the order a slot needs them.
+enum class WorkKind { Clean, Glue, Attach };
+
+/// `clean`, `glue`, `attach` (the script's spelling).
+std::string_view to_string(WorkKind kind);
 
 enum class ActionStatus { Running, Done, Failed };
 
@@ -76,9 +103,10 @@ using ActionId = std::uint64_t;
 struct HumanEvent {
   double time = 0;  ///< the entry's time for a started action, else the clock at the end of the step
   std::string human;
-  /// The script action started (`idle`, `move`, `take`, `give`, `receive`, `place`, `leave`, with the entry's
-  /// arguments), or what came of it: `arrived` [L], `took` [O], `placed` [O, L], `gave` [O] (to the robot),
-  /// `received` [O] (from the robot), `left`, `blocked` (the action's arguments).
+  /// The script action started (`idle`, `move`, `take`, `give`, `receive`, `place`, `leave`, `clean`, `glue`,
+  /// `attach`, with the entry's arguments), or what came of it: `arrived` [L], `took` [O], `placed` [O, L], `gave`
+  /// [O] (to the robot), `received` [O] (from the robot), `left`, `worked` (the work's arguments: [S] or [B, S]),
+  /// `blocked` (the action's arguments).
   std::string what;
   std::vector<std::string> arguments;
 };
@@ -89,6 +117,9 @@ class Simulation {
   /// RRTConnect call (motion.hpp). Throws std::invalid_argument for a script that the reader would refuse
   /// (unknown names, wrong arguments) or that is not sorted by time.
   Simulation(World world, std::uint64_t seed, AssessmentSettings settings = {}, unsigned motion_iterations = 20000);
+  /// The same with the durations of the work on slots; throws std::invalid_argument for a negative duration.
+  Simulation(World world, std::uint64_t seed, AssessmentSettings settings, WorkDurations durations,
+             unsigned motion_iterations = 20000);
 
   ~Simulation();
   Simulation(Simulation&&) noexcept;
@@ -97,7 +128,8 @@ class Simulation {
   double time() const;
   /// Advances the clock by dt > 0 (std::invalid_argument otherwise), in this order: the humans start the script
   /// entries that fall due by the new time, the robot moves along its path at its speed, the humans walk and
-  /// act, pending hand-overs complete (in the order of their ids). Returns what the humans did, in that order.
+  /// act (and work), pending hand-overs and the robot's work complete (in the order of their ids). Returns what
+  /// the humans did, in that order.
   std::vector<HumanEvent> step(double dt);
 
   /// Starts driving to `target`; a move in progress is cancelled (Failed, "cancelled"). Done at once when the
@@ -114,6 +146,13 @@ class Simulation {
   /// Waits for a human, within reach, to hand `object` over (script `give`): Done when the robot holds it (at
   /// once when it does already); Failed when the human has left.
   ActionId receive(const std::string& human, const std::string& object);
+  /// Cleans, glues or attaches a bracket on `slot` with `item` (the glue bottle for Glue, the bracket for Attach,
+  /// required for both; optional for Clean, and then held too): Failed at once with the reason ("slot1 is out of
+  /// reach", "robot1 does not hold bracket1", "slot1 is not cleaned", "slot1 is not glued", "slot1 already has a
+  /// bracket", "glue on slot1 needs the glue bottle", unknown names), else Running for the kind's duration and
+  /// then Done with its effect, or Failed when the checks no longer hold then (see the class comment). A work in
+  /// progress is cancelled first.
+  ActionId work(WorkKind kind, const std::string& slot, const std::optional<std::string>& item);
   /// Stops an action in progress: it becomes Failed, "cancelled" (a move stops where the robot is); no effect
   /// on a finished one. Unknown names in an action make it Failed with the reason; an unknown ActionId throws
   /// std::out_of_range here and in status() and failure().
@@ -123,13 +162,15 @@ class Simulation {
   /// reach"); empty unless Failed.
   std::string failure(ActionId action) const;
 
-  /// Every fact, in a fixed order (robot, then objects, then humans, then locations, each in file order; R is
-  /// the robot's name):
+  /// Every fact, in a fixed order (robot, then objects, then humans, then locations, then slots, each in file
+  /// order; R is the robot's name):
   /// - `R.at(L)` for each location L, `R.moving` (a move is running);
   /// - for each object O: `O.present` (not held by a human), `O.at(L)` for each L, `O.near`, `dist(R,O)`,
   ///   `hand.O` (the robot holds it), `O.H` for each human H (H holds it);
   /// - for each human H: `H.present`, `dist(R,H)`, `H.near`, `H.at(L)` for each L;
-  /// - for each location L: `L.O` for each object O (O lies at L, held by nobody).
+  /// - for each location L: `L.O` for each object O (O lies at L, held by nobody);
+  /// - for each slot S: `S.cleaned`, `S.pasted` (glued), `S.installed` (a bracket is attached), then `B.installed`
+  ///   (1) when bracket B is attached to S. An installed bracket is otherwise an object lying at the slot.
   /// `at` is within at_tolerance, `near` the robot's centre within near_distance; distances are straight-line
   /// metres between centres. A human who has left, and an object it holds, cannot be seen: their truths are 0
   /// (but `O.H`: the object left with H) and their `dist` facts are left out. The same state gives the same facts.
@@ -143,6 +184,8 @@ class Simulation {
   /// std::out_of_range for an unknown name.
   Point object_position(const std::string& object) const;
   Point location_position(const std::string& location) const;
+  /// Where a slot is; throws std::out_of_range for an unknown name.
+  Point slot_position(const std::string& slot) const;
   /// Where a human is (where it was when it left, once it has left).
   Point human_position(const std::string& human) const;
   const World& world() const;
