@@ -219,6 +219,17 @@ TEST(RandomPlacement, MovesAnObjectToItsRandomLocation) {
   EXPECT_EQ(world.find_location("start")->position, (Point{1, 1}));
 }
 
+TEST(RandomPlacement, MovesASlotToItsRandomLocationAndDrawsTheSameAsWithoutIt) {
+  World world = world_with_random_spots(10, 8);
+  world.slots = {{"slot1", {}, "base", {}}, {"slot2", {3, 3}, std::nullopt, {}}};
+  World without = world_with_random_spots(10, 8);
+  place_randomly(world, 5);
+  place_randomly(without, 5);
+  EXPECT_EQ(world.find_slot("slot1")->position, world.find_location("base")->position);
+  EXPECT_EQ(world.find_slot("slot2")->position, (Point{3, 3}));
+  EXPECT_EQ(world.find_location("base")->position, without.find_location("base")->position);
+}
+
 TEST(RandomPlacement, DrawsLocationsFromTheirOwnStreamsWhateverTheirOrder) {
   World forward = world_with_random_spots(10, 8);
   World backward = forward;

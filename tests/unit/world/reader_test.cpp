@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "saphari/core/diagnostic.hpp"
@@ -327,6 +330,23 @@ TEST(WorldReader, ReportsASlotNamedLikeAnotherThing) {
             "bad.world.toml:24:8: error: slot 'robot' has the robot's name");
   EXPECT_EQ(diagnostic_of(with_script("action = \"idle\"\n") + "\n[[slot]]\nname = \"human\"\nx = 5\ny = 6\n"),
             "bad.world.toml:44:8: error: slot 'human' has the name of a human");
+}
+
+TEST(WorldReader, ReportsABadSlotInAFileAtItsPath) {
+  const std::filesystem::path path =
+      std::filesystem::temp_directory_path() / ("saphari-world-slot-" + std::to_string(::getpid()) + ".world.toml");
+  {
+    std::ofstream out(path);
+    out << minimal << "\n[[slot]]\nname = \"slot1\"\nlocation = \"table\"\ncolour = \"red\"\n";
+  }
+  std::string diagnostic;
+  try {
+    read_world_file(path.string());
+  } catch (const core::InputError& error) {
+    diagnostic = core::format(error.diagnostic());
+  }
+  std::filesystem::remove(path);
+  EXPECT_EQ(diagnostic, path.string() + ":26:1: error: unknown key 'colour' in [[slot]]");
 }
 
 TEST(WorldReader, ReadsARandomLocationAndAHumansSpeed) {

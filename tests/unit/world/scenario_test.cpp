@@ -112,5 +112,42 @@ TEST(SampleWorld, ReadsAndPlacesItsRandomObjectAndLocation) {
   EXPECT_TRUE(is_reachable_point(world, world.find_location("drop")->position));
 }
 
+TEST(SlotsWorld, TheRobotAndTheHumanEachInstallABracket) {
+  World world = read_world_file(std::string(SAPHARI_SOURCE_DIR) + "/tests/data/world/slots.world.toml");
+  ASSERT_EQ(world.slots.size(), 3u);
+  EXPECT_EQ(world.slots[0].position, world.find_location("wall-left")->position);
+  place_randomly(world, 3);
+  Simulation sim(world, 3);
+  constexpr double tick = 0.1;
+  std::vector<std::string> what;  // what the human did meanwhile
+  auto step = [&] {
+    for (const HumanEvent& event : sim.step(tick)) what.push_back(event.what);
+  };
+  auto run = [&](ActionId action) {
+    for (int i = 0; i < 1000 && sim.status(action) == ActionStatus::Running; ++i) step();
+    return sim.status(action);
+  };
+  ASSERT_EQ(sim.status(sim.pick("glue-bottle")), ActionStatus::Done);
+  ASSERT_EQ(sim.status(sim.pick("bracket1")), ActionStatus::Done);
+  ASSERT_EQ(run(sim.move_to({2.5, 4.6})), ActionStatus::Done);
+  EXPECT_EQ(run(sim.work(WorkKind::Clean, "slot1", std::nullopt)), ActionStatus::Done);
+  EXPECT_EQ(run(sim.work(WorkKind::Glue, "slot1", "glue-bottle")), ActionStatus::Done);
+  EXPECT_EQ(run(sim.work(WorkKind::Attach, "slot1", "bracket1")), ActionStatus::Done);
+  while (sim.time() < 30.0) step();
+  EXPECT_EQ(what, (std::vector<std::string>{"take", "took", "clean", "worked", "glue", "worked", "attach", "worked"}));
+  const std::vector<Fact> facts = sim.assess();
+  auto value = [&](const std::string& subject, const std::string& property) {
+    for (const Fact& fact : facts) {
+      if (fact.subject == subject && fact.property == property && fact.arguments.empty()) return fact.value;
+    }
+    return -1.0;
+  };
+  EXPECT_EQ(value("slot1", "installed"), 1.0);
+  EXPECT_EQ(value("slot2", "installed"), 0.0);
+  EXPECT_EQ(value("slot3", "installed"), 1.0);
+  EXPECT_EQ(value("bracket1", "installed"), 1.0);
+  EXPECT_EQ(value("bracket2", "installed"), 1.0);
+}
+
 }  // namespace
 }  // namespace saphari::world
