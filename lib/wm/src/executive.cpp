@@ -98,10 +98,11 @@ std::optional<double> number_of(const ltm::Term& t) {
 
 struct Resolved {
   const BehaviourSpec* spec = nullptr;
-  std::string agent;     // Robot / Agent role: who does it (the robot unless a human is named)
-  std::string object;    // Object role (or the object of a colour)
-  std::string human;     // Human role
-  std::string location;  // Location role
+  BehaviourKind kind = BehaviourKind::Wait;  // what the robot does: a handover is give or receive
+  std::string agent;                         // Robot / Agent role: who does it (the robot unless a human is named)
+  std::string object;                        // Object role (or the object of a colour)
+  std::string human;                         // Human role
+  std::string location;                      // Location role
   std::string slot;
   std::string colour;
   std::vector<double> numbers;
@@ -112,6 +113,8 @@ struct Resolved {
 std::optional<std::string> resolve_arguments(const BehaviourSpec& spec, const ltm::Term& term,
                                              const world::World& world, Resolved& out) {
   out.spec = &spec;
+  out.kind = spec.kind;
+  std::vector<std::string> agents;
   for (std::size_t i = 0; i < spec.parameters.size(); ++i) {
     const ltm::Term& arg = term.args[i];
     if (arg.kind == ltm::Term::Kind::Variable) {
@@ -125,8 +128,7 @@ std::optional<std::string> resolve_arguments(const BehaviourSpec& spec, const lt
         if (name != world.robot.name && world.find_human(name) == nullptr) {
           return fmt::format("'{}' is neither the robot nor a human of the world", name);
         }
-        out.agent = name;
-        out.robot_does_it = name == world.robot.name;
+        agents.push_back(name);
         break;
       case Role::Human:
         if (world.find_human(name) == nullptr) return fmt::format("'{}' is no human of the world", name);
@@ -152,8 +154,14 @@ std::optional<std::string> resolve_arguments(const BehaviourSpec& spec, const lt
         if (out.object.empty()) return fmt::format("no object of the world is {}", name);
         break;
       }
-      case Role::Slot: out.slot = name; break;
-      case Role::Glue: break;
+      case Role::Slot:
+        if (world.find_slot(name) == nullptr) return fmt::format("'{}' is no slot of the world", name);
+        out.slot = name;
+        break;
+      case Role::Glue:
+        if (world.find_object(name) == nullptr) return fmt::format("'{}' is no object of the world", name);
+        out.object = name;
+        break;
       case Role::Number: {
         std::optional<double> n = number_of(arg);
         if (!n) return fmt::format("argument {} must be a number, not {}", i + 1, arg.to_text());
@@ -161,6 +169,18 @@ std::optional<std::string> resolve_arguments(const BehaviourSpec& spec, const lt
         break;
       }
     }
+  }
+  if (spec.kind == BehaviourKind::Handover) {
+    // handover(Giver, Object, Receiver): the robot gives, receives, or watches two humans.
+    const std::string& robot = world.robot.name;
+    out.robot_does_it = agents[0] == robot || agents[1] == robot;
+    out.kind = agents[0] == robot ? BehaviourKind::Give : BehaviourKind::Receive;
+    out.agent = out.robot_does_it ? robot : agents[0];
+    out.human = agents[0] == robot ? agents[1] : agents[0];
+    if (agents[0] == agents[1]) return fmt::format("'{}' cannot hand an object to itself", agents[0]);
+  } else if (!agents.empty()) {
+    out.agent = agents[0];
+    out.robot_does_it = agents[0] == world.robot.name;
   }
   return std::nullopt;
 }
@@ -229,6 +249,8 @@ struct PlanStep {
   const plan::Action* action = nullptr;
   std::uint32_t node = none;
   bool done = false;
+  bool robot = true;                // in the robot's stream (a plan without streams is all the robot's)
+  std::vector<std::size_t> before;  // the step just before it in each of its agents' streams
 };
 
 struct PlanState {
@@ -242,7 +264,8 @@ struct PlanState {
 // A dispatched behaviour.
 struct Running {
   std::uint32_t instance = none;
-  std::uint64_t node = 0;      // the id of the node it was dispatched for
+  std::uint64_t node = 0;  // the id of the node it was dispatched for
+  std::uint32_t node_index = none;
   world::ActionId action = 0;  // 0: timed or internal
   double ends_at = -1;         // timed actions
   int phase = 0;               // search: the location visited
@@ -327,6 +350,7 @@ class Executive {
         details_(observer != nullptr && observer->wants_details()),
         world_(placed_world(scenario.world, spec.seed)),
         sim_(world_, spec.seed, {parameters.at_tolerance, parameters.near_distance, parameters.reach},
+             {parameters.clean_time, parameters.glue_time, parameters.attach_time},
              static_cast<unsigned>(parameters.motion_iterations)),
         oracle_(world_, parameters.at_tolerance),
         wander_(core::RandomStreams(spec.seed).stream("wm.wander")) {}
@@ -346,6 +370,7 @@ class Executive {
       step_world();
       assess();
       alive_process();
+      observe_others();
       if (cycle_ % supervision_every == 0) decay_plan_bonuses();
       sample_due();
       contend();
@@ -354,7 +379,7 @@ class Executive {
         result_.outcome = "achieved";
         break;
       }
-      bool idle_now = !running_ && contention_.empty() && !has_unexpanded();
+      bool idle_now = !running_ && contention_.empty() && !has_unexpanded() && watched_.empty();
       idle = idle_now ? idle + p_.tick : 0;
       if (idle >= p_.stuck_time) {
         result_.outcome = "stuck";
@@ -476,9 +501,20 @@ class Executive {
       const plan::Plan& plan = state.input->plan;
       for (const plan::Action& a : plan.actions) {
         state.step_of_action[a.id] = state.steps.size();
-        state.steps.push_back({&a, none, false});
+        bool robot =
+            a.actors.empty() || std::find(a.actors.begin(), a.actors.end(), world_.robot.name) != a.actors.end();
+        state.steps.push_back({&a, none, false, robot, {}});
       }
       for (const plan::Decomposition& d : plan.decompositions) state.decomposition_of[d.id] = &d;
+      if (plan.streams.empty()) {
+        for (std::size_t k = 1; k < state.steps.size(); ++k) state.steps[k].before.push_back(k - 1);
+      }
+      for (const plan::Stream& stream : plan.streams) {
+        for (std::size_t k = 1; k < stream.actions.size(); ++k) {
+          state.steps[state.step_of_action.at(stream.actions[k])].before.push_back(
+              state.step_of_action.at(stream.actions[k - 1]));
+        }
+      }
       plans_.push_back(std::move(state));
     }
     for (std::size_t p = 0; p < plans_.size(); ++p) {
@@ -541,8 +577,12 @@ class Executive {
     if (spec != nullptr) {
       emit_node("allocated", n, detail);
       Resolved args;
-      if (std::optional<std::string> why = resolve_arguments(*spec, node.instance, world_, args)) {
+      if (std::optional<std::string> why = resolve_arguments(*spec, nodes_[n].instance, world_, args)) {
         remove(n, "failed: " + *why);
+        return;
+      }
+      if (!args.robot_does_it) {
+        watch(n);
         return;
       }
       bind_instance(n, args);
@@ -567,6 +607,38 @@ class Executive {
     instances_[i].nodes.push_back(n);
     nodes_[n].instance_index = i;
     sample_now(i);
+  }
+
+  // Another agent's action: nothing to run, its goal to observe through situation assessment.
+  void watch(std::uint32_t n) {
+    if (!nodes_[n].goal) {
+      throw core::InputError(core::SourceLocation{},
+                             fmt::format("{} is an action of another agent and has no goal/2 in "
+                                         "the LTM: wm-run cannot observe when it is done",
+                                         nodes_[n].text));
+    }
+    watched_.push_back(n);
+    emit(trace::Supervision{now_, "monitor", fmt::format("{} node {}", nodes_[n].text, nodes_[n].id)});
+  }
+
+  // Supervision watches the other agents' actions every cycle: one observed done is accomplished.
+  void observe_others() {
+    for (std::size_t k = 0; k < watched_.size();) {
+      std::uint32_t n = watched_[k];
+      if (!nodes_[n].alive) {
+        watched_[k] = watched_.back();
+        watched_.pop_back();
+        continue;
+      }
+      if (its_turn(nodes_[n]) && nodes_[n].goal->holds(wmv_)) {
+        emit(trace::Supervision{now_, "observed",
+                                fmt::format("{} node {}{}", nodes_[n].text, nodes_[n].id,
+                                            nodes_[n].step >= 0 ? " " + plan_step_of(n) : "")});
+        accomplish(n);
+        continue;  // accomplish() removed it: the alive check above drops it
+      }
+      ++k;
+    }
   }
 
   bool has_unexpanded() {
@@ -699,11 +771,33 @@ class Executive {
     Node& node = nodes_[n];
     if (!node.alive) return false;
     if (node.release_stamp == cycle_ + 1) return node.release_value;
-    bool value = node.releaser.holds(wmv_) && !(node.goal && node.goal->holds(wmv_)) &&
+    bool value = node.releaser.holds(wmv_) && !(node.goal && node.goal->holds(wmv_)) && links_done(node) &&
                  (node.parent == none || released(node.parent));
     node.release_stamp = cycle_ + 1;
     node.release_value = value;
     return value;
+  }
+
+  // A plan step whose effect holds counts as done only when its agents' earlier steps are: the robot standing at
+  // the table at the start has not yet made the plan's later move back to the table.
+  bool its_turn(const Node& node) const {
+    if (node.step < 0) return true;
+    const PlanState& state = plans_[node.plan];
+    for (std::size_t k : state.steps[node.step].before) {
+      if (!state.steps[k].done) return false;
+    }
+    return true;
+  }
+
+  // A plan step waits for the other agents' steps it is linked to (the plan's cross-stream links, after=).
+  bool links_done(const Node& node) const {
+    if (node.step < 0) return true;
+    const PlanState& state = plans_[node.plan];
+    for (plan::StepId id : state.steps[node.step].action->after) {
+      auto found = state.step_of_action.find(id);
+      if (found != state.step_of_action.end() && !state.steps[found->second].done) return false;
+    }
+    return true;
   }
 
   void remove(std::uint32_t n, const std::string& reason) {
@@ -783,8 +877,8 @@ class Executive {
 
   void advance_plan(std::size_t p) {
     PlanState& state = plans_[p];
-    std::size_t next = 0;
-    while (next < state.steps.size() && state.steps[next].done) ++next;
+    std::size_t next = 0;  // the robot's next step: the humans' steps are watched, not guided
+    while (next < state.steps.size() && (state.steps[next].done || !state.steps[next].robot)) ++next;
     bool changed = next != state.next;
     state.next = next;
     if (changed && p_.plan_order != 1) {
@@ -857,7 +951,7 @@ class Executive {
       std::size_t k = 0;
       while (k < instances_[i].nodes.size()) {
         std::uint32_t n = instances_[i].nodes[k];
-        if (nodes_[n].goal && nodes_[n].goal->holds(wmv_)) {
+        if (nodes_[n].goal && its_turn(nodes_[n]) && nodes_[n].goal->holds(wmv_)) {
           accomplish(n);  // removes n from the instance's nodes
           if (!instances_[i].alive) return;
           continue;
@@ -903,7 +997,7 @@ class Executive {
     const PlanState& state = plans_[node.plan];
     int behind = 0;
     for (std::size_t s = state.next; s < static_cast<std::size_t>(node.step); ++s)
-      behind += state.steps[s].done ? 0 : 1;
+      behind += state.steps[s].done || !state.steps[s].robot ? 0 : 1;
     return std::pow(p_.plan_order, behind);
   }
 
@@ -911,7 +1005,7 @@ class Executive {
     if (inst.args.spec->stimulus.empty()) return std::nullopt;
     world::Point robot = sim_.robot_position();
     std::optional<world::Point> target;
-    switch (inst.args.spec->kind) {
+    switch (inst.args.kind) {
       case BehaviourKind::Give:
       case BehaviourKind::Receive:
         if (!inst.args.human.empty()) target = sim_.human_position(inst.args.human);
@@ -998,7 +1092,7 @@ class Executive {
     if (nodes_[node].step >= 0) judge_decision(i);
     ++result_.dispatches;
     emit(trace::Dispatch{now_, inst.text, nodes_[node].id, plan_step_of(node)});
-    running_ = Running{i, nodes_[node].id, 0, -1, 0};
+    running_ = Running{i, nodes_[node].id, node, 0, -1, 0};
     start(*running_);
     winner_ = none;
     held_ = 0;
@@ -1008,8 +1102,9 @@ class Executive {
     const Instance& inst = instances_[run.instance];
     const Resolved& a = inst.args;
     Clock::time_point started = Clock::now();
-    switch (a.spec->kind) {
-      case BehaviourKind::Go: run.action = sim_.move_to(sim_.location_position(a.location)); break;
+    switch (a.kind) {
+      case BehaviourKind::Go:
+      case BehaviourKind::Look: run.action = sim_.move_to(sim_.location_position(a.location)); break;
       case BehaviourKind::GotoXY: run.action = sim_.move_to({a.numbers[0], a.numbers[1]}); break;
       case BehaviourKind::Reach:
       case BehaviourKind::Follow: run.action = sim_.move_to(sim_.object_position(a.object)); break;
@@ -1018,6 +1113,9 @@ class Executive {
         run.phase = 0;
         if (!world_.locations.empty()) run.action = sim_.move_to(world_.locations[0].position);
         break;
+      case BehaviourKind::Clean:
+      case BehaviourKind::Glue:
+      case BehaviourKind::Attach:
       case BehaviourKind::Pick:
       case BehaviourKind::Place:
       case BehaviourKind::Give:
@@ -1029,11 +1127,9 @@ class Executive {
           act(run);
         }
         break;
-      case BehaviourKind::Clean:
-      case BehaviourKind::Glue:
-      case BehaviourKind::Attach: run.ends_at = now_ + p_.manipulation_time; break;
       case BehaviourKind::Wait: run.ends_at = a.numbers.empty() ? -1 : now_ + a.numbers[0]; break;
-      case BehaviourKind::Avoid: break;
+      case BehaviourKind::Avoid:
+      case BehaviourKind::Handover: break;  // resolved to give or receive
     }
     result_.world_seconds += seconds_since(started);
   }
@@ -1041,9 +1137,12 @@ class Executive {
   // Pick, place, give and receive act within reach of their target: out of it, the robot drives there first.
 
   world::Point reach_target(const Resolved& a) const {
-    switch (a.spec->kind) {
+    switch (a.kind) {
       case BehaviourKind::Pick: return sim_.object_position(a.object);
       case BehaviourKind::Place: return a.location.empty() ? sim_.robot_position() : sim_.location_position(a.location);
+      case BehaviourKind::Clean:
+      case BehaviourKind::Glue:
+      case BehaviourKind::Attach: return world_.find_slot(a.slot)->position;
       default: return sim_.human_position(a.human);
     }
   }
@@ -1055,7 +1154,7 @@ class Executive {
   void act(Running& run) {
     const Resolved& a = instances_[run.instance].args;
     run.approaching = false;
-    switch (a.spec->kind) {
+    switch (a.kind) {
       case BehaviourKind::Pick:
         run.action = sim_.pick(a.object);
         run.ends_at = now_ + p_.manipulation_time;
@@ -1066,6 +1165,9 @@ class Executive {
         break;
       case BehaviourKind::Give: run.action = sim_.give(a.object, a.human); break;
       case BehaviourKind::Receive: run.action = sim_.receive(a.human, a.object); break;
+      case BehaviourKind::Clean: run.action = sim_.work(world::WorkKind::Clean, a.slot, std::nullopt); break;
+      case BehaviourKind::Glue: run.action = sim_.work(world::WorkKind::Glue, a.slot, a.object); break;
+      case BehaviourKind::Attach: run.action = sim_.work(world::WorkKind::Attach, a.slot, a.object); break;
       default: break;
     }
   }
@@ -1099,7 +1201,7 @@ class Executive {
       }
       return;
     }
-    switch (a.spec->kind) {
+    switch (a.kind) {
       case BehaviourKind::Search:
         if (world::distance(sim_.robot_position(), sim_.object_position(a.object)) <= p_.near_distance) {
           if (run.action != 0) sim_.cancel(run.action);
@@ -1124,10 +1226,8 @@ class Executive {
     }
     if (!sim_done) return;
     if (run.ends_at >= 0 && now_ + 1e-9 < run.ends_at) return;
-    switch (a.spec->kind) {
-      case BehaviourKind::Clean: write_variable(variable_name(a.slot, "cleaned"), 1); break;
-      case BehaviourKind::Glue: write_variable(variable_name(a.slot, "pasted"), 1); break;
-      case BehaviourKind::Attach: write_variable(variable_name(a.slot, "installed"), 1); break;
+    switch (a.kind) {
+      case BehaviourKind::Look: write_variable(variable_name(a.location, "searched"), 1); break;
       case BehaviourKind::GotoXY:
         write_variable(ltm::Term::compound(".", {instances_[run.instance].term, ltm::Term::atom("arrived")}).to_text(),
                        1);
@@ -1141,10 +1241,17 @@ class Executive {
   void finish(bool done, const std::string& why) {
     std::uint32_t i = running_->instance;
     std::uint64_t node = running_->node;
+    std::uint32_t node_index = running_->node_index;
     running_.reset();
     Instance& inst = instances_[i];
     emit(trace::Completion{now_, inst.text, node, done ? "done" : "failed", why});
-    std::vector<std::uint32_t> carriers = inst.nodes;  // every node carrying it: the act is done for each
+    // The act is done for the node it was dispatched for and for the other nodes carrying it, but a plan step
+    // that is not this one: a plan that makes the same move twice must make it twice.
+    std::uint32_t dispatched = node_index;
+    std::vector<std::uint32_t> carriers;
+    for (std::uint32_t n : inst.nodes) {
+      if (n == dispatched || nodes_[n].step < 0) carriers.push_back(n);
+    }
     for (std::uint32_t n : carriers) {
       if (!nodes_[n].alive) continue;
       if (done) {
@@ -1244,6 +1351,7 @@ class Executive {
   std::uint64_t next_id_ = 1;
   std::uint32_t root_ = none;
   std::vector<std::uint32_t> unexpanded_;
+  std::vector<std::uint32_t> watched_;  // other agents' actions, observed by their goals
   std::vector<Instance> instances_;
   std::map<std::string, std::uint32_t> instance_of_;
   std::priority_queue<Due, std::vector<Due>, std::greater<>> due_;

@@ -682,6 +682,7 @@ std::vector<Fact> Simulation::assess() const {
     truth(name, "near", {}, seen && distance(s.robot, p) <= settings.near_distance);
     if (seen) facts.push_back({"", "dist", {robot, name}, distance(s.robot, p)});
     truth("hand", name, {}, object.holder == Holder::Robot);
+    truth(name, robot, {}, object.holder == Holder::Robot);  // O.A for every agent A, the robot included
     for (std::size_t h = 0; h < world.humans.size(); ++h) truth(name, world.humans[h].name, {}, s.human_holds(h, o));
   }
 

@@ -203,6 +203,32 @@ TEST(Executive, TakesAnObjectOutOfReachAndHandsItToTheReceivingHuman) {
   EXPECT_GT(result.path, 2.0 + 2.0) << "it drove to the table, then to the human";
 }
 
+TEST(Supervision, FollowsTheAirbusPlanWatchingTheHumanAndWaitingForItsStep) {
+  ScenarioFiles files{{test::source_path("domains/airbus/ltm.pl")},
+                      {test::source_path("tests/golden/plans/airbus-p1-optimal.plan")},
+                      test::source_path("problems/airbus/p1-nominal.world.toml"),
+                      {}};
+  Scenario scenario = load_scenario(files);
+  Parameters p;
+  read_parameters_file(test::source_path("domains/airbus/executive.toml"), p);
+  Recorder r;
+  TrialResult result = run_trial(scenario, p, {0, 1}, &r);
+  EXPECT_EQ(result.outcome, "achieved");
+  // The robot's stream in order (steps 2-9), the human's clean (step 1) observed, not dispatched.
+  std::vector<std::string> steps;
+  for (const trace::Dispatch& d : r.all<trace::Dispatch>())
+    steps.push_back(d.plan_step.substr(d.plan_step.find(':') + 1));
+  EXPECT_EQ(steps, (std::vector<std::string>{"2", "3", "4", "5", "6", "7", "8", "9"}));
+  double observed = -1, glue = -1;
+  for (const trace::Event& e : r.events) {
+    if (const auto* s = std::get_if<trace::Supervision>(&e); s && s->kind == "observed") observed = s->t;
+    if (const auto* d = std::get_if<trace::Dispatch>(&e); d && d->behaviour.rfind("glue(", 0) == 0) glue = d->t;
+  }
+  ASSERT_GT(observed, 0) << "the human's clean is observed through situation assessment";
+  EXPECT_GT(glue, observed) << "glue waits for the human's clean (its link after=0, and its releaser S.cleaned)";
+  EXPECT_NEAR(result.time, 28.3, 0.5) << "the plan's makespan is 28 s";
+}
+
 TEST(LoadScenario, RefusesAPlanActionThatIsNoBehaviourNorPrimitive) {
   ScenarioFiles files = multiple_plans();
   files.plans = {test::source_path("tests/data/wm/unknown-action.plan")};

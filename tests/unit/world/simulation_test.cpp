@@ -360,6 +360,7 @@ TEST(Simulation, AssessesTheFactsOfATinyWorldInTheirFixedOrder) {
                               {"red-cube", "near", {}, 1},
                               {"", "dist", {"r", "red-cube"}, 0.5},
                               {"hand", "red-cube", {}, 0},
+                              {"red-cube", "r", {}, 0},
                               {"red-cube", "h", {}, 0},
                               {"h", "present", {}, 1},
                               {"", "dist", {"r", "h"}, 5},
@@ -378,6 +379,7 @@ TEST(Simulation, AssessesTheFactsOfATinyWorldInTheirFixedOrder) {
                               {"red-cube", "near", {}, 1},
                               {"", "dist", {"r", "red-cube"}, 0},
                               {"hand", "red-cube", {}, 1},
+                              {"red-cube", "r", {}, 1},
                               {"red-cube", "h", {}, 0},
                               {"h", "present", {}, 0},
                               {"h", "near", {}, 0},
@@ -612,7 +614,7 @@ TEST(SimulationWork, AssessesTheSlotsAfterTheLocations) {
   world.slots = {{"s", {1, 1.5}, "spot", {}}};
   Simulation sim(world, 1, {}, WorkDurations{0, 0, 0});
   const std::vector<Fact> before = sim.assess();
-  ASSERT_EQ(before.size(), 16u);
+  ASSERT_EQ(before.size(), 17u);
   EXPECT_EQ(std::vector<Fact>(before.end() - 4, before.end()), (std::vector<Fact>{
                                                                    {"spot", "red-cube", {}, 1},
                                                                    {"s", "cleaned", {}, 0},
@@ -631,6 +633,7 @@ TEST(SimulationWork, AssessesTheSlotsAfterTheLocations) {
                               {"red-cube", "near", {}, 1},
                               {"", "dist", {"r", "red-cube"}, 0.5},
                               {"hand", "red-cube", {}, 0},
+                              {"red-cube", "r", {}, 0},
                               {"red-cube", "h", {}, 0},
                               {"h", "present", {}, 1},
                               {"", "dist", {"r", "h"}, 5},

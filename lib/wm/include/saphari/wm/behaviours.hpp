@@ -14,21 +14,23 @@
 namespace saphari::wm {
 
 enum class BehaviourKind {
-  Go,       ///< drive to a location
-  GotoXY,   ///< drive to a point
-  Avoid,    ///< obstacle avoidance: a reflex that runs beside the others (the paths already avoid obstacles)
-  Wander,   ///< drive to a point drawn at random in free space
-  Search,   ///< visit the locations in turn until the object or colour is near
-  Reach,    ///< drive to the object of a colour
-  Follow,   ///< keep reaching the object of a colour
-  Pick,     ///< take an object within reach into the gripper
-  Place,    ///< put a held object down at a location within reach, or where the robot is
-  Give,     ///< hold an object out to a human until the human takes it
-  Receive,  ///< wait for a human to hand an object over
-  Clean,    ///< clean a slot at the robot's place: writes SLOT.cleaned
-  Glue,     ///< glue a slot: writes SLOT.pasted
-  Attach,   ///< attach a bracket to a slot: writes SLOT.installed
-  Wait,     ///< let time pass
+  Go,        ///< drive to a location
+  GotoXY,    ///< drive to a point
+  Avoid,     ///< obstacle avoidance: a reflex that runs beside the others (the paths already avoid obstacles)
+  Wander,    ///< drive to a point drawn at random in free space
+  Search,    ///< visit the locations in turn until the object or colour is near
+  Reach,     ///< drive to the object of a colour
+  Follow,    ///< keep reaching the object of a colour
+  Pick,      ///< take an object within reach into the gripper
+  Place,     ///< put a held object down at a location within reach, or where the robot is
+  Give,      ///< hold an object out to a human until the human takes it
+  Receive,   ///< wait for a human to hand an object over
+  Clean,     ///< clean a slot at the robot's place: writes SLOT.cleaned
+  Glue,      ///< glue a slot: writes SLOT.pasted
+  Attach,    ///< attach a bracket to a slot: writes SLOT.installed
+  Wait,      ///< let time pass
+  Handover,  ///< a joint action: give when the robot is the giver, receive when it is the receiver
+  Look,      ///< drive to a location and look around it: writes LOCATION.searched
 };
 
 /// What an argument names.

@@ -35,7 +35,10 @@ struct Parameters {
   double near_distance = 0.6;
   double reach = 0.6;
   // Behaviours.
-  double manipulation_time = 1.0;    ///< s that pick, place, clean, glue, attach take
+  double manipulation_time = 1.0;    ///< s that pick and place take
+  double clean_time = 3.0;           ///< s that cleaning a slot takes (the robot's or a human's)
+  double glue_time = 3.0;            ///< s that gluing a slot takes
+  double attach_time = 4.0;          ///< s that attaching a bracket takes
   double motion_iterations = 20000;  ///< RRTConnect's bound per move
   // Runs.
   double time_limit = 600;  ///< s of virtual time before a trial ends "time-limit"

@@ -166,7 +166,7 @@ class Simulation {
   /// order; R is the robot's name):
   /// - `R.at(L)` for each location L, `R.moving` (a move is running);
   /// - for each object O: `O.present` (not held by a human), `O.at(L)` for each L, `O.near`, `dist(R,O)`,
-  ///   `hand.O` (the robot holds it), `O.H` for each human H (H holds it);
+  ///   `hand.O` and `O.R` (the robot R holds it), `O.H` for each human H (H holds it);
   /// - for each human H: `H.present`, `dist(R,H)`, `H.near`, `H.at(L)` for each L;
   /// - for each location L: `L.O` for each object O (O lies at L, held by nobody);
   /// - for each slot S: `S.cleaned`, `S.pasted` (glued), `S.installed` (a bracket is attached), then `B.installed`

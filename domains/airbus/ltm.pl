@@ -1,0 +1,93 @@
+% The long-term memory of the Airbus co-working case (SAPHARI D7.5.2 section 6), for wm-run. Read in
+% SWI-Prolog's traditional mode with the two operators below (DESIGN section 4).
+%
+% The schemata mirror the methods of domain.hddl, in its order (a task's methods are its alternatives): the
+% plan that hatp-plan writes chooses the method, and wm-run matches the plan's subtasks to these sub-schemata,
+% which bring their emphasis and releasers. The releasers and goals name working-memory variables that
+% situation assessment writes: A.at(L) (agent A is at location L), O.at(L) (object O lies at L), O.A (agent A
+% holds O), S.cleaned, S.pasted, S.installed (the state of slot S), L.searched (someone looked around L).
+
+:- op(500, xfy, '.').
+:- op(600, fx, '-').
+
+schema('install-bracket'(_B,_S),[]).
+schema('install-bracket'(B,S),[
+    ['clean-slot'(S),1,["TRUE"]],
+    ['glue-slot'(S),1,["TRUE"]],
+    ['fix-bracket'(B,S),1,["TRUE"]]]).
+
+schema('clean-slot'(_S),[]).
+schema('clean-slot'(S),[
+    ['go-to'(A,L),1,["TRUE"]],
+    [clean(A,S,L),1,[A.at(L)]]]).
+
+schema('glue-slot'(_S),[]).
+schema('glue-slot'(S),[
+    [get(A,G),1,["TRUE"]],
+    ['go-to'(A,L),1,["TRUE"]],
+    [glue(A,S,G,L),1,[A.at(L), G.A, S.cleaned]]]).
+
+schema('fix-bracket'(B,S),[
+    [get(A,B),1,["TRUE"]],
+    ['go-to'(A,L),1,["TRUE"]],
+    [attach(A,B,S,L),1,[A.at(L), B.A, S.pasted]]]).
+
+schema(get(A,Obj),[
+    [fetch(A,Obj),1,["TRUE"]]]).
+schema(get(A,Obj),[
+    [fetch(_Other,Obj),1,["TRUE"]],
+    [bring(Obj,A),1,["TRUE"]]]).
+
+schema(fetch(_A,_Obj),[]).
+schema(fetch(A,Obj),[
+    ['free-hand'(A),1,["TRUE"]],
+    ['go-to'(A,L),1,["TRUE"]],
+    [take(A,Obj,L),1,[A.at(L), Obj.at(L)]]]).
+schema(fetch(A,Obj),[
+    [search(A,Obj),1,["TRUE"]],
+    [fetch(A,Obj),1,["TRUE"]]]).
+
+% Bringing an object to someone: hand it over, or put it down where they are and let them take it.
+schema(bring(Obj,To),[
+    ['free-hand'(To),1,["TRUE"]],
+    ['go-to'(From,L),1,["TRUE"]],
+    [handover(From,Obj,To),1,[Obj.From]]]).
+schema(bring(Obj,To),[
+    ['go-to'(From,L),1,["TRUE"]],
+    [place(From,Obj,L),1,[From.at(L), Obj.From]],
+    ['free-hand'(To),1,["TRUE"]],
+    [take(To,Obj,L),1,[L.Obj]]]).
+
+schema(search(_A,_Obj),[]).
+schema(search(A,Obj),[
+    ['go-to'(A,L),1,["TRUE"]],
+    [look(A,L),1,[A.at(L)]],
+    [search(A,Obj),1,["TRUE"]]]).
+
+schema('free-hand'(_A),[]).
+schema('free-hand'(A),[
+    [place(A,I,L),1,[A.at(L), I.A]]]).
+
+schema('go-to'(_A,_L),[]).
+schema('go-to'(A,L),[
+    [move(A,_From,L),1,["TRUE"]]]).
+
+primitive(move(_,_,_)).
+primitive(take(_,_,_)).
+primitive(place(_,_,_)).
+primitive(handover(_,_,_)).
+primitive(look(_,_)).
+primitive(clean(_,_,_)).
+primitive(glue(_,_,_,_)).
+primitive(attach(_,_,_,_)).
+
+% What each action achieves, which is how the supervisor observes another agent's action.
+goal(move(A,_From,L),[A.at(L)]).
+goal(take(A,I,_L),[I.A]).
+goal(place(_A,I,L),[L.I]).
+goal(handover(_A,I,To),[I.To]).
+goal(look(_A,L),[L.searched]).
+goal(clean(_A,S,_L),[S.cleaned]).
+goal(glue(_A,S,_G,_L),[S.pasted]).
+goal(attach(_A,B,S,_L),[S.installed, B.installed]).
+goal(bring(Obj,To),[Obj.To]).
