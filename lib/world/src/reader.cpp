@@ -7,6 +7,7 @@
 #include <fstream>
 #include <initializer_list>
 #include <sstream>
+#include <stdexcept>
 
 #include "saphari/world/world.hpp"
 
@@ -335,7 +336,7 @@ class WorldReader {
   }
 
   void read_script(const toml::table& t) {
-    TableReader table(file_, t, "[[script]]", {"time", "human", "action", "arguments"});
+    TableReader table(file_, t, "[[script]]", {"time", "human", "action", "arguments", "when"});
     ScriptEntry entry;
     entry.time = table.number("time");
     if (entry.time < 0) table.fail("time", "a script entry's time must not be negative");
@@ -361,7 +362,22 @@ class WorldReader {
     std::vector<core::SourceLocation> places;
     entry.arguments = table.strings("arguments", &places);
     check_arguments(table, entry, places);
+    std::vector<core::SourceLocation> condition_places;
+    entry.when = table.strings("when", &condition_places);
+    for (std::size_t i = 0; i < entry.when.size(); ++i) check_condition(entry.when[i], condition_places[i]);
     world_.script.push_back(std::move(entry));
+  }
+
+  void check_condition(const std::string& text, const core::SourceLocation& place) const {
+    Condition condition;
+    try {
+      condition = parse_condition(text);
+    } catch (const std::invalid_argument& error) {
+      throw core::InputError(place, error.what());
+    }
+    if (std::optional<std::string> name = unknown_name(world_, condition)) {
+      throw core::InputError(place, fmt::format("unknown name '{}' in condition '{}'", *name, text));
+    }
   }
 
   void check_arguments(const TableReader& table, const ScriptEntry& entry,

@@ -39,6 +39,10 @@ struct SlotState {
 
 enum class Holder { Nobody, Robot, Human };
 
+// A script entry not yet due (or due this step), due earlier but waiting (for its conditions or an earlier entry
+// of its human), or started.
+enum class EntryState : char { Pending, Waiting, Started };
+
 struct ObjectState {
   Point position;  ///< where it lies while nobody holds it
   Holder holder = Holder::Nobody;
@@ -71,6 +75,19 @@ std::optional<WorkKind> work_kind(HumanAction action) {
   return std::nullopt;
 }
 
+// True when the fact the condition names has a value other than 0 (a missing fact is false), or, negated, not.
+bool holds(const Condition& condition, const std::vector<Fact>& facts) {
+  bool value = false;
+  for (const Fact& fact : facts) {
+    if (fact.property == condition.property && fact.subject == condition.subject &&
+        fact.arguments == condition.arguments) {
+      value = fact.value != 0;
+      break;
+    }
+  }
+  return value != condition.negated;
+}
+
 // How far a walking human keeps from the obstacles. A point would slip along a wall's side where the wall
 // touches the map's edge or another obstacle (boundaries are free); a centimetre closes such zero-width gaps.
 constexpr double human_clearance = 0.01;
@@ -96,6 +113,15 @@ void check_script(const World& world) {
     if (!good) {
       throw std::invalid_argument(
           fmt::format("script entry at {} s: bad arguments for '{}'", entry.time, to_string(entry.action)));
+    }
+    for (const std::string& text : entry.when) {
+      try {
+        if (std::optional<std::string> name = unknown_name(world, parse_condition(text))) {
+          throw std::invalid_argument(fmt::format("unknown name '{}' in condition '{}'", *name, text));
+        }
+      } catch (const std::invalid_argument& error) {
+        throw std::invalid_argument(fmt::format("script entry at {} s: {}", entry.time, error.what()));
+      }
     }
   }
   if (!std::is_sorted(world.script.begin(), world.script.end(),
@@ -127,6 +153,12 @@ struct Simulation::State {
   std::vector<SlotState> slots;      // in the world's order
   std::optional<ActionId> working;   // the robot's running work
   std::size_t next_entry = 0;        // the first script entry not yet started
+  // Per script entry: its human's index, its parsed `when`, how far it is (entries after next_entry may have
+  // started while an earlier one of another human waits for its conditions).
+  std::vector<std::size_t> entry_humans;
+  std::vector<std::vector<Condition>> conditions;
+  std::vector<EntryState> entries;
+  std::vector<bool> held_back;       // per human, in step(): an earlier entry of the human is waiting
   std::vector<RobotAction> actions;  // ActionId n is actions[n - 1]
 
   template <typename Named>
@@ -265,11 +297,12 @@ struct Simulation::State {
     return true;
   }
 
-  void start(const ScriptEntry& entry, std::vector<HumanEvent>& events) {
+  // Starts the entry; its event bears the clock `at`.
+  void start(const ScriptEntry& entry, double at, std::vector<HumanEvent>& events) {
     const std::size_t h = *human_index(entry.human);  // the reader checked the names
     HumanState& human = humans[h];
     if (!human.present) return;  // who has left does nothing more
-    event(events, h, std::string(to_string(entry.action)), entry.arguments, entry.time);
+    event(events, h, std::string(to_string(entry.action)), entry.arguments, at);
     human.doing = entry.action;
     human.arguments = entry.arguments;
     human.walk = {};
@@ -490,6 +523,14 @@ Simulation::Simulation(World world, std::uint64_t seed, AssessmentSettings setti
   for (const Object& object : s.world.objects) s.objects.push_back({object.position, Holder::Nobody, 0, {}});
   for (const Human& human : s.world.humans) s.humans.push_back({human.position, true, std::nullopt, {}, {}, {}, {}});
   s.slots.resize(s.world.slots.size());
+  for (const ScriptEntry& entry : s.world.script) {
+    s.entry_humans.push_back(*s.human_index(entry.human));
+    std::vector<Condition> conditions;
+    for (const std::string& text : entry.when) conditions.push_back(parse_condition(text));
+    s.conditions.push_back(std::move(conditions));
+  }
+  s.entries.assign(s.world.script.size(), EntryState::Pending);
+  s.held_back.assign(s.world.humans.size(), false);
 }
 
 Simulation::~Simulation() = default;
@@ -503,9 +544,7 @@ std::vector<HumanEvent> Simulation::step(double dt) {
   State& s = *state_;
   std::vector<HumanEvent> events;
   s.time += dt;
-  while (s.next_entry < s.world.script.size() && s.world.script[s.next_entry].time <= s.time + clock_tolerance) {
-    s.start(s.world.script[s.next_entry++], events);
-  }
+  start_script_entries(events);
   if (s.move) {
     s.driven += advance(s.path, s.world.robot.speed * dt);
     s.robot = s.path.waypoints.front();
@@ -522,6 +561,44 @@ std::vector<HumanEvent> Simulation::step(double dt) {
     if (action.kind == ActionKind::Work) s.finish_work(id);
   }
   return events;
+}
+
+void Simulation::start_script_entries(std::vector<HumanEvent>& events) {
+  State& s = *state_;
+  const std::vector<ScriptEntry>& script = s.world.script;
+  auto due = [&](std::size_t i) { return i < script.size() && script[i].time <= s.time + clock_tolerance; };
+  // The facts are those of the state the last step left, computed only when a due entry has conditions: a
+  // script without `when` costs nothing here.
+  std::optional<std::vector<Fact>> facts;
+  for (std::size_t i = s.next_entry; due(i); ++i) {
+    if (s.entries[i] != EntryState::Started && !s.conditions[i].empty()) {
+      facts = assess();
+      break;
+    }
+  }
+  if (facts) std::fill(s.held_back.begin(), s.held_back.end(), false);
+  for (std::size_t i = s.next_entry; due(i); ++i) {
+    if (s.entries[i] == EntryState::Started) continue;
+    const std::size_t h = s.entry_humans[i];
+    if (facts) {
+      if (s.held_back[h]) {
+        s.entries[i] = EntryState::Waiting;
+        continue;
+      }
+      const bool ready = !s.humans[h].present || std::all_of(s.conditions[i].begin(), s.conditions[i].end(),
+                                                             [&](const Condition& c) { return holds(c, *facts); });
+      if (!ready) {
+        s.held_back[h] = true;
+        s.entries[i] = EntryState::Waiting;
+        continue;
+      }
+    }
+    // An entry that could not start in the step its time came starts now, at the step's end.
+    const bool late = s.entries[i] == EntryState::Waiting;
+    s.entries[i] = EntryState::Started;
+    s.start(script[i], late ? s.time : script[i].time, events);
+  }
+  while (s.next_entry < script.size() && s.entries[s.next_entry] == EntryState::Started) ++s.next_entry;
 }
 
 ActionId Simulation::move_to(Point target) {

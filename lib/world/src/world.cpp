@@ -1,7 +1,12 @@
 #include "saphari/world/world.hpp"
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
+#include <stdexcept>
 
 namespace saphari::world {
 namespace {
@@ -27,7 +32,96 @@ const Named* find_named(const std::vector<Named>& items, std::string_view name) 
   return nullptr;
 }
 
+// The words of Simulation::assess() that are not names of the world's things.
+constexpr std::array<std::string_view, 9> fact_words{"at",   "moving",  "present", "near",     "dist",
+                                                     "hand", "cleaned", "pasted",  "installed"};
+
+bool is_space(char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; }
+
+// Reads the condition syntax of world.hpp by hand: the grammar is four characters and names, no regex needed.
+class ConditionScanner {
+ public:
+  explicit ConditionScanner(std::string_view text) : text_(text) {}
+
+  Condition read() {
+    Condition condition;
+    if (!at_end() && text_[pos_] == '-') {
+      condition.negated = true;
+      ++pos_;
+    }
+    if (at_end()) fail("no fact");
+    std::string first = name();
+    if (!at_end() && text_[pos_] == '.') {
+      ++pos_;
+      condition.subject = std::move(first);
+      condition.property = name();
+    } else {
+      condition.property = std::move(first);
+    }
+    if (!at_end() && text_[pos_] == '(') {
+      ++pos_;
+      while (true) {
+        condition.arguments.push_back(name());
+        if (at_end()) fail("missing ')'");
+        const char c = text_[pos_++];
+        if (c == ')') break;
+        if (c != ',') unexpected(c);
+      }
+    }
+    if (!at_end()) unexpected(text_[pos_]);
+    return condition;
+  }
+
+ private:
+  bool at_end() const { return pos_ == text_.size(); }
+  static bool ends_name(char c) { return c == '.' || c == '(' || c == ')' || c == ',' || is_space(c); }
+
+  std::string name() {
+    const std::size_t start = pos_;
+    while (!at_end() && !ends_name(text_[pos_])) ++pos_;
+    if (pos_ == start) {
+      if (at_end()) fail("a name is missing at the end");
+      if (is_space(text_[pos_])) unexpected(text_[pos_]);
+      fail(fmt::format("a name is missing before '{}'", text_[pos_]));
+    }
+    return std::string(text_.substr(start, pos_ - start));
+  }
+  [[noreturn]] void unexpected(char c) const {
+    fail(is_space(c) ? std::string("unexpected white space") : fmt::format("unexpected '{}'", c));
+  }
+  [[noreturn]] void fail(const std::string& reason) const {
+    throw std::invalid_argument(fmt::format("malformed condition '{}': {}", text_, reason));
+  }
+
+  std::string_view text_;
+  std::size_t pos_ = 0;
+};
+
 }  // namespace
+
+Condition parse_condition(std::string_view text) { return ConditionScanner(text).read(); }
+
+std::string to_string(const Condition& condition) {
+  std::string text = condition.negated ? "-" : "";
+  if (!condition.subject.empty()) text += condition.subject + ".";
+  text += condition.property;
+  if (!condition.arguments.empty()) text += fmt::format("({})", fmt::join(condition.arguments, ","));
+  return text;
+}
+
+std::optional<std::string> unknown_name(const World& world, const Condition& condition) {
+  auto known = [&](const std::string& name) {
+    return std::find(fact_words.begin(), fact_words.end(), name) != fact_words.end() || name == world.robot.name ||
+           world.find_object(name) != nullptr || world.find_location(name) != nullptr ||
+           world.find_slot(name) != nullptr || world.find_human(name) != nullptr;
+  };
+  if (!condition.subject.empty() && !known(condition.subject)) return condition.subject;
+  if (!known(condition.property)) return condition.property;
+  for (const std::string& argument : condition.arguments) {
+    if (!known(argument)) return argument;
+  }
+  return std::nullopt;
+}
 
 double distance(Point a, Point b) { return std::hypot(a.x - b.x, a.y - b.y); }
 

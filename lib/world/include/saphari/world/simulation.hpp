@@ -33,8 +33,13 @@
 /// progress; a move does not, but a robot that drives out of reach or puts its item down meanwhile fails at the end.
 ///
 /// The humans' script (World::script). When the clock reaches an entry's time, its human starts the action,
-/// dropping whatever it was doing (a walk stops where it is). Humans walk at their speed along the shortest
-/// path among the obstacles themselves, keeping 1 cm from them (the straight line when it is free).
+/// dropping whatever it was doing (a walk stops where it is). An entry with conditions (`when`, world.hpp) starts
+/// at the first step at which its time has come and every condition holds in the facts of assess() as the
+/// previous step left them (computed once per step, and only when a due entry has conditions); until then it
+/// holds back the later entries of its human, not those of the others. Entries that start in the same step start
+/// in script order, so one that waited may be replaced at once by a later entry of its human that is due too. Humans
+/// walk at their speed along the shortest path among the obstacles themselves, keeping 1 cm from them (the straight
+/// line when it is free).
 /// - `idle`: stands still.
 /// - `move L`: walks to location L; `arrived` [L] there.
 /// - `take O`: walks towards O and takes it once within `reach` (`took` [O]); nothing when the robot or a
@@ -101,7 +106,9 @@ using ActionId = std::uint64_t;
 
 /// What the humans did by themselves during the last step() (for the trace).
 struct HumanEvent {
-  double time = 0;  ///< the entry's time for a started action, else the clock at the end of the step
+  /// The entry's time for a started action (the clock at the end of the step for an entry that could not start
+  /// in the step its time came, having waited for conditions), else the clock at the end of the step.
+  double time = 0;
   std::string human;
   /// The script action started (`idle`, `move`, `take`, `give`, `receive`, `place`, `leave`, `clean`, `glue`,
   /// `attach`, with the entry's arguments), or what came of it: `arrived` [L], `took` [O], `placed` [O, L], `gave`
@@ -115,7 +122,7 @@ class Simulation {
  public:
   /// Copies the world (its random positions must be placed already). `motion_iterations` bounds each
   /// RRTConnect call (motion.hpp). Throws std::invalid_argument for a script that the reader would refuse
-  /// (unknown names, wrong arguments) or that is not sorted by time.
+  /// (unknown names, wrong arguments, malformed conditions) or that is not sorted by time.
   Simulation(World world, std::uint64_t seed, AssessmentSettings settings = {}, unsigned motion_iterations = 20000);
   /// The same with the durations of the work on slots; throws std::invalid_argument for a negative duration.
   Simulation(World world, std::uint64_t seed, AssessmentSettings settings, WorkDurations durations,
@@ -127,9 +134,9 @@ class Simulation {
 
   double time() const;
   /// Advances the clock by dt > 0 (std::invalid_argument otherwise), in this order: the humans start the script
-  /// entries that fall due by the new time, the robot moves along its path at its speed, the humans walk and
-  /// act (and work), pending hand-overs and the robot's work complete (in the order of their ids). Returns what
-  /// the humans did, in that order.
+  /// entries that fall due by the new time and whose conditions hold (see the class comment), the robot moves along its
+  /// path at its speed, the humans walk and act (and work), pending hand-overs and the robot's work complete (in the
+  /// order of their ids). Returns what the humans did, in that order.
   std::vector<HumanEvent> step(double dt);
 
   /// Starts driving to `target`; a move in progress is cancelled (Failed, "cancelled"). Done at once when the
@@ -192,6 +199,8 @@ class Simulation {
 
  private:
   struct State;
+  // Starts the script entries whose time has come and whose conditions hold (step()'s first part).
+  void start_script_entries(std::vector<HumanEvent>& events);
   std::unique_ptr<State> state_;
 };
 

@@ -57,6 +57,7 @@
 ///     human = "human"             # optional when there is exactly one human
 ///     action = "move"             # idle | move | take | give | receive | place | leave | clean | glue | attach
 ///     arguments = ["table"]       # strings, as the action needs (below); optional when it needs none
+///     when = ["human1.near"]      # optional: facts that must hold for the entry to start (below)
 ///
 ///     [[observation]]             # dialogue observations, in any order (kept sorted by time, stably)
 ///     time = 1.0                  # s, >= 0
@@ -67,6 +68,19 @@
 /// object; `place` an object and a location; `clean` and `glue` a slot; `attach` an object (the bracket) and a
 /// slot (simulation.hpp says what each does). The number of arguments and every name are checked: an unknown
 /// location, object or slot is reported at the argument.
+///
+/// The script's reactions. Each string of `when` is a fact as Simulation::assess() gives it, spelled as lib/wm
+/// names it: `subject.property`, `subject.property(arg1,arg2)`, or `property(arg1,arg2)` for an empty subject
+/// ("glue-bottle.human1", "slot1.pasted", "robot1.at(work1)", "dist(robot1,human1)"), optionally negated by a
+/// leading `-` ("-robot1.moving"). A name is a non-empty run of characters other than `.`, `(`, `)`, `,` and white
+/// space; there is no white space anywhere. Every name must be an object, location, slot, human, the robot or a word
+/// of assess() (`at`, `moving`, `present`, `near`, `dist`, `hand`, `cleaned`, `pasted`, `installed`); a malformed
+/// string or an unknown name is reported at the string. An entry starts at the first step at which its time has
+/// come and every condition holds in the facts (a fact holds when its value is not 0; a fact that assess() does
+/// not give is false, its negation true). The entries of one human keep their order: a later entry of that human
+/// never starts before an earlier one has started, so an entry waiting for its conditions holds back that human's
+/// later entries (which then start, in order, in the step it starts, when their time has come: an entry without
+/// `when` still replaces what the human does). The humans do not wait for each other.
 ///
 /// Every position given by the file (locations, fixed objects, slots, the robot, the humans) must lie in the map
 /// and outside every obstacle; a location named by an object or a slot must exist. A slot at a random location
@@ -160,6 +174,8 @@ struct Human {
   double speed = 1.0;  ///< m/s, walking
 };
 
+struct World;
+
 /// What a human does in the script.
 enum class HumanAction { Idle, Move, Take, Give, Receive, Place, Leave, Clean, Glue, Attach };
 
@@ -181,7 +197,31 @@ struct ScriptEntry {
   std::string human;
   HumanAction action = HumanAction::Idle;
   std::vector<std::string> arguments;
+  /// The conditions for the entry to start, as the file spells them (parse_condition() reads each); all must hold.
+  std::vector<std::string> when;
 };
+
+/// One condition of a script entry's `when`: a fact of Simulation::assess() (same subject, property and
+/// arguments) whose value is not 0, or is 0 or missing when negated.
+struct Condition {
+  bool negated = false;
+  std::string subject;  ///< empty for facts such as `dist(robot1,human1)`
+  std::string property;
+  std::vector<std::string> arguments;
+  friend bool operator==(const Condition&, const Condition&) = default;
+};
+
+/// Reads a condition spelled `[-][subject.]property[(arg1,arg2,...)]` (see the file's schema above). Throws
+/// std::invalid_argument for bad syntax, its message "malformed condition 'TEXT': REASON".
+Condition parse_condition(std::string_view text);
+
+/// The condition spelled as parse_condition() reads it.
+std::string to_string(const Condition& condition);
+
+/// The first name of `condition` (subject, property, then arguments) that is neither an object, location, slot or
+/// human of `world`, nor its robot, nor a word of assess() (`at`, `moving`, `present`, `near`, `dist`, `hand`,
+/// `cleaned`, `pasted`, `installed`); nullopt when every name is known.
+std::optional<std::string> unknown_name(const World& world, const Condition& condition);
 
 /// An interpreted dialogue observation (speech intent, gesture) with the recogniser's confidence.
 struct Observation {
