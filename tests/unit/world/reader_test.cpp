@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 #include <string>
 
 #include "saphari/core/diagnostic.hpp"
@@ -347,6 +348,94 @@ TEST(WorldReader, ReportsABadSlotInAFileAtItsPath) {
   }
   std::filesystem::remove(path);
   EXPECT_EQ(diagnostic, path.string() + ":26:1: error: unknown key 'colour' in [[slot]]");
+}
+
+TEST(WorldReader, ReadsTheConditionsOfAScriptEntryAsWritten) {
+  World world = read_world(with_slots("action = \"glue\"\narguments = [\"slot1\"]\nwhen = [\"human.near\", "
+                                      "\"-robot.moving\", \"robot.at(table)\", \"dist(robot,human)\", "
+                                      "\"red-cube.human\", \"hand.blue-cube\", \"slot1.pasted\"]\n"),
+                           "good.world.toml");
+  ASSERT_EQ(world.script.size(), 1u);
+  EXPECT_EQ(world.script[0].when,
+            (std::vector<std::string>{"human.near", "-robot.moving", "robot.at(table)", "dist(robot,human)",
+                                      "red-cube.human", "hand.blue-cube", "slot1.pasted"}));
+  EXPECT_TRUE(read_world(with_script("action = \"idle\"\n"), "good.world.toml").script[0].when.empty());
+}
+
+TEST(WorldReader, ReportsAMalformedConditionAtTheString) {
+  EXPECT_EQ(diagnostic_of(with_script("action = \"idle\"\nwhen = [\"robot.at(table\"]\n")),
+            "bad.world.toml:42:9: error: malformed condition 'robot.at(table': missing ')'");
+  EXPECT_EQ(diagnostic_of(with_script("action = \"idle\"\nwhen = [\"human.near\", \"human. near\"]\n")),
+            "bad.world.toml:42:23: error: malformed condition 'human. near': unexpected white space");
+  EXPECT_EQ(diagnostic_of(with_script("action = \"idle\"\nwhen = [3]\n")),
+            "bad.world.toml:42:9: error: 'when' must hold strings, not an integer");
+}
+
+TEST(WorldReader, ReportsAnUnknownNameInAConditionAtTheString) {
+  EXPECT_EQ(diagnostic_of(with_script("action = \"idle\"\nwhen = [\"robot.at(tabel)\"]\n")),
+            "bad.world.toml:42:9: error: unknown name 'tabel' in condition 'robot.at(tabel)'");
+  EXPECT_EQ(diagnostic_of(with_script("action = \"idle\"\nwhen = [\"-human.close\"]\n")),
+            "bad.world.toml:42:9: error: unknown name 'close' in condition '-human.close'");
+}
+
+TEST(WorldReader, ReportsABadConditionInAFileAtItsPath) {
+  const std::filesystem::path path =
+      std::filesystem::temp_directory_path() / ("saphari-world-when-" + std::to_string(::getpid()) + ".world.toml");
+  {
+    std::ofstream out(path);
+    out << with_script("action = \"idle\"\nwhen = [\"hmuan.near\"]\n");
+  }
+  std::string diagnostic;
+  try {
+    read_world_file(path.string());
+  } catch (const core::InputError& error) {
+    diagnostic = core::format(error.diagnostic());
+  }
+  std::filesystem::remove(path);
+  EXPECT_EQ(diagnostic, path.string() + ":42:9: error: unknown name 'hmuan' in condition 'hmuan.near'");
+}
+
+// The reason parse_condition() gives for `text`, or "" when it reads.
+std::string condition_error(const std::string& text) {
+  try {
+    parse_condition(text);
+  } catch (const std::invalid_argument& error) {
+    return error.what();
+  }
+  return "";
+}
+
+TEST(Condition, ReadsSubjectPropertyArgumentsAndNegation) {
+  EXPECT_EQ(parse_condition("glue-bottle.human1"), (Condition{false, "glue-bottle", "human1", {}}));
+  EXPECT_EQ(parse_condition("robot1.at(work1)"), (Condition{false, "robot1", "at", {"work1"}}));
+  EXPECT_EQ(parse_condition("dist(robot1,human1)"), (Condition{false, "", "dist", {"robot1", "human1"}}));
+  EXPECT_EQ(parse_condition("-robot1.moving"), (Condition{true, "robot1", "moving", {}}));
+  EXPECT_EQ(parse_condition("present"), (Condition{false, "", "present", {}}));
+  for (const char* text : {"glue-bottle.human1", "robot1.at(work1)", "dist(robot1,human1)", "-robot1.moving"}) {
+    EXPECT_EQ(to_string(parse_condition(text)), text);
+  }
+}
+
+TEST(Condition, SaysWhatIsMalformed) {
+  EXPECT_EQ(condition_error(""), "malformed condition '': no fact");
+  EXPECT_EQ(condition_error("-"), "malformed condition '-': no fact");
+  EXPECT_EQ(condition_error(".near"), "malformed condition '.near': a name is missing before '.'");
+  EXPECT_EQ(condition_error("human1."), "malformed condition 'human1.': a name is missing at the end");
+  EXPECT_EQ(condition_error("a.b.c"), "malformed condition 'a.b.c': unexpected '.'");
+  EXPECT_EQ(condition_error("at(x,)"), "malformed condition 'at(x,)': a name is missing before ')'");
+  EXPECT_EQ(condition_error("at(x))"), "malformed condition 'at(x))': unexpected ')'");
+  EXPECT_EQ(condition_error("at(x.y)"), "malformed condition 'at(x.y)': unexpected '.'");
+  EXPECT_EQ(condition_error("at(x)y"), "malformed condition 'at(x)y': unexpected 'y'");
+  EXPECT_EQ(condition_error(" x"), "malformed condition ' x': unexpected white space");
+}
+
+TEST(Condition, NamesTheFirstNameThatIsNeitherAThingNorAFactWord) {
+  const World world = read_world(with_slots("action = \"idle\"\n"), "good.world.toml");
+  EXPECT_EQ(unknown_name(world, parse_condition("robot.at(table)")), std::nullopt);
+  EXPECT_EQ(unknown_name(world, parse_condition("table.red-cube")), std::nullopt);
+  EXPECT_EQ(unknown_name(world, parse_condition("slot2.installed")), std::nullopt);
+  EXPECT_EQ(unknown_name(world, parse_condition("robot.at(shelf)")), "shelf");  // an obstacle is no thing
+  EXPECT_EQ(unknown_name(world, parse_condition("roboter.at(x)")), "roboter");
 }
 
 TEST(WorldReader, ReadsARandomLocationAndAHumansSpeed) {

@@ -149,5 +149,38 @@ TEST(SlotsWorld, TheRobotAndTheHumanEachInstallABracket) {
   EXPECT_EQ(value("bracket2", "installed"), 1.0);
 }
 
+TEST(ReactionsWorld, TheHumanGluesAndAttachesWithWhatTheRobotHandsOverWhenItComes) {
+  World world = read_world_file(std::string(SAPHARI_SOURCE_DIR) + "/tests/data/world/reactions.world.toml");
+  ASSERT_EQ(world.script.size(), 5u);
+  EXPECT_EQ(world.script[1].when, (std::vector<std::string>{"human1.near", "slot1.cleaned"}));
+  place_randomly(world, 3);
+  Simulation sim(world, 3);
+  constexpr double tick = 0.1;
+  std::vector<std::string> what;  // what the human did meanwhile
+  auto step = [&] {
+    for (const HumanEvent& event : sim.step(tick)) what.push_back(event.what);
+  };
+  auto run = [&](ActionId action) {
+    for (int i = 0; i < 1000 && sim.status(action) == ActionStatus::Running; ++i) step();
+    return sim.status(action);
+  };
+  ASSERT_EQ(sim.status(sim.pick("glue-bottle")), ActionStatus::Done);
+  ASSERT_EQ(sim.status(sim.pick("bracket1")), ActionStatus::Done);
+  // Far from the robot the human cleans, then waits for it.
+  while (sim.time() < 6.0) step();
+  EXPECT_EQ(what, (std::vector<std::string>{"clean", "worked"}));
+  ASSERT_EQ(run(sim.move_to({2.5, 4.2})), ActionStatus::Done);
+  EXPECT_EQ(run(sim.give("glue-bottle", "human1")), ActionStatus::Done);
+  EXPECT_EQ(run(sim.give("bracket1", "human1")), ActionStatus::Done);
+  while (sim.time() < 30.0) step();
+  EXPECT_EQ(what, (std::vector<std::string>{"clean", "worked", "receive", "received", "glue", "worked", "receive",
+                                            "received", "attach", "worked"}));
+  bool installed = false;
+  for (const Fact& fact : sim.assess()) {
+    if (fact.subject == "slot1" && fact.property == "installed") installed = fact.value == 1.0;
+  }
+  EXPECT_TRUE(installed);
+}
+
 }  // namespace
 }  // namespace saphari::world
