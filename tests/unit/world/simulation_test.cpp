@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -656,6 +658,120 @@ TEST(SimulationWork, RefusesAScriptNamingAnUnknownSlot) {
   EXPECT_THROW(Simulation(world, 1), std::invalid_argument);
   EXPECT_THROW(Simulation(work_world(), 1).slot_position("slot3"), std::out_of_range);
   EXPECT_EQ(to_string(WorkKind::Glue), "glue");
+}
+
+// "human what arguments..." for each event, to tell the humans apart.
+std::vector<std::string> who_did(const std::vector<HumanEvent>& events) {
+  std::vector<std::string> result;
+  for (const HumanEvent& event : events) {
+    std::string text = event.human + " " + event.what;
+    for (const std::string& argument : event.arguments) text += " " + argument;
+    result.push_back(std::move(text));
+  }
+  return result;
+}
+
+TEST(SimulationReactions, AnEntryWaitsForItsConditionAndStartsInTheStepItHolds) {
+  World world = small_world();
+  world.script = {entry(0.5, HumanAction::Move, {"table"}, {"robot1.at(base)"})};
+  Simulation sim(world, 1);
+  ActionId go = sim.move_to(sim.location_position("base"));
+  std::vector<HumanEvent> started;
+  for (int i = 0; i < max_ticks && started.empty(); ++i) {
+    const bool holds = fact_value(sim.assess(), {"robot1", "at", {"base"}, 0}) == 1.0;
+    started = sim.step(tick);
+    EXPECT_EQ(!started.empty(), holds) << "at " << sim.time() << " s";
+  }
+  EXPECT_EQ(sim.status(go), ActionStatus::Done);
+  ASSERT_FALSE(started.empty());
+  EXPECT_EQ(happenings(started).front(), (Happening{"move", {"table"}}));
+  EXPECT_GT(sim.time(), 10.0);
+  EXPECT_EQ(started.front().time, sim.time());  // it waited: the event bears the clock at the end of the step
+}
+
+TEST(SimulationReactions, ANegatedConditionHoldsWhileItsFactIsFalseOrMissing) {
+  World world = small_world();
+  world.humans.push_back({"human2", {3, 7}, 1.0});
+  // robot1.near is no fact of assess(): its negation holds.
+  world.script = {entry(0.5, HumanAction::Move, {"table"}, {"-robot1.moving"}),
+                  entry(0.5, HumanAction::Move, {"table"}, {"-robot1.near"}, "human2")};
+  Simulation sim(world, 1);
+  ActionId go = sim.move_to(sim.location_position("base"));
+  std::vector<HumanEvent> events = run_until(sim, 0.5);
+  EXPECT_EQ(who_did(events), std::vector<std::string>{"human2 move table"});
+  EXPECT_EQ(events[0].time, 0.5);
+  events = run_while_running(sim, go);
+  EXPECT_EQ(sim.status(go), ActionStatus::Done);
+  const std::vector<std::string> meanwhile = who_did(events);
+  EXPECT_EQ(std::count(meanwhile.begin(), meanwhile.end(), "human1 move table"), 0);
+  events = sim.step(tick);
+  EXPECT_EQ(who_did(events), std::vector<std::string>{"human1 move table"});
+  EXPECT_EQ(events[0].time, sim.time());
+}
+
+TEST(SimulationReactions, AWaitingEntryHoldsBackItsHumansLaterEntriesButNotTheOtherHumans) {
+  World world = small_world();
+  world.humans.push_back({"human2", {3, 7}, 1.0});
+  world.script = {entry(0.5, HumanAction::Move, {"table"}, {"robot1.at(base)"}),
+                  entry(0.7, HumanAction::Move, {"human-area"}, {}, "human2"),
+                  entry(1.0, HumanAction::Move, {"start"})};
+  Simulation sim(world, 1);
+  std::vector<HumanEvent> events = run_until(sim, 5.0);
+  EXPECT_EQ(who_did(events), (std::vector<std::string>{"human2 move human-area", "human2 arrived human-area"}));
+  EXPECT_EQ(events[0].time, 0.7);
+  EXPECT_EQ(sim.human_position("human1"), (Point{2, 7}));
+  events.clear();
+  sim.move_to(sim.location_position("base"));
+  bool at_base = false;  // before the step that starts human1's entries
+  for (int i = 0; i < max_ticks && events.empty(); ++i) {
+    at_base = fact_value(sim.assess(), {"robot1", "at", {"base"}, 0}) == 1.0;
+    events = sim.step(tick);
+  }
+  EXPECT_TRUE(at_base);
+  // Both of human1's entries start in the same step, in order: the later one replaces the move at once.
+  EXPECT_EQ(who_did(events), (std::vector<std::string>{"human1 move table", "human1 move start"}));
+  events = run_until(sim, sim.time() + 20.0);
+  EXPECT_EQ(who_did(events), std::vector<std::string>{"human1 arrived start"});
+}
+
+TEST(SimulationReactions, TheHumanReceivesWhatTheRobotGivesOnceTheRobotIsNear) {
+  World world = small_world();  // the human at (2, 7)
+  world.script = {entry(0.0, HumanAction::Receive, {"red-cube"}, {"human1.near"})};
+  Simulation sim(world, 1);
+  sim.pick("red-cube");
+  ActionId give = sim.give("red-cube", "human1");
+  EXPECT_TRUE(run_until(sim, 2.0).empty());
+  EXPECT_EQ(sim.status(give), ActionStatus::Running);
+  sim.move_to({2, 6.6});
+  std::vector<HumanEvent> events;
+  double near_at = -1;  // the clock when the robot came near
+  for (int i = 0; i < max_ticks && sim.status(give) == ActionStatus::Running; ++i) {
+    if (near_at < 0 && fact_value(sim.assess(), {"human1", "near", {}, 0}) == 1.0) near_at = sim.time();
+    for (HumanEvent& event : sim.step(tick)) events.push_back(std::move(event));
+  }
+  EXPECT_EQ(sim.status(give), ActionStatus::Done);
+  ASSERT_EQ(happenings(events), (std::vector<Happening>{{"receive", {"red-cube"}}, {"received", {"red-cube"}}}));
+  ASSERT_GT(near_at, 2.0);
+  EXPECT_NEAR(events[0].time, near_at + tick, length_tolerance);
+  EXPECT_EQ(fact_value(sim.assess(), {"red-cube", "human1", {}, 0}), 1.0);
+}
+
+TEST(SimulationReactions, RefusesAMalformedConditionOrAnUnknownName) {
+  World world = small_world();
+  auto refusal = [&](const std::string& condition) {
+    world.script = {entry(1.0, HumanAction::Idle, {}, {condition})};
+    try {
+      Simulation sim(world, 1);
+    } catch (const std::invalid_argument& error) {
+      return std::string(error.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(refusal("robot1.at("),
+            "script entry at 1 s: malformed condition 'robot1.at(': a name is missing at the end");
+  EXPECT_EQ(refusal("robot1.at(nowhere)"),
+            "script entry at 1 s: unknown name 'nowhere' in condition 'robot1.at(nowhere)'");
+  EXPECT_EQ(refusal("-robot1.moving"), "");
 }
 
 }  // namespace
