@@ -47,11 +47,16 @@ schema(fetch(A,Obj),[
     [search(A,Obj),1,["TRUE"]],
     [fetch(A,Obj),1,["TRUE"]]]).
 
-% Bringing an object to someone: hand it over, or put it down where they are and let them take it.
+% Bringing an object to someone: hand it over, or put it down where they are and let them take it. The
+% hand-over carries the other way along, as the seed's giveTo does (give | go | place): when the receiver
+% walks away, give's stimulus (the distance to them) fades with its plan bonus, place wins the robot, and the
+% receiver's part becomes taking the object from where it was put.
 schema(bring(Obj,To),[
     ['free-hand'(To),1,["TRUE"]],
     ['go-to'(From,L),1,["TRUE"]],
-    [handover(From,Obj,To),1,[Obj.From]]]).
+    [handover(From,Obj,To),1,[Obj.From]],
+    [place(From,Obj,L),1,[From.at(L), Obj.From]],
+    [take(To,Obj,L),1,[L.Obj]]]).
 schema(bring(Obj,To),[
     ['go-to'(From,L),1,["TRUE"]],
     [place(From,Obj,L),1,[From.at(L), Obj.From]],

@@ -209,6 +209,8 @@ struct Node {
   bool concrete = false;
   bool counts = true;                  // its completion is needed for its parent's (reflexes such as avoid are not)
   std::uint32_t counted_children = 0;  // alive children that count
+  bool watching = false;               // another agent's action, observed by its goal
+  bool armed = false;                  // watched, not a plan step, and its releaser has held
   bool expanded = false;
   bool alive = true;
   double bonus_g = 0;
@@ -618,6 +620,7 @@ class Executive {
                                          nodes_[n].text));
     }
     watched_.push_back(n);
+    nodes_[n].watching = true;
     emit(trace::Supervision{now_, "monitor", fmt::format("{} node {}", nodes_[n].text, nodes_[n].id)});
   }
 
@@ -630,7 +633,10 @@ class Executive {
         watched_.pop_back();
         continue;
       }
-      if (its_turn(nodes_[n]) && nodes_[n].goal->holds(wmv_)) {
+      // A watched action that is no plan step (the human taking what the robot put down) is observed only
+      // once its releaser has held: its goal coming true otherwise is another action's doing (the hand-over).
+      if (nodes_[n].step < 0 && !nodes_[n].armed && nodes_[n].releaser.holds(wmv_)) nodes_[n].armed = true;
+      if ((nodes_[n].step >= 0 || nodes_[n].armed) && its_turn(nodes_[n]) && nodes_[n].goal->holds(wmv_)) {
         emit(trace::Supervision{now_, "observed",
                                 fmt::format("{} node {}{}", nodes_[n].text, nodes_[n].id,
                                             nodes_[n].step >= 0 ? " " + plan_step_of(n) : "")});
@@ -772,7 +778,7 @@ class Executive {
     if (!node.alive) return false;
     if (node.release_stamp == cycle_ + 1) return node.release_value;
     bool value = node.releaser.holds(wmv_) && !(node.goal && node.goal->holds(wmv_)) && links_done(node) &&
-                 (node.parent == none || released(node.parent));
+                 (p_.plan_sequence == 0 || its_turn(node)) && (node.parent == none || released(node.parent));
     node.release_stamp = cycle_ + 1;
     node.release_value = value;
     return value;
@@ -809,12 +815,14 @@ class Executive {
       if (nodes_[c].alive) remove(c, accomplished ? "parent-accomplished" : "parent-removed");
     }
     if (node.counts && node.parent != none) --nodes_[node.parent].counted_children;
-    emit_node("removed", n, reason);
+    // The behaviour running for it ends before the node goes: done when its task was achieved meanwhile (the
+    // human took what the robot held out), interrupted otherwise.
     if (node.instance_index != none) {
       Instance& inst = instances_[node.instance_index];
       inst.nodes.erase(std::remove(inst.nodes.begin(), inst.nodes.end(), n), inst.nodes.end());
-      if (inst.nodes.empty()) retire(node.instance_index);
+      if (inst.nodes.empty()) retire(node.instance_index, accomplished);
     }
+    emit_node("removed", n, reason);
     if (node.step >= 0) {
       PlanState& state = plans_[node.plan];
       if (accomplished) state.steps[node.step].done = true;
@@ -825,13 +833,14 @@ class Executive {
     if (parent != none && nodes_[parent].alive && parent != root_) check_parent(parent);
   }
 
-  void retire(std::uint32_t i) {
+  void retire(std::uint32_t i, bool accomplished) {
     Instance& inst = instances_[i];
     inst.alive = false;
     leave_contention(i);
     if (running_ && running_->instance == i) {
       if (running_->action != 0) sim_.cancel(running_->action);
-      emit(trace::Completion{now_, inst.text, running_->node, "interrupted", "its nodes left the WM"});
+      emit(trace::Completion{now_, inst.text, running_->node, accomplished ? "done" : "interrupted",
+                             accomplished ? "its task was achieved" : "its nodes left the WM"});
       running_.reset();
       after_resource_freed();
     }
@@ -1076,6 +1085,29 @@ class Executive {
     running_.reset();
   }
 
+  // Action substitution: a behaviour that is no plan step takes the robot while a plan step of the same task
+  // is pending (place instead of the hand-over). When it is done, so is the step it stands for; the task's
+  // other parts (the human now taking the object) are watched as before.
+  void note_substitution(std::uint32_t node) {
+    if (nodes_[node].step >= 0 || nodes_[node].parent == none) return;
+    for (std::uint32_t sibling : nodes_[nodes_[node].parent].children) {
+      const Node& s = nodes_[sibling];
+      if (!s.alive || s.step < 0 || s.instance_index == none) continue;
+      if (plans_[s.plan].steps[s.step].done) continue;
+      substitutes_[node] = sibling;
+      std::string others;  // what the other agents now do for the task instead (the human takes it)
+      for (std::uint32_t other : nodes_[nodes_[node].parent].children) {
+        if (nodes_[other].alive && nodes_[other].step < 0 && nodes_[other].watching) {
+          others += (others.empty() ? "; watching " : ", ") + nodes_[other].text;
+        }
+      }
+      emit(trace::Supervision{
+          now_, "substitution",
+          fmt::format("{} for {} ({}){}", nodes_[node].text, s.text, plan_step_of(sibling), others)});
+      return;
+    }
+  }
+
   std::string plan_step_of(std::uint32_t node) const {
     const Node& n = nodes_[node];
     if (n.step < 0) return "";
@@ -1090,6 +1122,7 @@ class Executive {
       return;
     }
     if (nodes_[node].step >= 0) judge_decision(i);
+    note_substitution(node);
     ++result_.dispatches;
     emit(trace::Dispatch{now_, inst.text, nodes_[node].id, plan_step_of(node)});
     running_ = Running{i, nodes_[node].id, node, 0, -1, 0};
@@ -1252,6 +1285,17 @@ class Executive {
     for (std::uint32_t n : inst.nodes) {
       if (n == dispatched || nodes_[n].step < 0) carriers.push_back(n);
     }
+    if (done) {
+      if (auto substituted = substitutes_.find(dispatched); substituted != substitutes_.end()) {
+        std::uint32_t step = substituted->second;
+        substitutes_.erase(substituted);
+        if (nodes_[step].alive) {
+          emit(trace::Supervision{now_, "substituted",
+                                  fmt::format("{} done by {}", plan_step_of(step), nodes_[dispatched].text)});
+          accomplish(step);
+        }
+      }
+    }
     for (std::uint32_t n : carriers) {
       if (!nodes_[n].alive) continue;
       if (done) {
@@ -1351,7 +1395,8 @@ class Executive {
   std::uint64_t next_id_ = 1;
   std::uint32_t root_ = none;
   std::vector<std::uint32_t> unexpanded_;
-  std::vector<std::uint32_t> watched_;  // other agents' actions, observed by their goals
+  std::vector<std::uint32_t> watched_;                  // other agents' actions, observed by their goals
+  std::map<std::uint32_t, std::uint32_t> substitutes_;  // a dispatched node -> the plan step it stands for
   std::vector<Instance> instances_;
   std::map<std::string, std::uint32_t> instance_of_;
   std::priority_queue<Due, std::vector<Due>, std::greater<>> due_;

@@ -18,6 +18,8 @@ const std::vector<ParameterInfo>& parameter_table() {
       {"k_p", &Parameters::k_p, "mu a plan's next step gains when it becomes next", 0},
       {"plan_decay", &Parameters::plan_decay, "k_p a waiting plan step loses per second", 0},
       {"plan_order", &Parameters::plan_order, "mu factor per step a plan step lies after its plan's next one", 0},
+      {"plan_sequence", &Parameters::plan_sequence,
+       "1: a plan step waits for its agents' earlier steps (0: attention orders them)", 0},
       {"supervision_period", &Parameters::supervision_period, "s between plan-guidance updates", 1e-6},
       {"period_min", &Parameters::period_min, "shortest clock period of a behaviour (s)", 1e-6},
       {"period_max", &Parameters::period_max, "longest clock period of a behaviour (s)", 1e-6},
@@ -68,6 +70,7 @@ void set_parameter(Parameters& parameters, std::string_view name, double value) 
 void check_parameters(const Parameters& p) {
   if (!(p.stimulus_min < p.stimulus_max)) throw std::invalid_argument("stimulus_min must be below stimulus_max");
   if (!(p.plan_order <= 1)) throw std::invalid_argument("plan_order must be at most 1");
+  if (p.plan_sequence != 0 && p.plan_sequence != 1) throw std::invalid_argument("plan_sequence must be 0 or 1");
   if (!(p.lambda_min <= 1)) throw std::invalid_argument("lambda_min must be at most 1");
   if (!(p.period_min <= p.period_max)) throw std::invalid_argument("period_min must not exceed period_max");
 }

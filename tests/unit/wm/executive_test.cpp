@@ -229,6 +229,46 @@ TEST(Supervision, FollowsTheAirbusPlanWatchingTheHumanAndWaitingForItsStep) {
   EXPECT_NEAR(result.time, 28.3, 0.5) << "the plan's makespan is 28 s";
 }
 
+TEST(Supervision, PlacesWhatItMeantToHandOverWhenTheHumanWalksAway) {
+  // The seed's handover -> place (Figure 15): the robot holds the glue bottle out, the human walks away, give
+  // loses the robot to place, the step is substituted and the human takes the bottle from the work place.
+  ScenarioFiles files{{test::source_path("domains/airbus/ltm.pl")},
+                      {test::source_path("tests/golden/plans/airbus-p2-optimal.plan")},
+                      test::source_path("problems/airbus/p2-handover-to-place.world.toml"),
+                      {}};
+  Scenario scenario = load_scenario(files);
+  Parameters p;
+  read_parameters_file(test::source_path("domains/airbus/executive.toml"), p);
+  Recorder r;
+  TrialResult result = run_trial(scenario, p, {0, 1}, &r);
+  EXPECT_EQ(result.outcome, "achieved");
+  double give = -1, walked_away = -1, interrupted = -1, place = -1, substituted = -1, human_took = -1;
+  for (const trace::Event& e : r.events) {
+    if (const auto* d = std::get_if<trace::Dispatch>(&e)) {
+      if (d->behaviour == "handover(robot1,'glue-bottle',human1)") give = d->t;
+      if (d->behaviour == "place(robot1,'glue-bottle',work1)") place = d->t;
+    }
+    if (const auto* w = std::get_if<trace::WorldEvent>(&e); w && w->what == "move" && walked_away < 0) {
+      walked_away = w->t;
+    }
+    if (const auto* c = std::get_if<trace::Completion>(&e); c && c->outcome == "interrupted") interrupted = c->t;
+    if (const auto* s = std::get_if<trace::Supervision>(&e)) {
+      EXPECT_NE(s->kind, "plan-repair") << "adapting needs no replanning";
+      if (s->kind == "substitution") {
+        substituted = s->t;
+        EXPECT_NE(s->detail.find("watching take(human1,'glue-bottle',work1)"), std::string::npos) << s->detail;
+      }
+      if (s->kind == "observed" && s->detail.rfind("take(human1,'glue-bottle'", 0) == 0) human_took = s->t;
+    }
+  }
+  ASSERT_GT(give, 0) << "give wins the robot first";
+  EXPECT_LT(give, walked_away);
+  EXPECT_GT(interrupted, walked_away) << "then the human walks away and give loses";
+  EXPECT_EQ(place, interrupted) << "to place";
+  EXPECT_EQ(substituted, place);
+  EXPECT_GT(human_took, place) << "the human's part became taking the bottle";
+}
+
 TEST(LoadScenario, RefusesAPlanActionThatIsNoBehaviourNorPrimitive) {
   ScenarioFiles files = multiple_plans();
   files.plans = {test::source_path("tests/data/wm/unknown-action.plan")};

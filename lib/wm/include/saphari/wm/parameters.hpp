@@ -24,6 +24,7 @@ struct Parameters {
   double plan_decay = 5.0;          ///< k_p lost per second while the step waits (SAPHARI: 1 per 0.2 s)
   double supervision_period = 0.2;  ///< s between two plan-guidance updates (the decay's steps)
   double plan_order = 1.0;          ///< a plan step k steps after its plan's next one has mu times plan_order^k
+  double plan_sequence = 0;         ///< 1: a plan step is released only once its agents' earlier steps are done
   // Clocks.
   double period_min = 0.01;  ///< s
   double period_max = 1.0;   ///< s
