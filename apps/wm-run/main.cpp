@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
   app.add_option("--ltm", options.files.ltm, "LTM file (Prolog schemata); repeatable");
   app.add_option("--plan", options.files.plans, "plan file from hatp-plan; repeatable, one WM plan each");
   app.add_option("--world", options.files.world, "scripted world (*.world.toml)");
+  app.add_option("--domain", options.files.domain, "HDDL domain the plans solve (checks them and the world)");
+  app.add_option("--problem", options.files.problem, "HDDL problem the plans solve (with --domain)");
   app.add_option("--task", options.files.tasks, "a schema instance to achieve, e.g. 'carry(red-cube,base)'");
   app.add_option("-o,--output", options.output_path, "trace file to write ('-': standard output)");
   app.add_option("--config", options.config_path, "TOML file whose [executive] table sets parameters");

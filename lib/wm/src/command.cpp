@@ -83,6 +83,8 @@ trace::Header header_of(const CommandOptions& options, const Parameters& paramet
   for (const std::string& f : options.files.ltm) add("ltm", f);
   for (const std::string& f : options.files.plans) add("plan", f);
   add("world", options.files.world);
+  if (!options.files.domain.empty()) add("domain", options.files.domain);
+  if (!options.files.problem.empty()) add("problem", options.files.problem);
   if (!options.config_path.empty()) add("config", options.config_path);
   for (const ParameterInfo& info : parameter_table()) {
     header.parameters.push_back({std::string(info.name), parameters.*(info.member)});

@@ -289,6 +289,44 @@ TEST(LoadScenario, RefusesAPlanNamingALocationTheWorldLacks) {
   EXPECT_THROW(load_scenario(files), core::InputError);
 }
 
+TEST(LoadScenario, RefusesAPlanForAnotherProblemNamingBothFiles) {
+  ScenarioFiles files{{test::source_path("domains/airbus/ltm.pl")},
+                      {test::source_path("tests/golden/plans/airbus-p2-optimal.plan")},
+                      test::source_path("problems/airbus/p1-nominal.world.toml"),
+                      {},
+                      test::source_path("domains/airbus/domain.hddl"),
+                      test::source_path("problems/airbus/p1.hddl")};
+  try {
+    load_scenario(files);
+    FAIL() << "no error";
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(core::format(e.diagnostic()), test::source_path("tests/golden/plans/airbus-p2-optimal.plan") +
+                                                ":3:1: error: the plan is for problem 'airbus-p2', not 'airbus-p1'\n" +
+                                                test::source_path("problems/airbus/p1.hddl") +
+                                                ": note: problem 'airbus-p1' is defined here");
+  }
+}
+
+TEST(LoadScenario, RefusesAWorldThingTheProblemDoesNotKnow) {
+  ScenarioFiles files{{test::source_path("domains/airbus/ltm.pl")},
+                      {test::source_path("tests/golden/plans/airbus-p1-optimal.plan")},
+                      test::source_path("problems/airbus/p2-nominal.world.toml"),
+                      {},
+                      test::source_path("domains/airbus/domain.hddl"),
+                      test::source_path("problems/airbus/p1.hddl")};
+  try {
+    load_scenario(files);
+    FAIL() << "no error";
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(core::format(e.diagnostic()),
+              test::source_path("problems/airbus/p2-nominal.world.toml") +
+                  ":20:1: error: location 'work2' is not an object of problem 'airbus-p1'\n" +
+                  test::source_path("problems/airbus/p1.hddl") + ": note: problem 'airbus-p1' is defined here");
+  }
+  files.world = test::source_path("problems/airbus/p1-nominal.world.toml");
+  EXPECT_NO_THROW(load_scenario(files)) << "the plan, the problem and the world agree";
+}
+
 TEST(LoadScenario, RefusesAnUnknownTask) {
   ScenarioFiles files = multiple_plans();
   files.tasks = {"juggle(red-cube)"};

@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "saphari/htn/model.hpp"
 #include "saphari/ltm/memory.hpp"
 #include "saphari/ltm/term.hpp"
 #include "saphari/plan/plan.hpp"
@@ -51,10 +52,16 @@ struct ScenarioFiles {
   std::vector<std::string> plans;
   std::string world;
   std::vector<std::string> tasks;  ///< schema instances to achieve besides the plans, in the LTM's syntax
+  /// The HDDL domain and problem the plans solve, optional: given, the plans must be theirs and the world may
+  /// name only the problem's objects.
+  std::string domain{};
+  std::string problem{};
 };
 
 struct Scenario {
   std::shared_ptr<ltm::Memory> ltm;
+  std::shared_ptr<const htn::Domain> domain;    ///< when ScenarioFiles::domain was given
+  std::shared_ptr<const htn::Problem> problem;  ///< when ScenarioFiles::problem was given
   std::vector<PlanInput> plans;
   std::vector<ltm::Term> tasks;
   world::World world;  ///< random positions not yet drawn
@@ -62,7 +69,9 @@ struct Scenario {
 
 /// Reads and cross-checks the files: every plan action must be a concrete behaviour (behaviours.hpp) or a
 /// `primitive/1` of the LTM, and name things the world has where the behaviour needs them; every task must
-/// have a schema. Throws core::InputError at the file and line at fault.
+/// have a schema; with a domain and a problem, each plan must name them in its header and every thing of the
+/// world (location, object, slot, robot, human) must be an object of the problem. Throws core::InputError at
+/// the file and line at fault, with a note at the other file.
 Scenario load_scenario(const ScenarioFiles& files);
 
 struct TrialSpec {
