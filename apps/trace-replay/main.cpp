@@ -11,7 +11,8 @@ int main(int argc, char** argv) {
   using namespace saphari;
   std::ios::sync_with_stdio(false);  // traces of a batch are large; standard input is read line by line
   trace::CommandOptions options;
-  CLI::App app{"trace-replay: checks wm-run traces and computes their decision metrics (see man trace-replay)"};
+  CLI::App app{
+      "trace-replay: checks and summarizes wm-run traces and computes their decision metrics (see man trace-replay)"};
   app.set_version_flag("--version", std::string("trace-replay ") + std::string(core::saphari_version()));
   app.require_subcommand(1);
   bool quiet = false;
@@ -27,13 +28,22 @@ int main(int argc, char** argv) {
   CLI::App* check = app.add_subcommand("check", "checks that traces are well formed and consistent");
   check->add_option("traces", options.inputs, "trace files ('-': standard input)")->required();
   check->add_flag("-q,--quiet", quiet, "print errors only");
+
+  CLI::App* summary = app.add_subcommand("summary", "what the executive did, per trial, for a person to read");
+  summary->add_option("traces", options.inputs, "trace files ('-': standard input)")->required();
+  summary->add_option("-o,--output", options.output_path, "summary file to write ('-': standard output)");
+  summary->add_option("--entries", options.max_entries, "entries shown per list (0: all)")
+      ->check(CLI::NonNegativeNumber);
+  summary->add_flag("-q,--quiet", quiet, "print errors only");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
     int status = app.exit(error);
     return status == 0 ? 0 : core::to_int(core::ExitCode::BadUsage);
   }
-  options.subcommand = check->parsed() ? trace::Subcommand::Check : trace::Subcommand::Metrics;
+  options.subcommand = check->parsed()     ? trace::Subcommand::Check
+                       : summary->parsed() ? trace::Subcommand::Summary
+                                           : trace::Subcommand::Metrics;
   options.format = format == "tsv" ? trace::TableFormat::Tsv : trace::TableFormat::Text;
   options.verbosity = quiet ? -1 : 0;
   try {

@@ -7,6 +7,7 @@
 #include "saphari/core/atomic_file.hpp"
 #include "saphari/core/diagnostic.hpp"
 #include "saphari/trace/check.hpp"
+#include "saphari/trace/summary.hpp"
 
 namespace saphari::trace {
 namespace {
@@ -17,6 +18,15 @@ core::ExitCode metrics_command(const CommandOptions& options) {
   core::AtomicOutput output(options.output_path);
   Metrics m = metrics_of_files(options.inputs);
   write_metrics(output.stream(), m, options.format);
+  output.commit();
+  return core::ExitCode::Success;
+}
+
+core::ExitCode summary_command(const CommandOptions& options) {
+  core::AtomicOutput output(options.output_path);
+  Summary summary = summarize_files(options.inputs);
+  write_summary(output.stream(), summary,
+                SummaryOptions{.max_entries = options.max_entries, .show_files = options.inputs.size() > 1});
   output.commit();
   return core::ExitCode::Success;
 }
@@ -61,6 +71,7 @@ core::ExitCode run_command(const CommandOptions& options, std::ostream& err) {
     switch (options.subcommand) {
       case Subcommand::Metrics: return metrics_command(options);
       case Subcommand::Check: return check_command(options, err);
+      case Subcommand::Summary: return summary_command(options);
     }
     return core::ExitCode::InternalError;
   } catch (const core::InputError& error) {
