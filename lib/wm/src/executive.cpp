@@ -10,6 +10,8 @@
 #include <queue>
 #include <set>
 
+#include "arguments.hpp"
+#include "candidate_heap.hpp"
 #include "saphari/core/diagnostic.hpp"
 #include "saphari/core/rng.hpp"
 #include "saphari/plan/reader.hpp"
@@ -18,6 +20,7 @@
 #include "saphari/wm/releaser.hpp"
 #include "saphari/world/geometry.hpp"
 #include "saphari/world/simulation.hpp"
+#include "terms.hpp"
 
 namespace saphari::wm {
 
@@ -33,157 +36,6 @@ std::string variable_name(const std::string& subject, const std::string& propert
 namespace {
 
 using Clock = std::chrono::steady_clock;
-using Bindings = std::map<std::string, ltm::Term>;
-
-// --- Terms: unification of LTM sub-schemata with plan steps -------------------------------------------------
-
-const ltm::Term& resolve(const ltm::Term& t, const Bindings& b) {
-  const ltm::Term* at = &t;
-  while (at->kind == ltm::Term::Kind::Variable) {
-    auto found = b.find(at->name);
-    if (found == b.end()) break;
-    at = &found->second;
-  }
-  return *at;
-}
-
-bool unify(const ltm::Term& x, const ltm::Term& y, Bindings& b) {
-  const ltm::Term& a = resolve(x, b);
-  const ltm::Term& c = resolve(y, b);
-  if (a.kind == ltm::Term::Kind::Variable) {
-    if (c.kind == ltm::Term::Kind::Variable && c.name == a.name) return true;
-    b[a.name] = c;
-    return true;
-  }
-  if (c.kind == ltm::Term::Kind::Variable) {
-    b[c.name] = a;
-    return true;
-  }
-  if (a.kind != c.kind || a.name != c.name) return false;
-  if (a.kind == ltm::Term::Kind::Integer) return a.integer == c.integer;
-  if (a.kind == ltm::Term::Kind::Float) return a.real == c.real;
-  if (a.args.size() != c.args.size()) return false;
-  for (std::size_t i = 0; i < a.args.size(); ++i) {
-    if (!unify(a.args[i], c.args[i], b)) return false;
-  }
-  return true;
-}
-
-ltm::Term substitute(const ltm::Term& t, const Bindings& b) {
-  const ltm::Term& r = resolve(t, b);
-  if (r.kind != ltm::Term::Kind::Compound) return r;
-  ltm::Term out = r;
-  for (ltm::Term& a : out.args) a = substitute(a, b);
-  return out;
-}
-
-ltm::Term action_term(const std::string& name, const std::vector<std::string>& arguments) {
-  std::vector<ltm::Term> args;
-  for (const std::string& a : arguments) args.push_back(ltm::Term::atom(a));
-  return ltm::Term::compound(name, std::move(args));
-}
-
-std::string atom_text(const ltm::Term& t) {
-  if (t.kind == ltm::Term::Kind::Atom || t.kind == ltm::Term::Kind::String) return t.name;
-  return t.to_text();
-}
-
-std::optional<double> number_of(const ltm::Term& t) {
-  if (t.kind == ltm::Term::Kind::Integer) return double(t.integer);
-  if (t.kind == ltm::Term::Kind::Float) return t.real;
-  return std::nullopt;
-}
-
-// --- Behaviour instances' arguments resolved against the world -----------------------------------------------
-
-struct Resolved {
-  const BehaviourSpec* spec = nullptr;
-  BehaviourKind kind = BehaviourKind::Wait;  // what the robot does: a handover is give or receive
-  std::string agent;                         // Robot / Agent role: who does it (the robot unless a human is named)
-  std::string object;                        // Object role (or the object of a colour)
-  std::string human;                         // Human role
-  std::string location;                      // Location role
-  std::string slot;
-  std::string colour;
-  std::vector<double> numbers;
-  bool robot_does_it = true;
-};
-
-// Resolves `term`'s arguments by the behaviour's roles. Returns the reason when one names nothing of the world.
-std::optional<std::string> resolve_arguments(const BehaviourSpec& spec, const ltm::Term& term,
-                                             const world::World& world, Resolved& out) {
-  out.spec = &spec;
-  out.kind = spec.kind;
-  std::vector<std::string> agents;
-  for (std::size_t i = 0; i < spec.parameters.size(); ++i) {
-    const ltm::Term& arg = term.args[i];
-    if (arg.kind == ltm::Term::Kind::Variable) {
-      if (spec.parameters[i] == Role::FromLocation) continue;  // where the plan thought the robot was: unused
-      return fmt::format("argument {} ({}) is unbound", i + 1, to_string(spec.parameters[i]));
-    }
-    std::string name = atom_text(arg);
-    switch (spec.parameters[i]) {
-      case Role::Robot:
-      case Role::Agent:
-        if (name != world.robot.name && world.find_human(name) == nullptr) {
-          return fmt::format("'{}' is neither the robot nor a human of the world", name);
-        }
-        agents.push_back(name);
-        break;
-      case Role::Human:
-        if (world.find_human(name) == nullptr) return fmt::format("'{}' is no human of the world", name);
-        out.human = name;
-        break;
-      case Role::Object:
-        if (world.find_object(name) == nullptr) return fmt::format("'{}' is no object of the world", name);
-        out.object = name;
-        break;
-      case Role::Location:
-      case Role::FromLocation:
-        if (world.find_location(name) == nullptr) return fmt::format("'{}' is no location of the world", name);
-        if (spec.parameters[i] == Role::Location) out.location = name;
-        break;
-      case Role::Colour: {
-        out.colour = name;
-        for (const world::Object& o : world.objects) {
-          if (o.colour == name) {
-            out.object = o.name;
-            break;
-          }
-        }
-        if (out.object.empty()) return fmt::format("no object of the world is {}", name);
-        break;
-      }
-      case Role::Slot:
-        if (world.find_slot(name) == nullptr) return fmt::format("'{}' is no slot of the world", name);
-        out.slot = name;
-        break;
-      case Role::Glue:
-        if (world.find_object(name) == nullptr) return fmt::format("'{}' is no object of the world", name);
-        out.object = name;
-        break;
-      case Role::Number: {
-        std::optional<double> n = number_of(arg);
-        if (!n) return fmt::format("argument {} must be a number, not {}", i + 1, arg.to_text());
-        out.numbers.push_back(*n);
-        break;
-      }
-    }
-  }
-  if (spec.kind == BehaviourKind::Handover) {
-    // handover(Giver, Object, Receiver): the robot gives, receives, or watches two humans.
-    const std::string& robot = world.robot.name;
-    out.robot_does_it = agents[0] == robot || agents[1] == robot;
-    out.kind = agents[0] == robot ? BehaviourKind::Give : BehaviourKind::Receive;
-    out.agent = out.robot_does_it ? robot : agents[0];
-    out.human = agents[0] == robot ? agents[1] : agents[0];
-    if (agents[0] == agents[1]) return fmt::format("'{}' cannot hand an object to itself", agents[0]);
-  } else if (!agents.empty()) {
-    out.agent = agents[0];
-    out.robot_does_it = agents[0] == world.robot.name;
-  }
-  return std::nullopt;
-}
 
 double lambda_of(std::optional<double> a, const Parameters& p) {
   if (!a) return 1.0;
@@ -272,74 +124,6 @@ struct Running {
   double ends_at = -1;         // timed actions
   int phase = 0;               // search: the location visited
   bool approaching = false;    // pick, place, give, receive: driving within reach first
-};
-
-// The released candidates for the robot, most emphasised first (ties: the earlier instance). A binary heap
-// with lazy deletion: put() pushes a fresh entry and outdates the instance's older ones, which top() drops
-// when they surface, so an update costs O(log n) and no allocation per node; the heap is rebuilt from the live
-// entries when the outdated ones outnumber them.
-class CandidateHeap {
- public:
-  void put(std::uint32_t instance, double e) {
-    grow(instance);
-    if (!present_[instance]) ++live_;
-    present_[instance] = 1;
-    emphasis_[instance] = e;
-    heap_.push_back({e, instance, ++version_[instance]});
-    std::push_heap(heap_.begin(), heap_.end(), less);
-    if (heap_.size() > 4 * live_ + 64) rebuild();
-  }
-  void remove(std::uint32_t instance) {
-    if (instance >= present_.size() || !present_[instance]) return;
-    present_[instance] = 0;
-    ++version_[instance];
-    --live_;
-  }
-  bool empty() const { return live_ == 0; }
-  std::uint32_t top() {
-    while (!heap_.empty() && stale(heap_.front())) {
-      std::pop_heap(heap_.begin(), heap_.end(), less);
-      heap_.pop_back();
-    }
-    return heap_.empty() ? none : heap_.front().instance;
-  }
-  /// The live candidates, best first (for the trace and the oracle: O(n log n), never per cycle).
-  std::vector<std::uint32_t> ordered() const {
-    std::vector<std::uint32_t> out;
-    for (std::uint32_t i = 0; i < present_.size(); ++i) {
-      if (present_[i]) out.push_back(i);
-    }
-    std::sort(out.begin(), out.end(), [&](std::uint32_t a, std::uint32_t b) {
-      return emphasis_[a] != emphasis_[b] ? emphasis_[a] > emphasis_[b] : a < b;
-    });
-    return out;
-  }
-
- private:
-  struct Entry {
-    double e;
-    std::uint32_t instance;
-    std::uint64_t version;
-  };
-  static bool less(const Entry& a, const Entry& b) { return a.e != b.e ? a.e < b.e : a.instance > b.instance; }
-  bool stale(const Entry& entry) const {
-    return !present_[entry.instance] || entry.version != version_[entry.instance];
-  }
-  void grow(std::uint32_t instance) {
-    if (instance < present_.size()) return;
-    present_.resize(instance + 1, 0);
-    version_.resize(instance + 1, 0);
-    emphasis_.resize(instance + 1, 0);
-  }
-  void rebuild() {
-    heap_.erase(std::remove_if(heap_.begin(), heap_.end(), [&](const Entry& e) { return stale(e); }), heap_.end());
-    std::make_heap(heap_.begin(), heap_.end(), less);
-  }
-  std::vector<Entry> heap_;
-  std::vector<char> present_;
-  std::vector<std::uint64_t> version_;
-  std::vector<double> emphasis_;
-  std::size_t live_ = 0;
 };
 
 class Executive {

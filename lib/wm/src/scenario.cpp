@@ -7,15 +7,12 @@
 #include "saphari/plan/reader.hpp"
 #include "saphari/wm/behaviours.hpp"
 #include "saphari/wm/executive.hpp"
+#include "terms.hpp"
 
 namespace saphari::wm {
 namespace {
 
-ltm::Term action_term(const plan::Action& a) {
-  std::vector<ltm::Term> args;
-  for (const std::string& x : a.arguments) args.push_back(ltm::Term::atom(x));
-  return ltm::Term::compound(a.name, std::move(args));
-}
+ltm::Term action_term(const plan::Action& a) { return wm::action_term(a.name, a.arguments); }
 
 // The world names a plan action's arguments must have, by the behaviour's roles.
 void check_arguments(const BehaviourSpec& spec, const plan::Action& a, const world::World& world,
