@@ -5,4 +5,5 @@ set(SAPHARI_GOLDEN_TRACES
   "airbus/p1-nominal|--ltm domains/airbus/ltm.pl --domain domains/airbus/domain.hddl --problem problems/airbus/p1.hddl --plan tests/golden/plans/airbus-p1-optimal.plan --world problems/airbus/p1-nominal.world.toml --config domains/airbus/executive.toml --seed 1"
   "airbus/p2-nominal|--ltm domains/airbus/ltm.pl --domain domains/airbus/domain.hddl --problem problems/airbus/p2.hddl --plan tests/golden/plans/airbus-p2-optimal.plan --world problems/airbus/p2-nominal.world.toml --config domains/airbus/executive.toml --seed 1"
   "airbus/p2-handover-to-place|--ltm domains/airbus/ltm.pl --domain domains/airbus/domain.hddl --problem problems/airbus/p2.hddl --plan tests/golden/plans/airbus-p2-optimal.plan --world problems/airbus/p2-handover-to-place.world.toml --config domains/airbus/executive.toml --seed 1"
+  "airbus/p3-nominal|--ltm domains/airbus/ltm.pl --domain domains/airbus/domain.hddl --problem problems/airbus/p3.hddl --plan tests/golden/plans/airbus-p3-optimal.plan --world problems/airbus/p3-nominal.world.toml --config domains/airbus/executive.toml --seed 1"
 )

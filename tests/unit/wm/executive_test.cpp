@@ -229,6 +229,26 @@ TEST(Supervision, FollowsTheAirbusPlanWatchingTheHumanAndWaitingForItsStep) {
   EXPECT_NEAR(result.time, 28.3, 0.5) << "the plan's makespan is 28 s";
 }
 
+TEST(Supervision, CompletesTheThreeSlotPlanWithAHumanWhoReactsToTheRobot) {
+  ScenarioFiles files{{test::source_path("domains/airbus/ltm.pl")},
+                      {test::source_path("tests/golden/plans/airbus-p3-optimal.plan")},
+                      test::source_path("problems/airbus/p3-nominal.world.toml"),
+                      {},
+                      test::source_path("domains/airbus/domain.hddl"),
+                      test::source_path("problems/airbus/p3.hddl")};
+  Scenario scenario = load_scenario(files);
+  Parameters p;
+  read_parameters_file(test::source_path("domains/airbus/executive.toml"), p);
+  Recorder r;
+  TrialResult result = run_trial(scenario, p, {0, 1}, &r);
+  EXPECT_EQ(result.outcome, "achieved");
+  std::size_t observed = 0;
+  for (const trace::Supervision& s : r.all<trace::Supervision>()) observed += s.kind == "observed" ? 1 : 0;
+  EXPECT_EQ(observed, 9u) << "the human's stream: clean, then two rounds of move, take, move, attach";
+  EXPECT_EQ(r.all<trace::Dispatch>().size(), 15u) << "the robot's stream";
+  EXPECT_LT(result.time, 50.5) << "within the plan's makespan (50 s) and a few cycles";
+}
+
 TEST(Supervision, PlacesWhatItMeantToHandOverWhenTheHumanWalksAway) {
   // The seed's handover -> place (Figure 15): the robot holds the glue bottle out, the human walks away, give
   // loses the robot to place, the step is substituted and the human takes the bottle from the work place.
