@@ -98,6 +98,11 @@ TEST_F(TraceReplayCli, EveryBadInputExitsWith30WithItsExactDiagnosticAndLeavesNo
     ToolRun check = trace_replay("check -q " + input);
     EXPECT_EQ(check.status, 30) << stem;
     EXPECT_EQ(check.err, expected) << stem;
+    ToolRun summary =
+        trace_replay("summary tests/data/trace/trial-42.trace " + input + " -o " + scratch(stem + ".summary"));
+    EXPECT_EQ(summary.status, 30) << stem;
+    EXPECT_EQ(summary.err, expected) << stem;
+    EXPECT_FALSE(fs::exists(scratch(stem + ".summary"))) << stem << ": no summary on bad input";
     ++cases;
   }
   EXPECT_GE(cases, 20);
@@ -152,11 +157,64 @@ TEST_F(TraceReplayCli, AnOutputThatCannotBeWrittenExitsWith31BeforeReading) {
   EXPECT_EQ(run.err.rfind("trace-replay: error: cannot write '", 0), 0u) << run.err;
 }
 
+TEST_F(TraceReplayCli, SummaryPrintsOneBlockPerTrialAndExitsWith0) {
+  ToolRun run = trace_replay("summary tests/data/trace/summary.trace");
+  EXPECT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(run.err, "");
+  EXPECT_EQ(run.out, read_file(fs::path(SAPHARI_SOURCE_DIR) / "tests/data/trace/summary.expected"));
+}
+
+TEST_F(TraceReplayCli, SummaryWritesTheOutputFileAndReadsStandardInput) {
+  ToolRun run =
+      trace_replay("summary - -o " + scratch("summary.txt"), SAPHARI_SOURCE_DIR "/tests/data/trace/summary.trace");
+  EXPECT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(run.out, "");
+  EXPECT_EQ(read_file(scratch("summary.txt")),
+            read_file(fs::path(SAPHARI_SOURCE_DIR) / "tests/data/trace/summary.expected"));
+}
+
+TEST_F(TraceReplayCli, SummaryOfSeveralInputsNamesEachAndCountsEveryTrial) {
+  ToolRun run = trace_replay("summary tests/data/trace/summary.trace traces/airbus/p2-handover-to-place.trace");
+  EXPECT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(run.out.rfind("tests/data/trace/summary.trace: trial 0 (seed 3): achieved at 10.10 s", 0), 0u) << run.out;
+  EXPECT_NE(run.out.find("\n\ntraces/airbus/p2-handover-to-place.trace: trial 0 (seed 1): achieved at 46.37 s, 12 "
+                         "dispatches, robot drove 15.61 m\n"),
+            std::string::npos)
+      << run.out;
+  EXPECT_NE(run.out.find("\n\n3 trials: achieved 2, stuck 1, time-limit 0\n"), std::string::npos) << run.out;
+}
+
+TEST_F(TraceReplayCli, SummaryEntriesLimitsEachListAndZeroShowsAll) {
+  ToolRun some = trace_replay("summary --entries 1 tests/data/trace/summary.trace");
+  EXPECT_EQ(some.status, 0) << some.err;
+  EXPECT_NE(some.out.find("  timeline: 0.03 take(robot1,glue,table) \u00b7 ... and 4 more\n"), std::string::npos)
+      << some.out;
+  ToolRun all = trace_replay("summary --entries 0 traces/airbus/p2-handover-to-place.trace");
+  EXPECT_EQ(all.status, 0) << all.err;
+  EXPECT_EQ(all.out.find("more"), std::string::npos) << all.out;
+}
+
+TEST_F(TraceReplayCli, SummaryBadUsageExitsWith31AndLeavesAnExistingOutputOnBadInput) {
+  EXPECT_EQ(trace_replay("summary").status, 31) << "no trace";
+  EXPECT_EQ(trace_replay("summary --entries -1 tests/data/trace/summary.trace").status, 31);
+  EXPECT_EQ(trace_replay("summary --format tsv tests/data/trace/summary.trace").status, 31);
+  EXPECT_EQ(trace_replay("summary - -").status, 31);
+  ToolRun unwritable = trace_replay("summary tests/data/trace/summary.trace -o " + scratch("no/such/dir/s.txt"));
+  EXPECT_EQ(unwritable.status, 31);
+  EXPECT_EQ(unwritable.err.rfind("trace-replay: error: cannot write '", 0), 0u) << unwritable.err;
+  std::ofstream(scratch("summary.txt")) << "old summary\n";
+  ToolRun bad = trace_replay("summary tests/data/trace/bad/trial-without-end.trace -o " + scratch("summary.txt"));
+  EXPECT_EQ(bad.status, 30);
+  EXPECT_EQ(read_file(scratch("summary.txt")), "old summary\n");
+}
+
 TEST_F(TraceReplayCli, HelpAndVersionExitWith0) {
   ToolRun help = trace_replay("--help");
   EXPECT_EQ(help.status, 0);
   EXPECT_NE(help.out.find("metrics"), std::string::npos);
   EXPECT_NE(help.out.find("check"), std::string::npos);
+  EXPECT_NE(help.out.find("summary"), std::string::npos);
+  EXPECT_EQ(trace_replay("summary --help").status, 0);
   EXPECT_EQ(trace_replay("metrics --help").status, 0);
   ToolRun version = trace_replay("--version");
   EXPECT_EQ(version.status, 0);
