@@ -443,4 +443,51 @@ bool Memory::primitive(const Term& instance) const {
   throw core::InputError({}, query_text + ": " + text_of(error, CVT_WRITEQ));
 }
 
+void Memory::set_facts(const std::string& name, std::size_t arity, const std::vector<Term>& facts) {
+  for (const Term& fact : facts) {
+    std::size_t fact_arity = fact.kind == Term::Kind::Compound ? fact.args.size() : 0;
+    bool named = fact.kind == Term::Kind::Compound || fact.kind == Term::Kind::Atom;
+    if (!named || fact.name != name || fact_arity != arity) {
+      throw std::invalid_argument("ltm: " + fact.to_text() + " is no " + name + "/" + std::to_string(arity) + " fact");
+    }
+  }
+  ensure_engine();
+  Frame frame;
+  term_t args = PL_new_term_refs(4);
+  std::map<std::string, term_t> variables;
+  if (!PL_put_chars(args, PL_ATOM | REP_UTF8, state_->module.size(), state_->module.data()) ||
+      !PL_put_chars(args + 1, PL_ATOM | REP_UTF8, name.size(), name.data()) ||
+      !PL_put_int64(args + 2, static_cast<std::int64_t>(arity)) ||
+      !PL_put_term(args + 3, to_prolog(Term::list(facts), variables))) {
+    throw std::runtime_error("ltm: cannot build the facts");
+  }
+  Query query("saphari_ltm", "ltm_set_facts", 4, args);
+  if (!query.next()) throw std::runtime_error("ltm: cannot assert the " + name + " facts");
+}
+
+std::vector<Term> Memory::find_all(const Term& goal) const {
+  ensure_engine();
+  Frame frame;
+  term_t args = PL_new_term_refs(3);
+  std::map<std::string, term_t> variables;
+  if (!PL_put_chars(args, PL_ATOM | REP_UTF8, state_->module.size(), state_->module.data()) ||
+      !PL_put_term(args + 1, to_prolog(goal, variables))) {
+    throw std::runtime_error("ltm: cannot build the query");
+  }
+  Query query("saphari_ltm", "ltm_find_all", 3, args);
+  if (!query.next()) {
+    term_t error = query.exception();
+    const std::string query_text = goal.to_text();
+    if (error != 0 && PL_is_functor(error, PL_new_functor(PL_new_atom("ltm_clause_error"), 2))) {
+      throw core::InputError(location_of(arg_of(error, 1)), query_text + ": " + get_text(error, 2));
+    }
+    throw core::InputError({}, query_text + ": " + (error != 0 ? text_of(error, CVT_WRITEQ) : "failed"));
+  }
+  Naming naming;
+  for (const auto& [variable_name, term] : variables) naming.add(term, variable_name);
+  Term list = to_term(args + 2, naming);
+  std::optional<std::vector<Term>> elements = list.list_elements();
+  return elements ? *elements : std::vector<Term>{};
+}
+
 }  // namespace saphari::ltm

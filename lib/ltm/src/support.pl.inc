@@ -107,6 +107,18 @@ ltm_wrap(G, M, Pos, saphari_ltm:ltm_call(M:G, Pos)).
 ltm_primitive(M, I) :-
     catch(once(M:primitive(I)), E, (ltm_error_text(E, Msg), throw(ltm_clause_error(pos('', 0, 0), Msg)))).
 
+% Replaces the facts of Name/Arity in the memory's module by those of the list: what the executive tells the
+% LTM about the world (its working-memory variables, the problem's objects), for rules such as holds/1.
+ltm_set_facts(M, Name, Arity, Facts) :-
+    functor(H, Name, Arity),
+    dynamic(M:Name/Arity),
+    retractall(M:H),
+    forall(member(F, Facts), assertz(M:F)).
+
+% Every solution of Goal in the memory's module, as instances of Goal, in order.
+ltm_find_all(M, Goal, List) :-
+    catch(findall(Goal, M:Goal, List), E, ltm_rethrow(E, pos('', 0, 0))).
+
 ltm_call(G, Pos) :- catch(G, E, ltm_rethrow(E, Pos)).
 
 ltm_rethrow(E, _) :- var(E), !, throw(E).

@@ -234,3 +234,38 @@ TEST(Memory, LoadsTheAirbusLtmThatHatpPlanWrites) {
 
 }  // namespace
 }  // namespace saphari::ltm
+
+namespace saphari::ltm {
+namespace {
+
+TEST(MemoryFacts, RulesReadTheFactsTheExecutiveSets) {
+  Memory memory;
+  memory.load_text(
+      ":- op(500, xfy, '.').\n"
+      "holds(visible(A)) :- wmv(A.present).\n"
+      "holds(free(A)) :- object(A, agent), \\+ wmv(_.A).\n",
+      "state.pl");
+  memory.set_facts("wmv", 1, {parse_term("wmv(red.present)"), parse_term("wmv(blue.present)")});
+  memory.set_facts("object", 2, {parse_term("object(robot1, agent)"), parse_term("object(human1, agent)")});
+  EXPECT_EQ(memory.find_all(parse_term("holds(X)")),
+            (std::vector<Term>{parse_term("holds(visible(red))"), parse_term("holds(visible(blue))"),
+                               parse_term("holds(free(robot1))"), parse_term("holds(free(human1))")}));
+  memory.set_facts("wmv", 1, {parse_term("wmv(red.robot1)")});
+  EXPECT_EQ(memory.find_all(parse_term("holds(X)")), (std::vector<Term>{parse_term("holds(free(human1))")}))
+      << "set_facts replaces the old facts";
+  EXPECT_THROW(memory.set_facts("wmv", 1, {parse_term("object(a, b)")}), std::invalid_argument);
+}
+
+TEST(MemoryFacts, AnUndefinedPredicateInARuleIsAnInputErrorNamingIt) {
+  Memory memory;
+  memory.load_text("holds(x) :- nowhere(1).\n", "state.pl");
+  try {
+    memory.find_all(parse_term("holds(X)"));
+    FAIL() << "no error";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(e.diagnostic().message.find("nowhere/1"), std::string::npos) << e.diagnostic().message;
+  }
+}
+
+}  // namespace
+}  // namespace saphari::ltm

@@ -77,6 +77,15 @@ class Memory {
   /// action. False when no file defines primitive/1. Throws core::InputError when a primitive/1 clause throws.
   bool primitive(const Term& instance) const;
 
+  /// Replaces the facts of name/arity in this memory by `facts` (each a compound name(...) of that arity, or
+  /// the atom when arity is 0): what the executive tells the LTM, e.g. wmv(hand.b1) for each true
+  /// working-memory variable, which rules such as holds/1 then read. Throws std::invalid_argument for a fact
+  /// of another name or arity.
+  void set_facts(const std::string& name, std::size_t arity, const std::vector<Term>& facts);
+  /// Every solution of `goal` (its variables shared by name), as instances of it, in the order Prolog finds
+  /// them. Throws core::InputError when a clause throws (an undefined predicate, a type error).
+  std::vector<Term> find_all(const Term& goal) const;
+
  private:
   struct State;
   std::unique_ptr<State> state_;
