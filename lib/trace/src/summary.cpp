@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <string_view>
 #include <type_traits>
@@ -81,7 +82,7 @@ PlanSummary& SummaryBuilder::plan(const std::string& name) {
 void SummaryBuilder::count_step(const std::string& plan_step, bool by_robot, bool substituted) {
   // A step counts once, by whoever did it first: the executive accomplishes a step once, but a hand-written or
   // future trace may say it twice.
-  if (!steps_done_.emplace(plan_step, true).second) return;
+  if (!steps_done_.insert(plan_step).second) return;
   PlanSummary& p = plan(plan_of_step(plan_step));
   if (by_robot) {
     ++p.by_robot;
@@ -184,6 +185,16 @@ namespace {
 
 std::string seconds(double t) { return fmt::format("{:.2f}", t); }
 
+// Where a line may not break: "at 4.00 s" stays whole. write_wrapped prints it as a space.
+constexpr char glue = '\x01';
+
+std::string at(double t) { return fmt::format("at{}{:.2f}{}s", glue, t, glue); }
+
+std::string unglued(std::string text) {
+  std::replace(text.begin(), text.end(), glue, ' ');
+  return text;
+}
+
 // Columns on a terminal: UTF-8 continuation bytes take none.
 std::size_t columns(std::string_view text) {
   std::size_t n = 0;
@@ -205,14 +216,14 @@ void write_wrapped(std::ostream& out, const std::string& label, const std::vecto
       line += piece;
       first = false;
     } else if (columns(line) + columns(separator) + columns(piece) > width) {
-      out << line << visible << '\n';
+      out << unglued(line) << visible << '\n';
       line = indent + piece;
     } else {
       line += separator;
       line += piece;
     }
   }
-  out << line << '\n';
+  out << unglued(line) << '\n';
 }
 
 std::vector<std::string> words(const std::string& text) {
@@ -260,41 +271,41 @@ void write_trial(std::ostream& out, const TrialSummary& trial, const SummaryOpti
   out << fmt::format("trial {} (seed {}): {} at {} s, {}, robot drove {:.2f} m\n", trial.trial, trial.seed,
                      trial.outcome, seconds(trial.end), plural(trial.dispatches, "dispatch", "dispatches"), trial.path);
   for (const PlanSummary& p : trial.plans) {
-    std::string line =
-        fmt::format("{} steps, {} by the robot", p.steps ? std::to_string(*p.steps) : std::string("?"), p.by_robot);
-    if (p.substituted > 0) line += fmt::format(" ({} substituted)", p.substituted);
-    line += fmt::format(", {} by others (observed)", p.by_others);
-    if (p.steps) line += fmt::format(", {} left", p.left());
-    if (p.done_at) line += fmt::format(", done at {} s", seconds(*p.done_at));
-    write_wrapped(out, "plan " + p.name, words(line), " ", options.width);
+    std::vector<std::string> clauses{fmt::format("{} steps", p.steps ? std::to_string(*p.steps) : "?")};
+    clauses.push_back(fmt::format("{} by the robot", p.by_robot));
+    if (p.substituted > 0) clauses.back() += fmt::format(" ({} substituted)", p.substituted);
+    clauses.push_back(fmt::format("{} by others (observed)", p.by_others));
+    if (p.steps) clauses.push_back(fmt::format("{} left", p.left()));
+    if (p.done_at) clauses.push_back("done " + at(*p.done_at));
+    write_wrapped(out, "plan " + p.name, clauses, ", ", options.width);
   }
   for (const std::string& task : trial.tasks) out << "  task: " << task << '\n';
 
   std::vector<std::string> items;
   for (const Substitution& s : trial.substitutions) {
     std::string item = s.replaced.empty()
-                           ? fmt::format("{} at {} s", s.substitute, seconds(s.t))
-                           : fmt::format("{} for {} ({}) at {} s", s.substitute, s.replaced, s.plan_step, seconds(s.t));
-    item += s.done_at ? fmt::format(", done at {} s", seconds(*s.done_at)) : std::string(", not done");
+                           ? fmt::format("{} {}", s.substitute, at(s.t))
+                           : fmt::format("{} for {} ({}) {}", s.substitute, s.replaced, s.plan_step, at(s.t));
+    item += s.done_at ? ", done " + at(*s.done_at) : std::string(", not done");
     if (!s.watching.empty()) item += "; watching " + s.watching;
     items.push_back(std::move(item));
   }
   write_items(out, "substituted", items, options);
   items.clear();
   for (const SummaryItem& i : trial.interruptions) {
-    items.push_back(i.detail.empty() ? fmt::format("{} at {} s", i.what, seconds(i.t))
-                                     : fmt::format("{} at {} s ({})", i.what, seconds(i.t), i.detail));
+    items.push_back(i.detail.empty() ? fmt::format("{} {}", i.what, at(i.t))
+                                     : fmt::format("{} {} ({})", i.what, at(i.t), i.detail));
   }
   write_items(out, "interrupted", items, options);
   items.clear();
   for (const SummaryItem& i : trial.failures) {
-    items.push_back(i.detail.empty() ? fmt::format("{} at {} s", i.what, seconds(i.t))
-                                     : fmt::format("{} at {} s ({})", i.what, seconds(i.t), i.detail));
+    items.push_back(i.detail.empty() ? fmt::format("{} {}", i.what, at(i.t))
+                                     : fmt::format("{} {} ({})", i.what, at(i.t), i.detail));
   }
   write_items(out, "failed", items, options);
   items.clear();
   for (const SummaryItem& i : trial.repairs) {
-    items.push_back(fmt::format("{} at {} s: {}", i.detail, seconds(i.t), i.what));
+    items.push_back(fmt::format("{} {}: {}", i.detail, at(i.t), i.what));
   }
   write_items(out, "repaired", items, options);
   for (const auto& [kind, events] : trial.other) {

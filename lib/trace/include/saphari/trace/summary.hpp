@@ -19,6 +19,7 @@
 #include <map>
 #include <optional>
 #include <ostream>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -117,7 +118,7 @@ class SummaryBuilder {
   std::optional<TrialSummary> open_;
   std::map<std::uint64_t, std::size_t> running_;     // node -> its dispatch in open_->timeline
   std::map<std::string, std::size_t> substituting_;  // plan step -> its substitution
-  std::map<std::string, bool> steps_done_;           // plan step -> counted (each step counts once)
+  std::set<std::string> steps_done_;                 // plan steps counted (each step counts once)
 };
 
 /// The summary of one trace in memory.
