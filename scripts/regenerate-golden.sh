@@ -12,8 +12,8 @@ grep -o '"[^"]*|[^"]*"' tests/golden/plans.cmake | tr -d '"' | while IFS='|' rea
 done
 executive="${1:-build}/apps/wm-run/wm-run"
 [ -x "$executive" ] || { echo "regenerate-golden: no wm-run at $executive (build it first)" >&2; exit 31; }
-grep -o '"[^"]*|[^"]*"' tests/golden/traces.cmake | tr -d '"' | while IFS='|' read -r name flags; do
+grep -o '"[^"]*|[^"]*"' tests/golden/traces.cmake | tr -d '"' | while IFS='|' read -r name flags status; do
   # shellcheck disable=SC2086  # the flags are words
-  "$executive" $flags -q -o "traces/$name.trace"
+  "$executive" $flags -q -o "traces/$name.trace" || [ "$?" = "${status:-0}" ]
   echo "traces/$name.trace"
 done

@@ -46,10 +46,16 @@ foreach(entry IN LISTS SAPHARI_GOLDEN_TRACES)
   string(REPLACE "|" ";" fields "${entry}")
   list(GET fields 0 name)
   list(GET fields 1 flags)
+  set(status 0)
+  list(LENGTH fields field_count)
+  if(field_count GREATER 2)
+    list(GET fields 2 status)
+  endif()
   string(REPLACE " " ";" flags "${flags}")
   string(REPLACE ";" "\\;" flags "${flags}")
   add_test(NAME golden-trace/${name}
            COMMAND ${CMAKE_COMMAND} -DEXECUTIVE=$<TARGET_FILE:wm-run> -DSOURCE=${CMAKE_SOURCE_DIR} -DFLAGS=${flags}
+                   -DSTATUS=${status}
                    -DEXPECTED=${CMAKE_SOURCE_DIR}/traces/${name}.trace
                    -DACTUAL=${CMAKE_CURRENT_BINARY_DIR}/golden/${name}.trace
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/diff_trace.cmake)

@@ -96,3 +96,17 @@ goal(clean(_A,S,_L),[S.cleaned]).
 goal(glue(_A,S,_G,_L),[S.pasted]).
 goal(attach(_A,B,S,_L),[S.installed, B.installed]).
 goal(bring(Obj,To),[Obj.To]).
+
+% The planner's state, for plan-level repair: when wm-run replans it tells the LTM every true working-memory
+% variable (wmv/1), the problem's objects with their types (object/2) and its initial atoms (init/1), and asks
+% holds/1 for the domain's fluents. What no action changes (reachable) comes from the problem as it is.
+holds(at(A,L)) :- object(A,agent), object(L,location), wmv(A.at(L)).
+holds(at(I,L)) :- object(I,item), object(L,location), wmv(L.I).
+holds(at(S,L)) :- object(S,slot), init(at(S,L)).
+holds(holding(A,I)) :- object(A,agent), object(I,item), wmv(I.A).
+holds('hand-empty'(A)) :- object(A,agent), \+ (object(I,item), wmv(I.A)).
+holds(located(I)) :- object(I,item).
+holds(searched(L)) :- object(L,location), wmv(L.searched).
+holds(cleaned(S)) :- object(S,slot), wmv(S.cleaned).
+holds(glued(S)) :- object(S,slot), wmv(S.pasted).
+holds(installed(B,S)) :- object(B,bracket), object(S,slot), init(at(S,L)), wmv(B.installed), wmv(L.B).

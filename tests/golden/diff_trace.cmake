@@ -1,10 +1,14 @@
 # Runs wm-run on the golden trace's inputs and diffs the trace with the golden one (a unified diff on failure).
 # -DEXECUTIVE= -DSOURCE= -DFLAGS= (';'-separated, paths relative to SOURCE) -DEXPECTED= -DACTUAL=
+# -DSTATUS= (the exit status wm-run must give, 0 unless the run is meant to fail)
 get_filename_component(actual_dir ${ACTUAL} DIRECTORY)
 file(MAKE_DIRECTORY ${actual_dir})
 execute_process(COMMAND ${EXECUTIVE} ${FLAGS} -q -o ${ACTUAL} WORKING_DIRECTORY ${SOURCE} RESULT_VARIABLE status)
-if(NOT status EQUAL 0)
-  message(FATAL_ERROR "wm-run exited ${status}")
+if(NOT DEFINED STATUS OR STATUS STREQUAL "")
+  set(STATUS 0)
+endif()
+if(NOT status EQUAL STATUS)
+  message(FATAL_ERROR "wm-run exited ${status}, not ${STATUS}")
 endif()
 execute_process(COMMAND diff -u ${EXPECTED} ${ACTUAL} RESULT_VARIABLE differs OUTPUT_VARIABLE diff_text)
 if(NOT differs EQUAL 0)

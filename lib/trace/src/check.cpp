@@ -163,10 +163,10 @@ class Checker {
 
   void on(const TrialEnd& e) {
     time(e.t);
-    if (e.outcome != "achieved" && e.outcome != "stuck" && e.outcome != "time-limit") {
-      error(fmt::format("unknown trial outcome \"{}\" (achieved, stuck, time-limit)", e.outcome));
+    if (e.outcome != "achieved" && e.outcome != "stuck" && e.outcome != "time-limit" && e.outcome != "failed") {
+      error(fmt::format("unknown trial outcome \"{}\" (achieved, stuck, time-limit, failed)", e.outcome));
     }
-    if (e.outcome == "stuck" || e.outcome == "time-limit") return;
+    if (e.outcome != "achieved") return;
     for (const auto& [node, dispatches] : pending_) {
       for (const PendingDispatch& d : dispatches) {
         error(fmt::format("trial {} ends \"{}\" while {} (node {}) has no completion", e.trial, e.outcome, d.behaviour,

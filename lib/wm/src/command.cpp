@@ -138,9 +138,9 @@ core::ExitCode run_command(const CommandOptions& options, std::ostream& out, std
       if (options.verbosity > 0) {
         err << fmt::format(
             "wm-run: trial {}: {} at t={:.2f} s, {} dispatches, {:.2f} m; prolog {:.1f} ms, world "
-            "{:.1f} ms, executive {:.1f} ms\n",
+            "{:.1f} ms, executive {:.1f} ms (replanning {:.1f} ms)\n",
             trial, r.outcome, r.time, r.dispatches, r.path, 1e3 * r.prolog_seconds, 1e3 * r.world_seconds,
-            1e3 * r.executive_seconds);
+            1e3 * r.executive_seconds, 1e3 * r.planning_seconds);
       }
     }
     if (options.progress) err << '\n';

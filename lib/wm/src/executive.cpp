@@ -14,7 +14,9 @@
 #include "candidate_heap.hpp"
 #include "saphari/core/diagnostic.hpp"
 #include "saphari/core/rng.hpp"
+#include "saphari/hatp/planner.hpp"
 #include "saphari/plan/reader.hpp"
+#include "saphari/plan/streams.hpp"
 #include "saphari/wm/behaviours.hpp"
 #include "saphari/wm/oracle.hpp"
 #include "saphari/wm/releaser.hpp"
@@ -109,6 +111,7 @@ struct PlanStep {
 
 struct PlanState {
   const PlanInput* input = nullptr;
+  bool retired = false;  // replaced by a replan: its nodes are gone, its steps no longer count
   std::vector<PlanStep> steps;
   std::map<plan::StepId, std::size_t> step_of_action;
   std::map<plan::StepId, const plan::Decomposition*> decomposition_of;
@@ -167,6 +170,16 @@ class Executive {
       }
       bool idle_now = !running_ && contention_.empty() && !has_unexpanded() && watched_.empty();
       idle = idle_now ? idle + p_.tick : 0;
+      // The plan is invalidated when a step of it failed, or when nothing has moved it on for stuck_time
+      // (a step that can no longer be released, another agent who does not do their part): replan.
+      // Driving or working is progress; waiting (a hand-over the other does not take) is not.
+      if (running_ && !instances_[running_->instance].args.spec->interruptible) last_progress_ = now_;
+      bool plan_stalled = now_ - last_progress_ >= p_.stuck_time - 1e-9 || idle >= p_.stuck_time - 1e-9;
+      if (plans_left() && (plan_failed_ || plan_stalled)) {
+        if (!replan(plan_failed_ ? "a plan step failed" : "the plan made no progress")) break;
+        idle = 0;
+        continue;
+      }
       if (idle >= p_.stuck_time) {
         result_.outcome = "stuck";
         break;
@@ -277,38 +290,46 @@ class Executive {
                           n.concrete ? "concrete" : "abstract", n.emphasis, n.releaser.text(), detail});
   }
 
+  // A plan's steps, their streams and decompositions, as the supervisor follows them.
+  void add_plan(const PlanInput& input) {
+    PlanState state;
+    state.input = &input;
+    const plan::Plan& plan = input.plan;
+    for (const plan::Action& a : plan.actions) {
+      state.step_of_action[a.id] = state.steps.size();
+      bool robot = a.actors.empty() || std::find(a.actors.begin(), a.actors.end(), world_.robot.name) != a.actors.end();
+      state.steps.push_back({&a, none, false, robot, {}});
+    }
+    for (const plan::Decomposition& d : plan.decompositions) state.decomposition_of[d.id] = &d;
+    if (plan.streams.empty()) {
+      for (std::size_t k = 1; k < state.steps.size(); ++k) state.steps[k].before.push_back(k - 1);
+    }
+    for (const plan::Stream& stream : plan.streams) {
+      for (std::size_t k = 1; k < stream.actions.size(); ++k) {
+        state.steps[state.step_of_action.at(stream.actions[k])].before.push_back(
+            state.step_of_action.at(stream.actions[k - 1]));
+      }
+    }
+    plans_.push_back(std::move(state));
+    plan_roots_.emplace_back();
+  }
+
+  // Allocates plan p's root tasks under the WM's root.
+  void allocate_plan(std::size_t p) {
+    const plan::Plan& plan = plans_[p].input->plan;
+    emit(trace::Supervision{now_, "goal",
+                            fmt::format("plan {} ({} steps)", plans_[p].input->name, plans_[p].steps.size())});
+    for (plan::StepId id : plan.root) {
+      plan_roots_[p].push_back(allocate_plan_task(root_, id, static_cast<int>(p), 1, Releaser()));
+    }
+  }
+
   void allocate_root() {
     root_ = new_node(none, ltm::Term::atom("alive"), 1, Releaser(), -1);
     nodes_[root_].expanded = true;
     emit_node("allocated", root_, "");
-    for (std::size_t p = 0; p < scenario_.plans.size(); ++p) {
-      PlanState state;
-      state.input = &scenario_.plans[p];
-      const plan::Plan& plan = state.input->plan;
-      for (const plan::Action& a : plan.actions) {
-        state.step_of_action[a.id] = state.steps.size();
-        bool robot =
-            a.actors.empty() || std::find(a.actors.begin(), a.actors.end(), world_.robot.name) != a.actors.end();
-        state.steps.push_back({&a, none, false, robot, {}});
-      }
-      for (const plan::Decomposition& d : plan.decompositions) state.decomposition_of[d.id] = &d;
-      if (plan.streams.empty()) {
-        for (std::size_t k = 1; k < state.steps.size(); ++k) state.steps[k].before.push_back(k - 1);
-      }
-      for (const plan::Stream& stream : plan.streams) {
-        for (std::size_t k = 1; k < stream.actions.size(); ++k) {
-          state.steps[state.step_of_action.at(stream.actions[k])].before.push_back(
-              state.step_of_action.at(stream.actions[k - 1]));
-        }
-      }
-      plans_.push_back(std::move(state));
-    }
-    for (std::size_t p = 0; p < plans_.size(); ++p) {
-      const plan::Plan& plan = plans_[p].input->plan;
-      emit(trace::Supervision{now_, "goal",
-                              fmt::format("plan {} ({} steps)", plans_[p].input->name, plans_[p].steps.size())});
-      for (plan::StepId id : plan.root) allocate_plan_task(root_, id, static_cast<int>(p), 1, Releaser());
-    }
+    for (const PlanInput& input : scenario_.plans) add_plan(input);
+    for (std::size_t p = 0; p < plans_.size(); ++p) allocate_plan(p);
     for (const ltm::Term& task : scenario_.tasks) {
       std::uint32_t n = new_node(root_, task, 1, Releaser(), -1);
       emit(trace::Supervision{now_, "goal", nodes_[n].text});
@@ -320,6 +341,142 @@ class Executive {
     // what later cycles add, one node per cycle.
     while (has_unexpanded()) alive_process();
     for (std::size_t p = 0; p < plans_.size(); ++p) advance_plan(p);
+  }
+
+  bool plans_left() const {
+    for (const PlanState& state : plans_) {
+      if (state.retired) continue;
+      for (const PlanStep& step : state.steps) {
+        if (!step.done) return true;
+      }
+    }
+    return false;
+  }
+
+  // --- plan-level repair ---
+
+  // The planner's state now: the LTM's holds/1 over what the executive tells it (wmv/1: every true
+  // working-memory variable; object/2: the problem's objects and their types; init/1: the problem's initial
+  // atoms, for what does not change), plus the atoms of the predicates no action changes.
+  std::vector<htn::GroundAtom> current_state() {
+    const htn::Domain& domain = *scenario_.domain;
+    const htn::Problem& problem = *scenario_.problem;
+    std::vector<ltm::Term> wmv;
+    for (VariableId id = 0; id < wmv_.count(); ++id) {
+      if (!wmv_.truth(id)) continue;
+      try {
+        wmv.push_back(ltm::Term::compound("wmv", {ltm::parse_term(wmv_.name(id))}));
+      } catch (const core::InputError&) {
+        // A behaviour's variable the LTM's syntax cannot read back is no fact the LTM can use.
+      }
+    }
+    std::vector<ltm::Term> objects;
+    for (const htn::Object& o : problem.objects) {
+      std::vector<htn::TypeId> types = o.types;
+      for (std::size_t k = 0; k < types.size(); ++k) {
+        for (htn::TypeId parent : domain.types[types[k]].parents) {
+          if (std::find(types.begin(), types.end(), parent) == types.end()) types.push_back(parent);
+        }
+      }
+      for (htn::TypeId t : types) {
+        objects.push_back(
+            ltm::Term::compound("object", {ltm::Term::atom(o.name), ltm::Term::atom(domain.types[t].name)}));
+      }
+    }
+    auto atom_term = [&](const htn::GroundAtom& a) {
+      std::vector<std::string> args;
+      for (htn::ObjectId o : a.arguments) args.push_back(problem.objects[o].name);
+      return action_term(domain.predicates[a.predicate].name, args);
+    };
+    std::vector<ltm::Term> init;
+    for (const htn::GroundAtom& a : problem.init) init.push_back(ltm::Term::compound("init", {atom_term(a)}));
+    Clock::time_point started = Clock::now();
+    scenario_.ltm->set_facts("wmv", 1, wmv);
+    scenario_.ltm->set_facts("object", 2, objects);
+    scenario_.ltm->set_facts("init", 1, init);
+    std::vector<ltm::Term> held = scenario_.ltm->find_all(ltm::Term::compound("holds", {ltm::Term::variable("X")}));
+    result_.prolog_seconds += seconds_since(started);
+    std::vector<bool> changed(domain.predicates.size(), false);
+    for (const htn::Action& action : domain.actions) {
+      for (const htn::Effect& e : action.effects) changed[e.atom.predicate] = true;
+    }
+    std::vector<htn::GroundAtom> state;
+    for (const htn::GroundAtom& a : problem.init) {
+      if (!changed[a.predicate]) state.push_back(a);
+    }
+    for (const ltm::Term& h : held) {
+      const ltm::Term& atom = h.args[0];
+      std::optional<htn::PredicateId> predicate = domain.find_predicate(atom.name);
+      htn::GroundAtom ground;
+      bool ok = predicate.has_value() && (atom.kind == ltm::Term::Kind::Atom || atom.kind == ltm::Term::Kind::Compound);
+      if (ok) {
+        ground.predicate = *predicate;
+        for (const ltm::Term& arg : atom.args) {
+          std::optional<htn::ObjectId> o = problem.find_object(atom_text(arg));
+          if (!o) ok = false;
+          if (o) ground.arguments.push_back(*o);
+        }
+        ok = ok && ground.arguments.size() == domain.predicates[*predicate].parameter_types.size();
+      }
+      if (!ok) {
+        throw core::InputError(
+            {}, fmt::format("holds/1 of the LTM gave {}, which is no atom of domain {} and problem {}", atom.to_text(),
+                            domain.name, problem.name));
+      }
+      if (std::find(state.begin(), state.end(), ground) == state.end()) state.push_back(ground);
+    }
+    return state;
+  }
+
+  // Replaces the plans by a new one from the current state. Returns false when the trial ends instead: no
+  // domain and problem to replan with, the LTM cannot say the state, the replans used up, or no plan exists.
+  bool replan(const std::string& why) {
+    plan_failed_ = false;
+    last_progress_ = now_;
+    auto give_up = [&](const std::string& outcome, const std::string& detail) {
+      emit(trace::Supervision{now_, "plan-repair", fmt::format("{}: {}", why, detail)});
+      result_.outcome = outcome;
+      return false;
+    };
+    if (!scenario_.domain || !scenario_.problem) {
+      return give_up("stuck", "no replanning without the domain and the problem (--domain, --problem)");
+    }
+    if (replans_ >= static_cast<int>(p_.max_replans)) {
+      return give_up("failed", fmt::format("{} replans already, the limit", replans_));
+    }
+    ++replans_;
+    htn::Problem problem = *scenario_.problem;
+    problem.init = current_state();
+    hatp::PlannerOptions options;
+    options.timeout_seconds = p_.replan_timeout;
+    options.seed = spec_.seed;
+    Clock::time_point started = Clock::now();
+    hatp::PlanningResult planned = hatp::plan(*scenario_.domain, problem, options);
+    result_.planning_seconds += seconds_since(started);  // wall time stays out of the trace: it is no input
+    if (planned.status != hatp::PlanningStatus::Solved) {
+      return give_up("failed", "no plan from the current state: " + planned.explanation);
+    }
+    plan::annotate_streams(*scenario_.domain, problem, *planned.plan);
+    auto input = std::make_unique<PlanInput>();
+    input->name = fmt::format("replan{}", replans_);
+    input->plan = std::move(*planned.plan);
+    // The old plans leave the WM: their subtrees go, their steps stop counting.
+    std::size_t old_steps = 0;
+    for (std::size_t p = 0; p < plans_.size(); ++p) {
+      if (plans_[p].retired) continue;
+      for (const PlanStep& step : plans_[p].steps) old_steps += step.done ? 0 : 1;
+      for (std::uint32_t n : plan_roots_[p]) remove(n, "replaced");
+      plans_[p].retired = true;
+    }
+    emit(trace::Supervision{now_, "plan-repair",
+                            fmt::format("{}: replan {} of at most {}: {} steps instead of the {} left", why, replans_,
+                                        static_cast<int>(p_.max_replans), input->plan.actions.size(), old_steps)});
+    replanned_.push_back(std::move(input));
+    add_plan(*replanned_.back());
+    allocate_plan(plans_.size() - 1);
+    while (has_unexpanded()) alive_process();
+    advance_plan(plans_.size() - 1);
+    return true;
   }
 
   // A plan's task or action (by id) as a child of `parent`.
@@ -421,6 +578,7 @@ class Executive {
       // once its releaser has held: its goal coming true otherwise is another action's doing (the hand-over).
       if (nodes_[n].step < 0 && !nodes_[n].armed && nodes_[n].releaser.holds(wmv_)) nodes_[n].armed = true;
       if ((nodes_[n].step >= 0 || nodes_[n].armed) && its_turn(nodes_[n]) && nodes_[n].goal->holds(wmv_)) {
+        last_progress_ = now_;
         emit(trace::Supervision{now_, "observed",
                                 fmt::format("{} node {}{}", nodes_[n].text, nodes_[n].id,
                                             nodes_[n].step >= 0 ? " " + plan_step_of(n) : "")});
@@ -907,6 +1065,7 @@ class Executive {
     }
     if (nodes_[node].step >= 0) judge_decision(i);
     note_substitution(node);
+    last_progress_ = now_;
     ++result_.dispatches;
     emit(trace::Dispatch{now_, inst.text, nodes_[node].id, plan_step_of(node)});
     running_ = Running{i, nodes_[node].id, node, 0, -1, 0};
@@ -1060,6 +1219,7 @@ class Executive {
     std::uint64_t node = running_->node;
     std::uint32_t node_index = running_->node_index;
     running_.reset();
+    last_progress_ = now_;
     Instance& inst = instances_[i];
     emit(trace::Completion{now_, inst.text, node, done ? "done" : "failed", why});
     // The act is done for the node it was dispatched for and for the other nodes carrying it, but a plan step
@@ -1085,6 +1245,7 @@ class Executive {
       if (done) {
         accomplish(n);
       } else {
+        if (nodes_[n].step >= 0 && !plans_[nodes_[n].plan].retired) plan_failed_ = true;
         remove(n, "failed: " + why);
       }
     }
@@ -1181,6 +1342,11 @@ class Executive {
   std::vector<std::uint32_t> unexpanded_;
   std::vector<std::uint32_t> watched_;                  // other agents' actions, observed by their goals
   std::map<std::uint32_t, std::uint32_t> substitutes_;  // a dispatched node -> the plan step it stands for
+  std::vector<std::unique_ptr<PlanInput>> replanned_;   // the plans plan-level repair made
+  std::vector<std::vector<std::uint32_t>> plan_roots_;  // per plan, its root nodes in the WM
+  double last_progress_ = 0;
+  bool plan_failed_ = false;
+  int replans_ = 0;
   std::vector<Instance> instances_;
   std::map<std::string, std::uint32_t> instance_of_;
   std::priority_queue<Due, std::vector<Due>, std::greater<>> due_;

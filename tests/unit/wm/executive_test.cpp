@@ -289,6 +289,48 @@ TEST(Supervision, PlacesWhatItMeantToHandOverWhenTheHumanWalksAway) {
   EXPECT_GT(human_took, place) << "the human's part became taking the bottle";
 }
 
+ScenarioFiles airbus_p1(const std::string& world) {
+  return {
+      {test::source_path("domains/airbus/ltm.pl")},    {test::source_path("tests/golden/plans/airbus-p1-optimal.plan")},
+      test::source_path("problems/airbus/" + world),   {},
+      test::source_path("domains/airbus/domain.hddl"), test::source_path("problems/airbus/p1.hddl")};
+}
+
+TEST(Supervision, ReplansFromTheCurrentStateWhenThePlanCanNoLongerGoOn) {
+  // The human moved the bracket from the table to the work place: the plan's take at the table is never
+  // released; the supervisor replans (take it at the work place) and the task completes.
+  Scenario scenario = load_scenario(airbus_p1("p1-replan.world.toml"));
+  Parameters p;
+  read_parameters_file(test::source_path("domains/airbus/executive.toml"), p);
+  Recorder r;
+  TrialResult result = run_trial(scenario, p, {0, 1}, &r);
+  EXPECT_EQ(result.outcome, "achieved");
+  std::vector<std::string> repairs;
+  for (const trace::Supervision& s : r.all<trace::Supervision>()) {
+    if (s.kind == "plan-repair") repairs.push_back(s.detail);
+  }
+  ASSERT_EQ(repairs.size(), 1u);
+  EXPECT_NE(repairs[0].find("replan 1 of at most 3"), std::string::npos) << repairs[0];
+  bool took_at_work_place = false;
+  for (const trace::Dispatch& d : r.all<trace::Dispatch>()) {
+    took_at_work_place |= d.behaviour == "take(robot1,bracket1,work1)" && d.plan_step == "replan1:2";
+  }
+  EXPECT_TRUE(took_at_work_place);
+}
+
+TEST(Supervision, GivesUpAfterTheReplansAllowedWhenTheHumanKeepsTheBracket) {
+  Scenario scenario = load_scenario(airbus_p1("p1-hostile.world.toml"));
+  Parameters p;
+  read_parameters_file(test::source_path("domains/airbus/executive.toml"), p);
+  Recorder r;
+  TrialResult result = run_trial(scenario, p, {0, 1}, &r);
+  EXPECT_EQ(result.outcome, "failed");
+  std::size_t repairs = 0;
+  for (const trace::Supervision& s : r.all<trace::Supervision>()) repairs += s.kind == "plan-repair" ? 1 : 0;
+  EXPECT_EQ(repairs, 3u + 1u) << "three replans, then the one that says the limit is reached";
+  EXPECT_LT(result.time, 4 * p.stuck_time + 40) << "bounded: no hang";
+}
+
 TEST(LoadScenario, RefusesAPlanActionThatIsNoBehaviourNorPrimitive) {
   ScenarioFiles files = multiple_plans();
   files.plans = {test::source_path("tests/data/wm/unknown-action.plan")};

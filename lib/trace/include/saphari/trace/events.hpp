@@ -215,7 +215,8 @@ struct Decision {
 };
 
 /// The end of a trial. outcome: "achieved" (every plan and task done), "stuck" (nothing released and work
-/// left), "time-limit". path: metres the robot drove.
+/// left, and no replanning possible), "failed" (plan-level repair gave up: no plan from the state, or the
+/// replans used up), "time-limit". path: metres the robot drove.
 struct TrialEnd {
   double t = 0;
   std::uint64_t trial = 0;

@@ -92,6 +92,7 @@ struct TrialResult {
   double prolog_seconds = 0;
   double world_seconds = 0;
   double executive_seconds = 0;
+  double planning_seconds = 0;  ///< wall seconds the replans took (part of executive_seconds)
 };
 
 /// Runs one trial. Throws core::InputError for LTM content that turns out bad while running (a malformed

@@ -42,8 +42,10 @@ struct Parameters {
   double attach_time = 4.0;          ///< s that attaching a bracket takes
   double motion_iterations = 20000;  ///< RRTConnect's bound per move
   // Runs.
-  double time_limit = 600;  ///< s of virtual time before a trial ends "time-limit"
-  double stuck_time = 20;   ///< s with nothing released, running or to expand before a trial ends "stuck"
+  double time_limit = 600;     ///< s of virtual time before a trial ends "time-limit"
+  double stuck_time = 20;      ///< s with nothing released, running or to expand before a trial ends "stuck"
+  double max_replans = 3;      ///< plan-level repairs allowed in a trial before it ends "failed"
+  double replan_timeout = 10;  ///< wall s the planner may take for one repair
 };
 
 struct ParameterInfo {

@@ -44,6 +44,8 @@ class Variables {
   bool truth(const std::string& name) const;
   bool truth(VariableId id) const { return known_[id] && values_[id] != 0; }
   const std::string& name(VariableId id) const { return names_[id]; }
+  /// The number of slots (known or not): ids run from 0 to count() - 1.
+  VariableId count() const { return static_cast<VariableId>(names_.size()); }
   /// The number of known variables.
   std::size_t size() const;
 
