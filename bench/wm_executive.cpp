@@ -57,6 +57,32 @@ void bench_trials(const std::string& source, int trials) {
              100 * prolog / total, 100 * world / total, 100 * executive / total);
 }
 
+// 3. The Airbus case's nominal three-slot run (domains/airbus, problems/airbus/p3-nominal.world.toml): the
+//    whole trial, from the loaded scenario, 10 times.
+void bench_airbus(const std::string& source) {
+  wm::Scenario scenario = wm::load_scenario({{source + "/domains/airbus/ltm.pl"},
+                                             {source + "/tests/golden/plans/airbus-p3-optimal.plan"},
+                                             source + "/problems/airbus/p3-nominal.world.toml",
+                                             {},
+                                             source + "/domains/airbus/domain.hddl",
+                                             source + "/problems/airbus/p3.hddl"});
+  wm::Parameters parameters;
+  wm::read_parameters_file(source + "/domains/airbus/executive.toml", parameters);
+  std::vector<double> wall;
+  std::string outcome;
+  double virtual_time = 0;
+  for (int k = 0; k < 10; ++k) {
+    auto start = std::chrono::steady_clock::now();
+    wm::TrialResult r = wm::run_trial(scenario, parameters, {0, 1}, nullptr);
+    wall.push_back(seconds(start));
+    outcome = r.outcome;
+    virtual_time = r.time;
+  }
+  std::sort(wall.begin(), wall.end());
+  fmt::print("Airbus three-slot nominal run: {} at {:.2f} s virtual; median {:.2f} ms, max {:.2f} ms wall\n", outcome,
+             virtual_time, 1e3 * wall[wall.size() / 2], 1e3 * wall.back());
+}
+
 void bench_cycles(const std::string& source, int behaviours, double virtual_seconds) {
   std::filesystem::path ltm =
       std::filesystem::temp_directory_path() / fmt::format("wm-executive-{}-{}.pl", behaviours, ::getpid());
@@ -111,6 +137,7 @@ int main(int argc, char** argv) {
   app.add_option("--seconds", virtual_seconds, "virtual seconds the large WM runs for")->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
   bench_trials(source, trials);
+  bench_airbus(source);
   bench_cycles(source, behaviours, virtual_seconds);
   return 0;
 }

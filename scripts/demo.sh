@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds saphari and runs the main job on the Airbus co-working case:
 # hatp-plan plans the three-slot problem for the robot and the human (the plan of least cost, proven), and the
-# plan is validated. Then the executive: hatp-plan plans the two carry tasks of the seed's section 3, wm-run
-# executes both plans at once under attention over 10 random layouts, and the decision metrics (Figures 6-7)
-# are printed from the trace by trace-replay.
+# plan is validated. Then the executive runs the two-slot case with a human who walks away when the robot
+# holds the glue bottle out (the seed's handover -> place, Figure 15): hatp-plan plans it, wm-run executes it,
+# trace-replay checks the trace and says what happened. Last, the seed's section 3: hatp-plan plans the two
+# carry tasks, wm-run executes both plans at once under attention over 10 random layouts, and trace-replay
+# prints the decision metrics (Figures 6-7).
 # Usage: scripts/demo.sh [OUTPUT_DIR]         (default: out/demo)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -32,6 +34,15 @@ echo
 echo "Plan files: $out/airbus-p3.plan (saphari format), $out/airbus-p3.ipc.plan (IPC format)."
 
 echo
+echo "== the Airbus case executed: two slots, the human walks away from the hand-over (problems/airbus/p2.hddl)"
+"$planner" "$domain" problems/airbus/p2.hddl --mode optimal --timeout 60 -q -o "$out/airbus-p2.plan"
+"$build/apps/wm-run/wm-run" --ltm domains/airbus/ltm.pl --domain "$domain" --problem problems/airbus/p2.hddl \
+  --plan "$out/airbus-p2.plan" --world problems/airbus/p2-handover-to-place.world.toml \
+  --config domains/airbus/executive.toml --seed 1 -o "$out/airbus-p2.trace"
+"$build/apps/trace-replay/trace-replay" check "$out/airbus-p2.trace"
+"$build/apps/trace-replay/trace-replay" summary "$out/airbus-p2.trace"
+
+echo
 echo "== wm-run: the seed's section 3, two four-action plans executed at once by attention, 10 random layouts"
 pcp=domains/pick-carry-place
 for colour in red blue; do
@@ -45,4 +56,4 @@ echo
 echo "== trace-replay metrics: the executive's choices against the least total path (the seed: accuracy 0.9439)"
 "$trace_replay" metrics "$out/multiple-plans.trace"
 echo
-echo "Trace: $out/multiple-plans.trace (JSON Lines; man -l man/saphari-formats.5)."
+echo "Traces: $out/airbus-p2.trace, $out/multiple-plans.trace (JSON Lines; man -l man/saphari-formats.5)."
