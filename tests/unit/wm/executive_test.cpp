@@ -46,6 +46,25 @@ Parameters experiment_parameters() {
   return p;
 }
 
+ScenarioFiles airbus_p1(const std::string& world) {
+  return {
+      {test::source_path("domains/airbus/ltm.pl")},    {test::source_path("tests/golden/plans/airbus-p1-optimal.plan")},
+      test::source_path("problems/airbus/" + world),   {},
+      test::source_path("domains/airbus/domain.hddl"), test::source_path("problems/airbus/p1.hddl")};
+}
+
+Parameters airbus_parameters() {
+  Parameters p;
+  read_parameters_file(test::source_path("domains/airbus/executive.toml"), p);
+  return p;
+}
+
+// One trial of an Airbus run with domains/airbus/executive.toml, its events in `r`.
+TrialResult run_airbus(const ScenarioFiles& files, Recorder& r) {
+  Scenario scenario = load_scenario(files);
+  return run_trial(scenario, airbus_parameters(), {0, 1}, &r);
+}
+
 TEST(Executive, TheSameScenarioAndSeedGiveTheSameEvents) {
   Scenario scenario = load_scenario(multiple_plans());
   Parameters p = experiment_parameters();
@@ -208,11 +227,8 @@ TEST(Supervision, FollowsTheAirbusPlanWatchingTheHumanAndWaitingForItsStep) {
                       {test::source_path("tests/golden/plans/airbus-p1-optimal.plan")},
                       test::source_path("problems/airbus/p1-nominal.world.toml"),
                       {}};
-  Scenario scenario = load_scenario(files);
-  Parameters p;
-  read_parameters_file(test::source_path("domains/airbus/executive.toml"), p);
   Recorder r;
-  TrialResult result = run_trial(scenario, p, {0, 1}, &r);
+  TrialResult result = run_airbus(files, r);
   EXPECT_EQ(result.outcome, "achieved");
   // The robot's stream in order (steps 2-9), the human's clean (step 1) observed, not dispatched.
   std::vector<std::string> steps;
@@ -236,11 +252,8 @@ TEST(Supervision, CompletesTheThreeSlotPlanWithAHumanWhoReactsToTheRobot) {
                       {},
                       test::source_path("domains/airbus/domain.hddl"),
                       test::source_path("problems/airbus/p3.hddl")};
-  Scenario scenario = load_scenario(files);
-  Parameters p;
-  read_parameters_file(test::source_path("domains/airbus/executive.toml"), p);
   Recorder r;
-  TrialResult result = run_trial(scenario, p, {0, 1}, &r);
+  TrialResult result = run_airbus(files, r);
   EXPECT_EQ(result.outcome, "achieved");
   std::size_t observed = 0;
   for (const trace::Supervision& s : r.all<trace::Supervision>()) observed += s.kind == "observed" ? 1 : 0;
@@ -256,11 +269,8 @@ TEST(Supervision, PlacesWhatItMeantToHandOverWhenTheHumanWalksAway) {
                       {test::source_path("tests/golden/plans/airbus-p2-optimal.plan")},
                       test::source_path("problems/airbus/p2-handover-to-place.world.toml"),
                       {}};
-  Scenario scenario = load_scenario(files);
-  Parameters p;
-  read_parameters_file(test::source_path("domains/airbus/executive.toml"), p);
   Recorder r;
-  TrialResult result = run_trial(scenario, p, {0, 1}, &r);
+  TrialResult result = run_airbus(files, r);
   EXPECT_EQ(result.outcome, "achieved");
   double give = -1, walked_away = -1, interrupted = -1, place = -1, substituted = -1, human_took = -1;
   for (const trace::Event& e : r.events) {
@@ -289,21 +299,11 @@ TEST(Supervision, PlacesWhatItMeantToHandOverWhenTheHumanWalksAway) {
   EXPECT_GT(human_took, place) << "the human's part became taking the bottle";
 }
 
-ScenarioFiles airbus_p1(const std::string& world) {
-  return {
-      {test::source_path("domains/airbus/ltm.pl")},    {test::source_path("tests/golden/plans/airbus-p1-optimal.plan")},
-      test::source_path("problems/airbus/" + world),   {},
-      test::source_path("domains/airbus/domain.hddl"), test::source_path("problems/airbus/p1.hddl")};
-}
-
 TEST(Supervision, ReplansFromTheCurrentStateWhenThePlanCanNoLongerGoOn) {
   // The human moved the bracket from the table to the work place: the plan's take at the table is never
   // released; the supervisor replans (take it at the work place) and the task completes.
-  Scenario scenario = load_scenario(airbus_p1("p1-replan.world.toml"));
-  Parameters p;
-  read_parameters_file(test::source_path("domains/airbus/executive.toml"), p);
   Recorder r;
-  TrialResult result = run_trial(scenario, p, {0, 1}, &r);
+  TrialResult result = run_airbus(airbus_p1("p1-replan.world.toml"), r);
   EXPECT_EQ(result.outcome, "achieved");
   std::vector<std::string> repairs;
   for (const trace::Supervision& s : r.all<trace::Supervision>()) {
@@ -319,16 +319,13 @@ TEST(Supervision, ReplansFromTheCurrentStateWhenThePlanCanNoLongerGoOn) {
 }
 
 TEST(Supervision, GivesUpAfterTheReplansAllowedWhenTheHumanKeepsTheBracket) {
-  Scenario scenario = load_scenario(airbus_p1("p1-hostile.world.toml"));
-  Parameters p;
-  read_parameters_file(test::source_path("domains/airbus/executive.toml"), p);
   Recorder r;
-  TrialResult result = run_trial(scenario, p, {0, 1}, &r);
+  TrialResult result = run_airbus(airbus_p1("p1-hostile.world.toml"), r);
   EXPECT_EQ(result.outcome, "failed");
   std::size_t repairs = 0;
   for (const trace::Supervision& s : r.all<trace::Supervision>()) repairs += s.kind == "plan-repair" ? 1 : 0;
   EXPECT_EQ(repairs, 3u + 1u) << "three replans, then the one that says the limit is reached";
-  EXPECT_LT(result.time, 4 * p.stuck_time + 40) << "bounded: no hang";
+  EXPECT_LT(result.time, 4 * airbus_parameters().stuck_time + 40) << "bounded: no hang";
 }
 
 TEST(LoadScenario, RefusesAPlanActionThatIsNoBehaviourNorPrimitive) {
