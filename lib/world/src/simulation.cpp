@@ -133,6 +133,7 @@ void check_script(const World& world) {
 }  // namespace
 
 struct Simulation::State {
+  mutable std::size_t facts_last_time = 0;  // assess()'s reservation
   World world;
   World walkers;  // the world as the humans walk it: the obstacles grown by human_clearance only
   World points;   // the same with the obstacles not grown, for walks that end on an obstacle's side
@@ -740,6 +741,9 @@ std::vector<Fact> Simulation::assess() const {
   const std::string& robot = world.robot.name;
   const AssessmentSettings& settings = s.settings;
   std::vector<Fact> facts;
+  // As many facts as last time, give or take a human who left: one allocation, no regrowth (this runs every
+  // cycle of the executive).
+  facts.reserve(s.facts_last_time + 8);
   auto truth = [&](std::string subject, std::string property, std::vector<std::string> arguments, bool value) {
     facts.push_back({std::move(subject), std::move(property), std::move(arguments), value ? 1.0 : 0.0});
   };
@@ -789,6 +793,7 @@ std::vector<Fact> Simulation::assess() const {
     truth(name, "installed", {}, slot.bracket.has_value());
     if (slot.bracket) truth(world.objects[*slot.bracket].name, "installed", {}, true);
   }
+  s.facts_last_time = facts.size();
   return facts;
 }
 
