@@ -39,10 +39,13 @@ schema(get(A,Obj),[
     [bring(Obj,A),1,["TRUE"]]]).
 
 schema(fetch(_A,_Obj),[]).
+% Taking needs the object at hand (near), wherever the plan thought it was; when it is not where the robot
+% looks, search (visiting the places in turn) can take the robot instead, as the seed's take -> search.
 schema(fetch(A,Obj),[
     ['free-hand'(A),1,["TRUE"]],
     ['go-to'(A,L),1,["TRUE"]],
-    [take(A,Obj,L),1,[A.at(L), Obj.at(L)]]]).
+    [take(A,Obj,L),1,[Obj.near]],
+    [search(A,Obj),1,[-Obj.present]]]).
 schema(fetch(A,Obj),[
     [search(A,Obj),1,["TRUE"]],
     [fetch(A,Obj),1,["TRUE"]]]).

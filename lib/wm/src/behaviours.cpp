@@ -63,6 +63,7 @@ const std::vector<BehaviourSpec>& behaviour_table() {
       {"receive", K::Receive, {R::Human, R::Object}, to_human, true, true, "wait for the human to hand it over"},
       {"receive", K::Receive, {R::Agent, R::Human, R::Object}, to_human, true, true, "as receive/2"},
       {"search", K::Search, {R::Object}, "", true, true, "visit the locations until the object is near"},
+      {"search", K::Search, {R::Agent, R::Object}, "", true, true, "as search/1"},
       {"searchColor", K::Search, {R::Colour}, "", true, true, "visit the locations until the colour is near"},
       {"take", K::Pick, {R::Object}, to_target, true, false, "as pick/1"},
       {"take", K::Pick, {R::Agent, R::Object}, to_target, true, false, "as pick/1"},

@@ -138,7 +138,8 @@ class Executive {
         observer_(observer),
         details_(observer != nullptr && observer->wants_details()),
         world_(placed_world(scenario.world, spec.seed)),
-        sim_(world_, spec.seed, {parameters.at_tolerance, parameters.near_distance, parameters.reach},
+        sim_(world_, spec.seed,
+             {parameters.at_tolerance, parameters.near_distance, parameters.reach, parameters.sensing_range},
              {parameters.clean_time, parameters.glue_time, parameters.attach_time},
              static_cast<unsigned>(parameters.motion_iterations)),
         oracle_(world_, parameters.at_tolerance),
@@ -508,9 +509,10 @@ class Executive {
   // Makes a new node concrete (with its behaviour instance) or queues it for expansion.
   void attach(std::uint32_t n, const std::string& detail) {
     Node& node = nodes_[n];
-    const BehaviourSpec* spec = node.instance.kind == ltm::Term::Kind::Compound
-                                    ? find_behaviour(node.instance.name, node.instance.args.size())
-                                    : find_behaviour(node.instance.name, 0);
+    // A task the plan refined is abstract even when a behaviour has its name (the plan's search(A,O) is
+    // going and looking; the behaviour search/2 is what attention may do instead).
+    const std::size_t arity = node.instance.kind == ltm::Term::Kind::Compound ? node.instance.args.size() : 0;
+    const BehaviourSpec* spec = node.decomposition != nullptr ? nullptr : find_behaviour(node.instance.name, arity);
     if (spec != nullptr) {
       node.concrete = true;
       node.expanded = true;
@@ -525,8 +527,18 @@ class Executive {
         return;
       }
       if (!args.robot_does_it) {
+        if (nodes_[n].step < 0 && nodes_[n].plan >= 0 && !nodes_[n].goal) {
+          remove(n, "another agent's option");  // what the human might do instead: nothing to watch
+          return;
+        }
         watch(n);
         return;
+      }
+      // What the robot may do beside a plan's steps (search, place) is an option, not a part of the task:
+      // the task is done without it.
+      if (nodes_[n].plan >= 0 && nodes_[n].step < 0 && nodes_[n].counts) {
+        nodes_[n].counts = false;
+        if (nodes_[n].parent != none) --nodes_[nodes_[n].parent].counted_children;
       }
       bind_instance(n, args);
       return;
@@ -720,7 +732,8 @@ class Executive {
     if (!node.alive) return false;
     if (node.release_stamp == cycle_ + 1) return node.release_value;
     bool value = node.releaser.holds(wmv_) && !(node.goal && node.goal->holds(wmv_)) && links_done(node) &&
-                 (p_.plan_sequence == 0 || its_turn(node)) && (node.parent == none || released(node.parent));
+                 (p_.plan_sequence == 0 || its_turn(node)) && extra_in_turn(n) &&
+                 (node.parent == none || released(node.parent));
     node.release_stamp = cycle_ + 1;
     node.release_value = value;
     return value;
@@ -735,6 +748,24 @@ class Executive {
       if (!state.steps[k].done) return false;
     }
     return true;
+  }
+
+  // A behaviour that is no plan step but belongs to a plan's task (place beside the hand-over, search beside
+  // the take) competes only while that task is under way: one of its plan steps not done and in its turn.
+  bool extra_in_turn(std::uint32_t n) const {
+    const Node& node = nodes_[n];
+    if (!node.concrete || node.step >= 0 || node.plan < 0 || node.parent == none) return true;
+    return has_step_in_turn(node.parent);
+  }
+
+  bool has_step_in_turn(std::uint32_t n) const {
+    for (std::uint32_t c : nodes_[n].children) {
+      const Node& child = nodes_[c];
+      if (!child.alive) continue;
+      if (child.step >= 0 && !plans_[child.plan].steps[child.step].done && its_turn(child)) return true;
+      if (!child.concrete && has_step_in_turn(c)) return true;
+    }
+    return false;
   }
 
   // A plan step waits for the other agents' steps it is linked to (the plan's cross-stream links, after=).
@@ -1027,15 +1058,17 @@ class Executive {
     running_.reset();
   }
 
-  // Action substitution: a behaviour that is no plan step takes the robot while a plan step of the same task
-  // is pending (place instead of the hand-over). When it is done, so is the step it stands for; the task's
+  // Action substitution: a behaviour that is no plan step takes the robot while a released plan step of the
+  // same task is pending (place instead of the hand-over). When it is done, so is the step it stands for; the task's
   // other parts (the human now taking the object) are watched as before.
   void note_substitution(std::uint32_t node) {
     if (nodes_[node].step >= 0 || nodes_[node].parent == none) return;
     for (std::uint32_t sibling : nodes_[nodes_[node].parent].children) {
       const Node& s = nodes_[sibling];
       if (!s.alive || s.step < 0 || s.instance_index == none) continue;
-      if (plans_[s.plan].steps[s.step].done) continue;
+      // Only a step the robot could have taken is substituted: a search that makes the take possible does
+      // not stand for it.
+      if (plans_[s.plan].steps[s.step].done || !released(sibling)) continue;
       substitutes_[node] = sibling;
       std::string others;  // what the other agents now do for the task instead (the human takes it)
       for (std::uint32_t other : nodes_[nodes_[node].parent].children) {

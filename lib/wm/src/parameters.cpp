@@ -28,6 +28,7 @@ const std::vector<ParameterInfo>& parameter_table() {
       {"at_tolerance", &Parameters::at_tolerance, "distance within which a thing is at a location (m)", 0},
       {"near_distance", &Parameters::near_distance, "distance within which a thing is near the robot (m)", 0},
       {"reach", &Parameters::reach, "distance within which the robot picks, places and hands over (m)", 0},
+      {"sensing_range", &Parameters::sensing_range, "the robot sees objects within this distance (m; 0: all)", 0},
       {"manipulation_time", &Parameters::manipulation_time, "s that pick and place take", 0},
       {"clean_time", &Parameters::clean_time, "s that cleaning a slot takes", 0},
       {"glue_time", &Parameters::glue_time, "s that gluing a slot takes", 0},

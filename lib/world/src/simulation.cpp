@@ -756,9 +756,12 @@ std::vector<Fact> Simulation::assess() const {
     const std::string& name = world.objects[o].name;
     const ObjectState& object = s.objects[o];
     // An object that left with a human cannot be seen: its truths are false and its distance unknown.
-    const bool seen = object.holder != Holder::Human || s.humans[object.human].present;
     const Point p = s.object_position(o);
-    truth(name, "present", {}, object.holder != Holder::Human);
+    // The robot sees what lies within its sensing range (all of it when the range is 0) and what it holds.
+    const bool in_range =
+        settings.sensing_range <= 0 || object.holder == Holder::Robot || distance(s.robot, p) <= settings.sensing_range;
+    const bool seen = (object.holder != Holder::Human || s.humans[object.human].present) && in_range;
+    truth(name, "present", {}, object.holder != Holder::Human && in_range);
     for (const Location& location : world.locations) truth(name, "at", {location.name}, seen && at(p, location));
     truth(name, "near", {}, seen && distance(s.robot, p) <= settings.near_distance);
     if (seen) facts.push_back({"", "dist", {robot, name}, distance(s.robot, p)});
@@ -780,8 +783,10 @@ std::vector<Fact> Simulation::assess() const {
 
   for (const Location& location : world.locations) {
     for (std::size_t o = 0; o < world.objects.size(); ++o) {
+      const Point p = s.objects[o].position;
+      const bool in_range = settings.sensing_range <= 0 || distance(s.robot, p) <= settings.sensing_range;
       truth(location.name, world.objects[o].name, {},
-            s.objects[o].holder == Holder::Nobody && at(s.objects[o].position, location));
+            s.objects[o].holder == Holder::Nobody && in_range && at(p, location));
     }
   }
 

@@ -299,23 +299,43 @@ TEST(Supervision, PlacesWhatItMeantToHandOverWhenTheHumanWalksAway) {
   EXPECT_GT(human_took, place) << "the human's part became taking the bottle";
 }
 
+TEST(Supervision, SearchesForABracketThatIsNotWhereThePlanTakesIt) {
+  // The seed's take -> search: at the table the robot does not see the bracket, its take is not released,
+  // search wins the robot, finds the bracket at the work place, and the plan goes on without replanning.
+  Recorder r;
+  TrialResult result = run_airbus(airbus_p1("p1-take-search.world.toml"), r);
+  EXPECT_EQ(result.outcome, "achieved");
+  double searched = -1, took = -1;
+  for (const trace::Dispatch& d : r.all<trace::Dispatch>()) {
+    if (d.behaviour == "search(robot1,bracket1)") searched = d.t;
+    if (d.behaviour == "take(robot1,bracket1,table)") took = d.t;
+  }
+  ASSERT_GT(searched, 0);
+  EXPECT_GT(took, searched) << "the take comes once search found the bracket";
+  for (const trace::Supervision& s : r.all<trace::Supervision>()) {
+    EXPECT_NE(s.kind, "plan-repair");
+    EXPECT_NE(s.kind, "substitution") << "search makes the take possible, it does not stand for it";
+  }
+}
+
 TEST(Supervision, ReplansFromTheCurrentStateWhenThePlanCanNoLongerGoOn) {
-  // The human moved the bracket from the table to the work place: the plan's take at the table is never
-  // released; the supervisor replans (take it at the work place) and the task completes.
+  // The human took the bracket and keeps it at the work place: the robot's take fails; the supervisor
+  // replans from the current state (the human attaches it) and watches the human do it.
   Recorder r;
   TrialResult result = run_airbus(airbus_p1("p1-replan.world.toml"), r);
   EXPECT_EQ(result.outcome, "achieved");
   std::vector<std::string> repairs;
+  double observed_attach = -1;
   for (const trace::Supervision& s : r.all<trace::Supervision>()) {
     if (s.kind == "plan-repair") repairs.push_back(s.detail);
+    if (s.kind == "observed" && s.detail.find("attach(human1,bracket1,slot1,work1)") == 0 &&
+        s.detail.find("replan1:1") != std::string::npos) {
+      observed_attach = s.t;
+    }
   }
   ASSERT_EQ(repairs.size(), 1u);
-  EXPECT_NE(repairs[0].find("replan 1 of at most 3"), std::string::npos) << repairs[0];
-  bool took_at_work_place = false;
-  for (const trace::Dispatch& d : r.all<trace::Dispatch>()) {
-    took_at_work_place |= d.behaviour == "take(robot1,bracket1,work1)" && d.plan_step == "replan1:2";
-  }
-  EXPECT_TRUE(took_at_work_place);
+  EXPECT_EQ(repairs[0].rfind("a plan step failed: replan 1 of at most 3", 0), 0u) << repairs[0];
+  EXPECT_GT(observed_attach, 0) << "the new plan's step, done by the human, is observed";
 }
 
 TEST(Supervision, GivesUpAfterTheReplansAllowedWhenTheHumanKeepsTheBracket) {

@@ -35,6 +35,7 @@ struct Parameters {
   double at_tolerance = 0.05;
   double near_distance = 0.6;
   double reach = 0.6;
+  double sensing_range = 0;  ///< the robot sees objects within it (m); 0: everything
   // Behaviours.
   double manipulation_time = 1.0;    ///< s that pick and place take
   double clean_time = 3.0;           ///< s that cleaning a slot takes (the robot's or a human's)

@@ -85,6 +85,9 @@ struct AssessmentSettings {
   double at_tolerance = 0.05;  ///< an agent or object is `at` a location within this distance of it
   double near_distance = 0.6;  ///< `X.near`: the robot's centre within this of X
   double reach = 0.6;          ///< the robot can pick, place, give, receive or work on a slot within this distance
+  /// The robot sees objects within this distance of it (and those it holds); 0: everything. An unseen object
+  /// is not `present`, not `at` anywhere, not `L.O`, and has no `dist` fact.
+  double sensing_range = 0;
 };
 
 /// How long each work on a slot takes, in seconds (>= 0; 0 is done at once), for the robot and the humans alike.
