@@ -19,24 +19,29 @@ schema('install-bracket'(B,S),[
 schema('clean-slot'(_S),[]).
 schema('clean-slot'(S),[
     ['go-to'(A,L),1,["TRUE"]],
-    [clean(A,S,L),1,[A.at(L)]]]).
+    [clean(A,S,L),1,["TRUE"]]]).
 
 schema('glue-slot'(_S),[]).
 schema('glue-slot'(S),[
     [get(A,G),1,["TRUE"]],
     ['go-to'(A,L),1,["TRUE"]],
-    [glue(A,S,G,L),1,[A.at(L), G.A, S.cleaned]]]).
+    [glue(A,S,G,L),1,[G.A, S.cleaned]]]).
 
 schema('fix-bracket'(B,S),[
     [get(A,B),1,["TRUE"]],
     ['go-to'(A,L),1,["TRUE"]],
-    [attach(A,B,S,L),1,[A.at(L), B.A, S.pasted]]]).
+    [attach(A,B,S,L),1,[B.A, S.pasted]]]).
 
 schema(get(A,Obj),[
     [fetch(A,Obj),1,["TRUE"]]]).
+% Getting it from someone else: they fetch it and bring it. When they do not (the human stays idle), the
+% robot's receive fades with its plan bonus, and searching for the object and taking it itself win the robot
+% (the seed's handover -> search): 1.1 outbids a plan step whose k_p has gone.
 schema(get(A,Obj),[
     [fetch(_Other,Obj),1,["TRUE"]],
-    [bring(Obj,A),1,["TRUE"]]]).
+    [bring(Obj,A),1,["TRUE"]],
+    [search(A,Obj),1.1,[-Obj.present]],
+    [take(A,Obj),1.1,[Obj.present]]]).
 
 schema(fetch(_A,_Obj),[]).
 % Taking needs the object at hand (near), wherever the plan thought it was; when it is not where the robot
@@ -57,7 +62,7 @@ schema(fetch(A,Obj),[
 schema(bring(Obj,To),[
     ['free-hand'(To),1,["TRUE"]],
     ['go-to'(From,L),1,["TRUE"]],
-    [handover(From,Obj,To),1,[Obj.From]],
+    [handover(From,Obj,To),1,["TRUE"]],
     [place(From,Obj,L),1,[From.at(L), Obj.From]],
     [take(To,Obj,L),1,[L.Obj]]]).
 schema(bring(Obj,To),[
@@ -92,6 +97,8 @@ primitive(attach(_,_,_,_)).
 % What each action achieves, which is how the supervisor observes another agent's action.
 goal(move(A,_From,L),[A.at(L)]).
 goal(take(A,I,_L),[I.A]).
+goal(take(A,I),[I.A]).
+goal(get(A,I),[I.A]).
 goal(place(_A,I,L),[L.I]).
 goal(handover(_A,I,To),[I.To]).
 goal(look(_A,L),[L.searched]).

@@ -636,7 +636,7 @@ class Executive {
     while (chosen + 1 < alternatives.size() && alternatives[chosen].empty()) ++chosen;
     emit_node("expanded", n, fmt::format("alternative {}", chosen + 1));
     if (alternatives[chosen].empty()) {
-      accomplish(n);
+      accomplish(n, false);
       return;
     }
     std::vector<std::uint32_t> abstract_children;
@@ -689,7 +689,7 @@ class Executive {
       if (!ok || (subtasks.empty() && !subs.empty())) continue;
       emit_node("expanded", n, fmt::format("alternative {} (plan method {})", alt + 1, d.method));
       if (subs.empty()) {
-        accomplish(n);
+        accomplish(n, false);
         return;
       }
       for (std::size_t j = 0; j < subs.size(); ++j) {
@@ -709,7 +709,7 @@ class Executive {
     // No LTM schema matches the plan's method: the plan's subtasks, as they are, always released.
     emit_node("expanded", n, fmt::format("plan method {} (no LTM schema matches it)", d.method));
     if (d.subtasks.empty()) {
-      accomplish(n);
+      accomplish(n, false);
       return;
     }
     for (plan::StepId id : d.subtasks) allocate_plan_task(n, id, nodes_[n].plan, 1, Releaser());
@@ -732,7 +732,7 @@ class Executive {
     if (!node.alive) return false;
     if (node.release_stamp == cycle_ + 1) return node.release_value;
     bool value = node.releaser.holds(wmv_) && !(node.goal && node.goal->holds(wmv_)) && links_done(node) &&
-                 (p_.plan_sequence == 0 || its_turn(node)) && extra_in_turn(n) &&
+                 (p_.plan_sequence == 0 || robots_turn(node)) && extra_in_turn(n) &&
                  (node.parent == none || released(node.parent));
     node.release_stamp = cycle_ + 1;
     node.release_value = value;
@@ -766,6 +766,17 @@ class Executive {
       if (!child.concrete && has_step_in_turn(c)) return true;
     }
     return false;
+  }
+
+  // For release, only the robot's own earlier steps count: a joint step (the hand-over) is the robot's to
+  // begin, and its behaviour waits for the other (receive waits for the human to give).
+  bool robots_turn(const Node& node) const {
+    if (node.step < 0) return true;
+    const PlanState& state = plans_[node.plan];
+    for (std::size_t k : state.steps[node.step].before) {
+      if (state.steps[k].robot && !state.steps[k].done) return false;
+    }
+    return true;
   }
 
   // A plan step waits for the other agents' steps it is linked to (the plan's cross-stream links, after=).
@@ -830,9 +841,11 @@ class Executive {
     if (node.counted_children == 0) accomplish(n);
   }
 
-  void accomplish(std::uint32_t n) {
+  // `progress`: something was done for it. A task found done already (its method is empty, as for a hand
+  // already free) earns its parent no goal bonus: it would pull the parent's behaviours for nothing.
+  void accomplish(std::uint32_t n, bool progress = true) {
     std::uint32_t parent = nodes_[n].parent;
-    if (parent != none && parent != root_ && nodes_[parent].alive && p_.k_g > 0) {
+    if (progress && parent != none && parent != root_ && nodes_[parent].alive && p_.k_g > 0) {
       nodes_[parent].bonus_g += p_.k_g;
       emit_node("goal-bonus", parent, fmt::format("{}", nodes_[parent].bonus_g));
       refresh_mu(parent);
@@ -1069,6 +1082,7 @@ class Executive {
       // Only a step the robot could have taken is substituted: a search that makes the take possible does
       // not stand for it.
       if (plans_[s.plan].steps[s.step].done || !released(sibling)) continue;
+      if (!nodes_[node].goal) return;  // an option without a goal (search) explores; it stands for no step
       substitutes_[node] = sibling;
       std::string others;  // what the other agents now do for the task instead (the human takes it)
       for (std::uint32_t other : nodes_[nodes_[node].parent].children) {
@@ -1156,7 +1170,9 @@ class Executive {
     }
   }
 
+  // Receiving waits where the robot is (the giver comes); the others drive within reach first.
   bool within_reach(const Resolved& a) const {
+    if (a.kind == BehaviourKind::Receive) return true;
     return world::distance(sim_.robot_position(), reach_target(a)) <= p_.reach;
   }
 

@@ -271,7 +271,7 @@ class WorldReader {
   }
 
   void read_slot(const toml::table& t) {
-    TableReader table(file_, t, "[[slot]]", {"name", "location", "x", "y"});
+    TableReader table(file_, t, "[[slot]]", {"name", "location", "x", "y", "cleaned", "glued"});
     Slot slot;
     slot.source = table.where();
     slot.name = table.string("name");
@@ -299,6 +299,9 @@ class WorldReader {
       slot.position = point(table);
       check_place(table, "x", fmt::format("slot '{}'", slot.name), slot.position);
     }
+    slot.cleaned = table.optional_boolean("cleaned").value_or(false);
+    slot.glued = table.optional_boolean("glued").value_or(false);
+    if (slot.glued && !slot.cleaned) table.fail("glued", fmt::format("slot '{}' is glued but not cleaned", slot.name));
     world_.slots.push_back(std::move(slot));
   }
 

@@ -524,6 +524,10 @@ Simulation::Simulation(World world, std::uint64_t seed, AssessmentSettings setti
   for (const Object& object : s.world.objects) s.objects.push_back({object.position, Holder::Nobody, 0, {}});
   for (const Human& human : s.world.humans) s.humans.push_back({human.position, true, std::nullopt, {}, {}, {}, {}});
   s.slots.resize(s.world.slots.size());
+  for (std::size_t i = 0; i < s.world.slots.size(); ++i) {
+    s.slots[i].cleaned = s.world.slots[i].cleaned;
+    s.slots[i].glued = s.world.slots[i].glued;
+  }
   for (const ScriptEntry& entry : s.world.script) {
     s.entry_humans.push_back(*s.human_index(entry.human));
     std::vector<Condition> conditions;

@@ -209,7 +209,7 @@ TEST(HddlReader, ReadsEveryProjectProblemWithItsDomain) {
       ++problems;
     }
   }
-  EXPECT_EQ(problems, 6u);
+  EXPECT_EQ(problems, 7u);
 }
 
 TEST(HddlReader, KeepsNamesExactlyAsDeclared) {

@@ -299,6 +299,33 @@ TEST(Supervision, PlacesWhatItMeantToHandOverWhenTheHumanWalksAway) {
   EXPECT_GT(human_took, place) << "the human's part became taking the bottle";
 }
 
+TEST(Supervision, SearchesWhenTheHumanStaysIdleInsteadOfHandingOver) {
+  // The seed's handover -> search: the plan has the human bring the bracket and hand it over; the human stays
+  // idle. The robot's receive wins first, fades as its k_p decays, loses the robot to search, which finds the
+  // bracket; the robot takes it itself and fixes it, without replanning.
+  ScenarioFiles files{{test::source_path("domains/airbus/ltm.pl")},
+                      {test::source_path("tests/golden/plans/airbus-p4-optimal.plan")},
+                      test::source_path("problems/airbus/p4-handover-to-search.world.toml"),
+                      {},
+                      test::source_path("domains/airbus/domain.hddl"),
+                      test::source_path("problems/airbus/p4.hddl")};
+  Recorder r;
+  TrialResult result = run_airbus(files, r);
+  EXPECT_EQ(result.outcome, "achieved");
+  std::vector<std::string> order;
+  for (const trace::Dispatch& d : r.all<trace::Dispatch>()) order.push_back(d.behaviour);
+  EXPECT_EQ(order, (std::vector<std::string>{"handover(human1,bracket1,robot1)", "search(robot1,bracket1)",
+                                             "take(robot1,bracket1)", "attach(robot1,bracket1,slot1,table)"}));
+  double first_mu = -1, faded_mu = -1;
+  for (const trace::Activation& a : r.all<trace::Activation>()) {
+    if (a.behaviour != "handover(human1,bracket1,robot1)") continue;
+    if (first_mu < 0) first_mu = a.mu;
+    if (a.t < 0.82) faded_mu = a.mu;
+  }
+  EXPECT_LT(faded_mu, first_mu) << "receive fades before search wins";
+  for (const trace::Supervision& s : r.all<trace::Supervision>()) EXPECT_NE(s.kind, "plan-repair");
+}
+
 TEST(Supervision, SearchesForABracketThatIsNotWhereThePlanTakesIt) {
   // The seed's take -> search: at the table the robot does not see the bracket, its take is not released,
   // search wins the robot, finds the bracket at the work place, and the plan goes on without replanning.

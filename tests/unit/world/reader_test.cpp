@@ -473,5 +473,17 @@ TEST(WorldReader, ReportsAFileThatCannotBeOpened) {
   }
 }
 
+TEST(WorldReader, ReadsASlotThatStartsCleanedAndGlued) {
+  World world = read_world(with_script("action = \"idle\"\n") +
+                               "\n[[slot]]\nname = \"slot1\"\nlocation = \"table\"\ncleaned = true\nglued = true\n",
+                           "good.world.toml");
+  ASSERT_EQ(world.slots.size(), 1u);
+  EXPECT_TRUE(world.slots[0].cleaned);
+  EXPECT_TRUE(world.slots[0].glued);
+  std::string glued_only = diagnostic_of(with_script("action = \"idle\"\n") +
+                                         "\n[[slot]]\nname = \"slot1\"\nlocation = \"table\"\nglued = true\n");
+  EXPECT_NE(glued_only.find("error: slot 'slot1' is glued but not cleaned"), std::string::npos) << glued_only;
+}
+
 }  // namespace
 }  // namespace saphari::world

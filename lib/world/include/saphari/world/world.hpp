@@ -38,6 +38,8 @@
 ///     [[slot]]                    # any number; where a bracket is fixed (Airbus co-working); slots never move
 ///     name = "slot1"              # unique among the slots, objects, locations, the robot and the humans
 ///     location = "fuselage"       # exactly one of: location = NAME | x = .., y = ..
+///     cleaned = true              # optional, default false: the slot starts cleaned
+///     glued = true                # optional, default false: it starts glued (it must be cleaned too)
 ///
 ///     [robot]                     # required
 ///     name = "robot"
@@ -159,6 +161,9 @@ struct Slot {
   std::optional<std::string> location;
   /// Where the slot's table starts in the file (for diagnostics about it).
   core::SourceLocation source;
+  /// How the slot starts: already cleaned, already glued (glued needs cleaned).
+  bool cleaned = false;
+  bool glued = false;
 };
 
 struct Robot {
