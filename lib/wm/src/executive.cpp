@@ -1074,15 +1074,25 @@ class Executive {
   // Action substitution: a behaviour that is no plan step takes the robot while a released plan step of the
   // same task is pending (place instead of the hand-over). When it is done, so is the step it stands for; the task's
   // other parts (the human now taking the object) are watched as before.
+  // Either way, an option of a plan's task taking the robot is action-level repair by attention: the task is
+  // done another way than the plan's, without replanning.
   void note_substitution(std::uint32_t node) {
-    if (nodes_[node].step >= 0 || nodes_[node].parent == none) return;
+    if (nodes_[node].step >= 0 || nodes_[node].parent == none || nodes_[node].plan < 0) return;
+    if (!substitute_for(node)) {
+      emit(trace::Supervision{now_, "action-repair",
+                              fmt::format("{} for {}", nodes_[node].text, nodes_[nodes_[node].parent].text)});
+    }
+  }
+
+  // Records and reports the plan step `node` stands for, if any; false when it stands for none.
+  bool substitute_for(std::uint32_t node) {
     for (std::uint32_t sibling : nodes_[nodes_[node].parent].children) {
       const Node& s = nodes_[sibling];
       if (!s.alive || s.step < 0 || s.instance_index == none) continue;
       // Only a step the robot could have taken is substituted: a search that makes the take possible does
       // not stand for it.
       if (plans_[s.plan].steps[s.step].done || !released(sibling)) continue;
-      if (!nodes_[node].goal) return;  // an option without a goal (search) explores; it stands for no step
+      if (!nodes_[node].goal) return false;  // an option without a goal (search) explores; it stands for no step
       substitutes_[node] = sibling;
       std::string others;  // what the other agents now do for the task instead (the human takes it)
       for (std::uint32_t other : nodes_[nodes_[node].parent].children) {
@@ -1093,8 +1103,9 @@ class Executive {
       emit(trace::Supervision{
           now_, "substitution",
           fmt::format("{} for {} ({}){}", nodes_[node].text, s.text, plan_step_of(sibling), others)});
-      return;
+      return true;
     }
+    return false;
   }
 
   std::string plan_step_of(std::uint32_t node) const {

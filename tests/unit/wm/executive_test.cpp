@@ -323,7 +323,13 @@ TEST(Supervision, SearchesWhenTheHumanStaysIdleInsteadOfHandingOver) {
     if (a.t < 0.82) faded_mu = a.mu;
   }
   EXPECT_LT(faded_mu, first_mu) << "receive fades before search wins";
-  for (const trace::Supervision& s : r.all<trace::Supervision>()) EXPECT_NE(s.kind, "plan-repair");
+  std::vector<std::string> repairs;
+  for (const trace::Supervision& s : r.all<trace::Supervision>()) {
+    EXPECT_NE(s.kind, "plan-repair");
+    if (s.kind == "action-repair") repairs.push_back(s.detail);
+  }
+  EXPECT_EQ(repairs, (std::vector<std::string>{"search(robot1,bracket1) for get(robot1,bracket1)",
+                                               "take(robot1,bracket1) for get(robot1,bracket1)"}));
 }
 
 TEST(Supervision, SearchesForABracketThatIsNotWhereThePlanTakesIt) {
