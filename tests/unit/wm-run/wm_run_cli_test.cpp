@@ -144,6 +144,24 @@ TEST_F(WmRunCli, PrintsTheMetricsTableWithMetrics) {
   EXPECT_EQ(result.out, replayed.out);
 }
 
+TEST_F(WmRunCli, RefusesAPlanForAnotherProblemNamingBothFiles) {
+  const std::string airbus =
+      "--ltm domains/airbus/ltm.pl --domain domains/airbus/domain.hddl --problem "
+      "problems/airbus/p1.hddl --world problems/airbus/p1-nominal.world.toml";
+  expect_bad_input(airbus + " --plan tests/golden/plans/airbus-p2-optimal.plan",
+                   "tests/golden/plans/airbus-p2-optimal.plan", "3:1");
+  ToolRun result = wm_run(airbus + " --plan tests/golden/plans/airbus-p2-optimal.plan -o " + scratch("x.trace"));
+  EXPECT_NE(result.err.find("problems/airbus/p1.hddl: note: problem 'airbus-p1' is defined here"), std::string::npos)
+      << result.err;
+}
+
+TEST_F(WmRunCli, RefusesAWorldThingTheProblemDoesNotKnow) {
+  expect_bad_input(
+      "--ltm domains/airbus/ltm.pl --domain domains/airbus/domain.hddl --problem problems/airbus/p1.hddl "
+      "--world problems/airbus/p2-nominal.world.toml --plan tests/golden/plans/airbus-p1-optimal.plan",
+      "problems/airbus/p2-nominal.world.toml", "20:1");
+}
+
 TEST_F(WmRunCli, RefusesMalformedTomlInTheWorldAtTomlsLocation) {
   expect_bad_input(scenario(ltm, red, data + "malformed.world.toml"), data + "malformed.world.toml", "2:5");
 }
