@@ -243,6 +243,19 @@ class WorldReader {
     world_.locations.push_back(std::move(location));
   }
 
+  // Where a thing given by `location = NAME` or by `x`/`y` is: the location's position (a location that must
+  // exist), or the point (which must be free).
+  Point placed(TableReader& table, const std::optional<std::string>& location_name, const std::string& what) {
+    if (location_name) {
+      const Location* location = world_.find_location(*location_name);
+      if (location == nullptr) table.fail("location", fmt::format("unknown location '{}'", *location_name));
+      return location->position;
+    }
+    Point position = point(table);
+    check_place(table, "x", what, position);
+    return position;
+  }
+
   void read_object(const toml::table& t) {
     TableReader table(file_, t, "[[object]]", {"name", "colour", "location", "x", "y", "random"});
     Object object;
@@ -259,13 +272,8 @@ class WorldReader {
           table.where(),
           fmt::format("object '{}' needs exactly one of 'location', 'x' and 'y', or 'random = true'", object.name));
     }
-    if (object.location) {
-      const Location* location = world_.find_location(*object.location);
-      if (location == nullptr) table.fail("location", fmt::format("unknown location '{}'", *object.location));
-      object.position = location->position;
-    } else if (coordinates) {
-      object.position = point(table);
-      check_place(table, "x", fmt::format("object '{}'", object.name), object.position);
+    if (object.location || coordinates) {
+      object.position = placed(table, object.location, fmt::format("object '{}'", object.name));
     }
     world_.objects.push_back(std::move(object));
   }
@@ -291,14 +299,7 @@ class WorldReader {
     if (slot.location.has_value() == coordinates) {
       throw core::InputError(table.where(), fmt::format("slot '{}' needs either 'location' or 'x' and 'y'", slot.name));
     }
-    if (slot.location) {
-      const Location* location = world_.find_location(*slot.location);
-      if (location == nullptr) table.fail("location", fmt::format("unknown location '{}'", *slot.location));
-      slot.position = location->position;
-    } else {
-      slot.position = point(table);
-      check_place(table, "x", fmt::format("slot '{}'", slot.name), slot.position);
-    }
+    slot.position = placed(table, slot.location, fmt::format("slot '{}'", slot.name));
     slot.cleaned = table.optional_boolean("cleaned").value_or(false);
     slot.glued = table.optional_boolean("glued").value_or(false);
     if (slot.glued && !slot.cleaned) table.fail("glued", fmt::format("slot '{}' is glued but not cleaned", slot.name));

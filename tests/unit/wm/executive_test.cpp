@@ -164,16 +164,20 @@ TEST(Executive, TheNextPlanStepGainsKpThatDecaysWhileTheRobotIsFree) {
   EXPECT_NEAR(mu_late, 4, 1e-6) << "k_p is gone after 2 s at 1 per second";
 }
 
-TEST(Executive, RemovesNodesWithoutADefinitionAndKeepsTheBehaviours) {
-  ScenarioFiles files{{test::source_path("domains/pick-carry-place/seed-figure12.pl")},
-                      {},
-                      test::source_path("domains/pick-carry-place/world.toml"),
-                      {"alive", "goto(2,3)"}};
-  Scenario scenario = load_scenario(files);
+// One trial of the tasks `tasks` from `ltm` in `world` (paths in the source tree), with default parameters and
+// a time limit, its events in `r`.
+TrialResult run_tasks(const std::string& ltm, const std::string& world, const std::vector<std::string>& tasks,
+                      double time_limit, Recorder& r) {
+  Scenario scenario = load_scenario({{test::source_path(ltm)}, {}, test::source_path(world), tasks});
   Parameters p;
-  p.time_limit = 2;
+  p.time_limit = time_limit;
+  return run_trial(scenario, p, {0, 1}, &r);
+}
+
+TEST(Executive, RemovesNodesWithoutADefinitionAndKeepsTheBehaviours) {
   Recorder r;
-  run_trial(scenario, p, {0, 1}, &r);
+  run_tasks("domains/pick-carry-place/seed-figure12.pl", "domains/pick-carry-place/world.toml", {"alive", "goto(2,3)"},
+            2, r);
   std::vector<std::string> removed_without_definition, concrete;
   for (const trace::NodeEvent& n : r.all<trace::NodeEvent>()) {
     if (n.op == "removed" && n.detail == "no-definition") removed_without_definition.push_back(n.schema);
@@ -185,15 +189,9 @@ TEST(Executive, RemovesNodesWithoutADefinitionAndKeepsTheBehaviours) {
 }
 
 TEST(Executive, GotoxyArrivesAndWritesItsVariable) {
-  ScenarioFiles files{{test::source_path("domains/pick-carry-place/seed-figure12.pl")},
-                      {},
-                      test::source_path("domains/pick-carry-place/world.toml"),
-                      {"goto(2,3)"}};
-  Scenario scenario = load_scenario(files);
-  Parameters p;
-  p.time_limit = 60;
   Recorder r;
-  TrialResult result = run_trial(scenario, p, {0, 1}, &r);
+  TrialResult result = run_tasks("domains/pick-carry-place/seed-figure12.pl", "domains/pick-carry-place/world.toml",
+                                 {"goto(2,3)"}, 60, r);
   EXPECT_EQ(result.outcome, "achieved");
   bool arrived = false;
   for (const trace::WmvChange& w : r.all<trace::WmvChange>())
@@ -202,15 +200,9 @@ TEST(Executive, GotoxyArrivesAndWritesItsVariable) {
 }
 
 TEST(Executive, TakesAnObjectOutOfReachAndHandsItToTheReceivingHuman) {
-  ScenarioFiles files{{test::source_path("tests/data/wm/handover.pl")},
-                      {},
-                      test::source_path("tests/data/wm/handover.world.toml"),
-                      {"handover(bracket1,human1)"}};
-  Scenario scenario = load_scenario(files);
-  Parameters p;
-  p.time_limit = 60;
   Recorder r;
-  TrialResult result = run_trial(scenario, p, {0, 1}, &r);
+  TrialResult result =
+      run_tasks("tests/data/wm/handover.pl", "tests/data/wm/handover.world.toml", {"handover(bracket1,human1)"}, 60, r);
   EXPECT_EQ(result.outcome, "achieved");
   std::vector<std::string> done;
   for (const trace::Completion& c : r.all<trace::Completion>()) done.push_back(c.behaviour + " " + c.outcome);
