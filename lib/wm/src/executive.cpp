@@ -5,17 +5,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <filesystem>
 #include <map>
 #include <queue>
-#include <set>
 
 #include "arguments.hpp"
 #include "candidate_heap.hpp"
 #include "saphari/core/diagnostic.hpp"
 #include "saphari/core/rng.hpp"
 #include "saphari/hatp/planner.hpp"
-#include "saphari/plan/reader.hpp"
 #include "saphari/plan/streams.hpp"
 #include "saphari/wm/behaviours.hpp"
 #include "saphari/wm/oracle.hpp"
