@@ -68,7 +68,7 @@ core::ExitCode replay_command(const CommandOptions& options, std::ostream& err) 
     for (const core::Diagnostic& d : report.errors) core::report(err, d);
     all_follow = all_follow && report.consistent();
     if (options.verbosity >= 0)
-      err << fmt::format("trace-replay: {}: {} ({} trial{}, {} actions replayed, {} recorded holdings compared)\n",
+      err << fmt::format("trace-replay: {}: {} ({} trial{}, {} actions replayed, {} recorded world facts compared)\n",
                          input_name(path), report.consistent() ? "the recorded world follows the actions" : "diverges",
                          report.trials, report.trials == 1 ? "" : "s", report.actions, report.checked);
   }

@@ -5,6 +5,10 @@
 #include "terms.hpp"
 
 namespace saphari::wm {
+using behaviour::BehaviourKind;
+using behaviour::BehaviourSpec;
+using behaviour::Role;
+using behaviour::to_string;
 
 // Resolves `term`'s arguments by the behaviour's roles. Returns the reason when one names nothing of the world.
 std::optional<std::string> resolve_arguments(const BehaviourSpec& spec, const ltm::Term& term,

@@ -5,15 +5,16 @@
 #include <charconv>
 #include <stdexcept>
 
+#include "saphari/behaviour/table.hpp"
 #include "saphari/core/atomic_file.hpp"
 #include "saphari/core/diagnostic.hpp"
 #include "saphari/core/file_header.hpp"
 #include "saphari/core/sha256.hpp"
 #include "saphari/trace/metrics.hpp"
 #include "saphari/trace/writer.hpp"
-#include "saphari/wm/behaviours.hpp"
 
 namespace saphari::wm {
+using behaviour::write_behaviour_list;
 
 std::pair<std::uint64_t, std::uint64_t> parse_trial_range(const std::string& text) {
   auto colon = text.find(':');

@@ -10,12 +10,12 @@
 
 #include "arguments.hpp"
 #include "candidate_heap.hpp"
+#include "saphari/behaviour/table.hpp"
 #include "saphari/core/diagnostic.hpp"
 #include "saphari/core/rng.hpp"
 #include "saphari/dialogue/manager.hpp"
 #include "saphari/hatp/planner.hpp"
 #include "saphari/plan/streams.hpp"
-#include "saphari/wm/behaviours.hpp"
 #include "saphari/wm/oracle.hpp"
 #include "saphari/wm/releaser.hpp"
 #include "saphari/world/geometry.hpp"
@@ -23,6 +23,9 @@
 #include "terms.hpp"
 
 namespace saphari::wm {
+using behaviour::BehaviourKind;
+using behaviour::BehaviourSpec;
+using behaviour::find_behaviour;
 
 std::string variable_name(const std::string& subject, const std::string& property,
                           const std::vector<std::string>& arguments) {

@@ -9,6 +9,7 @@
 #include "saphari/world/geometry.hpp"
 
 namespace saphari::wm {
+using behaviour::BehaviourKind;
 
 struct CompletionOracle::Impl {
   world::World world;

@@ -3,15 +3,19 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "saphari/behaviour/table.hpp"
 #include "saphari/core/diagnostic.hpp"
 #include "saphari/dialogue/manager.hpp"
 #include "saphari/htn/hddl.hpp"
 #include "saphari/plan/reader.hpp"
-#include "saphari/wm/behaviours.hpp"
 #include "saphari/wm/executive.hpp"
 #include "terms.hpp"
 
 namespace saphari::wm {
+using behaviour::BehaviourSpec;
+using behaviour::find_behaviour;
+using behaviour::Role;
+using behaviour::to_string;
 namespace {
 
 ltm::Term action_term(const plan::Action& a) { return wm::action_term(a.name, a.arguments); }

@@ -53,7 +53,7 @@ TEST(Replay, ReportsARecordedHoldingTheActionsDoNotExplain) {
             path +
                 ":940:1: error: the trace records hand.bracket1 = 0, but replaying its actions robot1 holds "
                 "bracket1\n" +
-                path + ":982:1: note: the last action that moved the object");
+                path + ":982:1: note: the last action that changed it");
   std::filesystem::remove(path);
 }
 
@@ -67,6 +67,41 @@ TEST(Replay, ReportsAHoldingWhoseActionIsMissing) {
   EXPECT_NE(core::format(report.errors.front()).find("but replaying its actions nobody holds bracket1"),
             std::string::npos)
       << core::format(report.errors.front());
+  std::filesystem::remove(path);
+}
+
+TEST(Replay, ReportsASlotFlagTheHumansWorkContradicts) {
+  // The human glued slot 1 (its glue entry, line 1082, ended by worked on line 1179), yet the trace says unglued.
+  const std::string path = edited_copy("slot", 1180, "\"value\":1", "\"value\":0");
+  const ReplayReport report = replay_file(path);
+  ASSERT_EQ(report.errors.size(), 1u);
+  EXPECT_EQ(core::format(report.errors.front()),
+            path + ":1180:1: error: the trace records slot1.pasted = 0, but replaying its actions slot1 is pasted\n" +
+                path + ":1179:1: note: the last action that changed it");
+  std::filesystem::remove(path);
+}
+
+TEST(Replay, ReportsASlotFlagNoActionExplains) {
+  // Without the human's glue (its script entry and its end), nothing pasted slot 1.
+  const std::string path = edited_copy("unglued", 0, "", "", {1082, 1179});
+  const ReplayReport report = replay_file(path);
+  ASSERT_FALSE(report.consistent());
+  EXPECT_NE(
+      core::format(report.errors.front())
+          .find(":1178:1: error: the trace records slot1.pasted = 1, but replaying its actions slot1 is not pasted"),
+      std::string::npos)
+      << core::format(report.errors.front());
+  std::filesystem::remove(path);
+}
+
+TEST(Replay, ReportsARobotThatIsNotWhereItsFinishedMoveLeftIt) {
+  // The move to work1 is done on line 1165, yet the trace says the robot never got to work1.
+  const std::string path = edited_copy("place", 1157, "\"value\":1", "\"value\":0");
+  const ReplayReport report = replay_file(path);
+  ASSERT_FALSE(report.consistent());
+  EXPECT_EQ(core::format(report.errors.front()),
+            path + ":1157:1: error: the trace records robot1.at(work1) = 0, but replaying its actions robot1 is at " +
+                "work1\n" + path + ":1165:1: note: the last action that changed it");
   std::filesystem::remove(path);
 }
 

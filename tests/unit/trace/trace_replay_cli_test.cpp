@@ -335,8 +335,8 @@ TEST_F(TraceReplayCli, ReplayOfAGoldenTraceSaysTheRecordedWorldFollows) {
   EXPECT_EQ(run.status, 0) << run.err;
   EXPECT_EQ(
       run.err,
-      "trace-replay: traces/airbus/p2-handover-to-place.trace: the recorded world follows the actions (1 trial, 7 "
-      "actions replayed, 13 recorded holdings compared)\n");
+      "trace-replay: traces/airbus/p2-handover-to-place.trace: the recorded world follows the actions (1 trial, 18 "
+      "actions replayed, 29 recorded world facts compared)\n");
   EXPECT_EQ(trace_replay("-q replay traces/airbus/p2-handover-to-place.trace").err, "");
 }
 

@@ -5,13 +5,14 @@
 #include <algorithm>
 #include <map>
 
+#include "saphari/behaviour/table.hpp"
 #include "saphari/core/diagnostic.hpp"
 #include "saphari/trace/writer.hpp"
-#include "saphari/wm/behaviours.hpp"
 #include "saphari/wm/parameters.hpp"
 #include "test_paths.hpp"
 
 namespace saphari::wm {
+using behaviour::find_behaviour;
 namespace {
 
 class Recorder : public Observer {

@@ -10,6 +10,7 @@
 #include "test_paths.hpp"
 
 namespace saphari::wm {
+using behaviour::BehaviourKind;
 namespace {
 
 using world::Point;

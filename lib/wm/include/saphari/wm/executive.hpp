@@ -79,7 +79,7 @@ struct Scenario {
   std::vector<std::pair<double, std::size_t>> dialogue_turns;
 };
 
-/// Reads and cross-checks the files: every plan action must be a concrete behaviour (behaviours.hpp) or a
+/// Reads and cross-checks the files: every plan action must be a concrete behaviour (saphari/behaviour/table.hpp) or a
 /// `primitive/1` of the LTM, and name things the world has where the behaviour needs them; every task must
 /// have a schema; with a domain and a problem, each plan must name them in its header and every thing of the
 /// world (location, object, slot, robot, human) must be an object of the problem. Throws core::InputError at

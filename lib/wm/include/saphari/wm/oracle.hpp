@@ -20,16 +20,16 @@
 #include <string>
 #include <vector>
 
-#include "saphari/wm/behaviours.hpp"
+#include "saphari/behaviour/table.hpp"
 #include "saphari/world/world.hpp"
 
 namespace saphari::wm {
 
 /// A plan step as the oracle sees it.
 struct OracleStep {
-  BehaviourKind kind = BehaviourKind::Go;  ///< Go, Pick or Place
-  std::string object;                      ///< Pick, Place
-  std::string location;                    ///< Go's target; Pick's and Place's, or empty when any place
+  behaviour::BehaviourKind kind = behaviour::BehaviourKind::Go;  ///< Go, Pick or Place
+  std::string object;                                            ///< Pick, Place
+  std::string location;  ///< Go's target; Pick's and Place's, or empty when any place
 };
 
 /// The steps of every plan, in order, and which are done (possibly out of order).
@@ -54,7 +54,7 @@ class CompletionOracle {
   explicit CompletionOracle(world::World world, double at_tolerance = 0.05);
 
   /// Whether a behaviour kind is modelled (Go, Pick, Place).
-  static bool models(BehaviourKind kind);
+  static bool models(behaviour::BehaviourKind kind);
 
   /// The least path that completes every plan from `state`; no_completion when none exists.
   double optimum(const OracleState& state) const;

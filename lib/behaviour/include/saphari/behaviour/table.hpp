@@ -1,7 +1,9 @@
 #pragma once
 /// The concrete behaviours: the primitive schemata of the seed that the executive can run (DESIGN §4). A WM node
 /// is concrete when its instance's name and arity are listed here; its behaviour samples a stimulus (bottom-up,
-/// a distance), competes for a resource, and acts on the world when it wins.
+/// a distance), competes for a resource, and acts on the world when it wins. The table is its own module because
+/// two readers need it: the executive (lib/wm) runs behaviours by it, and `trace-replay replay` (lib/trace) reads
+/// a trace's completed behaviours by it, kind and argument roles, without linking the executive.
 ///
 /// `wm-run --list-behaviours` prints this table. Arguments name things of the world file: robot and humans by
 /// name, locations, objects; a colour is an object's colour; a slot is any name (its facts live in WMV).
@@ -11,7 +13,7 @@
 #include <string_view>
 #include <vector>
 
-namespace saphari::wm {
+namespace saphari::behaviour {
 
 enum class BehaviourKind {
   Go,        ///< drive to a location
@@ -57,4 +59,4 @@ void write_behaviour_list(std::ostream& out);
 
 std::string_view to_string(Role role);
 
-}  // namespace saphari::wm
+}  // namespace saphari::behaviour

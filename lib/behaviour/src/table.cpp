@@ -1,10 +1,10 @@
-#include "saphari/wm/behaviours.hpp"
+#include "saphari/behaviour/table.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 
-namespace saphari::wm {
+namespace saphari::behaviour {
 
 const std::vector<BehaviourSpec>& behaviour_table() {
   using K = BehaviourKind;
@@ -117,4 +117,4 @@ void write_behaviour_list(std::ostream& out) {
   }
 }
 
-}  // namespace saphari::wm
+}  // namespace saphari::behaviour

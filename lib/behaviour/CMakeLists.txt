@@ -1,0 +1,4 @@
+saphari_module(behaviour
+  SOURCES src/table.cpp
+  DEPENDS saphari::core
+  PRIVATE_DEPENDS fmt::fmt)
