@@ -5,10 +5,12 @@
 
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <optional>
 
 #include "saphari/core/exit_code.hpp"
 #include "saphari/core/file_header.hpp"
 #include "saphari/dialogue/command.hpp"
+#include "usage.hpp"
 
 int main(int argc, char** argv) {
   using namespace saphari;
@@ -25,9 +27,10 @@ int main(int argc, char** argv) {
     if (reads_policy) command->add_option("policy", options.policy_path, "policy file (from solve)")->required();
     command->add_option("-o,--output", options.output_path, "file to write ('-': standard output)");
     command->add_option("--horizon", options.horizon, "finite horizon in steps (needed for discount 1)")
-        ->check(CLI::PositiveNumber);
+        ->check(usage::positive_whole_number());
     command->add_option("--domain", options.domain_path, "HDDL domain whose tasks the execute moves must name");
-    command->add_option("--seed", options.seed, "seed (recorded in headers; simulate draws from it)");
+    command->add_option("--seed", options.seed, "seed (recorded in headers; simulate draws from it)")
+        ->check(usage::whole_number());
     command->add_flag("-q,--quiet", quiet, "print errors only");
     command->add_flag("-v,--verbose", verbose, "print a progress line every second");
   };
@@ -35,27 +38,27 @@ int main(int argc, char** argv) {
   common(solve, false);
   solve->add_option("--format", format, "policy format")->check(CLI::IsMember({"policy", "alpha"}));
   solve->add_option("--precision", options.precision, "stop when upper - lower at b0 is at most this")
-      ->check(CLI::NonNegativeNumber);
+      ->check(usage::non_negative_number());
   solve->add_option("--timeout", options.timeout_seconds, "stop after this many seconds (0: none)")
-      ->check(CLI::NonNegativeNumber);
-  solve->add_option("--memory", options.memory_megabytes, "stop at this resident memory in MiB (0: none)");
-  solve->add_option("--max-vectors", options.max_vectors, "stop before the policy holds more vectors (0: none)");
-  solve->add_option("--max-trials", options.max_trials, "stop after this many trials (0: none)");
+      ->check(usage::non_negative_number());
+  solve->add_option("--memory", options.memory_megabytes, "stop at this resident memory in MiB (0: none)")
+      ->check(usage::whole_number());
+  solve->add_option("--max-vectors", options.max_vectors, "stop before the policy holds more vectors (0: none)")
+      ->check(usage::whole_number());
+  solve->add_option("--max-trials", options.max_trials, "stop after this many trials (0: none)")
+      ->check(usage::whole_number());
   CLI::App* compile = app.add_subcommand("compile", "compiles a dialogue graph into a Cassandra .pomdp file");
   common(compile, false);
   CLI::App* simulate = app.add_subcommand("simulate", "mean discounted reward of a policy, with a 95% interval");
   common(simulate, true);
-  simulate->add_option("--runs", options.runs, "runs to average")->check(CLI::PositiveNumber);
-  simulate->add_option("--steps", options.steps, "steps per run (0: until discount^t < 1e-6)");
+  simulate->add_option("--runs", options.runs, "runs to average")->check(usage::positive_whole_number());
+  simulate->add_option("--steps", options.steps, "steps per run (0: until discount^t < 1e-6)")
+      ->check(usage::whole_number());
   CLI::App* graph = app.add_subcommand("graph", "the policy graph from b0 as Graphviz DOT");
   common(graph, true);
-  graph->add_option("--max-nodes", options.max_nodes, "expand at most this many nodes")->check(CLI::PositiveNumber);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& error) {
-    int status = app.exit(error);
-    return status == 0 ? 0 : core::to_int(core::ExitCode::BadUsage);
-  }
+  graph->add_option("--max-nodes", options.max_nodes, "expand at most this many nodes")
+      ->check(usage::positive_whole_number());
+  if (std::optional<int> status = usage::parse(app, argc, argv, "dialogue-solve", std::cerr)) return *status;
   options.subcommand = solve->parsed()      ? dialogue::Subcommand::Solve
                        : compile->parsed()  ? dialogue::Subcommand::Compile
                        : simulate->parsed() ? dialogue::Subcommand::Simulate

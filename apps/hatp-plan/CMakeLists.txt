@@ -1,1 +1,1 @@
-saphari_app(hatp-plan SOURCES main.cpp DEPENDS saphari::hatp CLI11::CLI11)
+saphari_app(hatp-plan SOURCES main.cpp DEPENDS saphari::hatp saphari_usage)

@@ -2,12 +2,14 @@
 
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <optional>
 
 #include "saphari/core/budget.hpp"
 #include "saphari/core/exit_code.hpp"
 #include "saphari/core/file_header.hpp"
 #include "saphari/core/memory.hpp"
 #include "saphari/hatp/command.hpp"
+#include "usage.hpp"
 
 int main(int argc, char** argv) {
   using namespace saphari;
@@ -34,22 +36,18 @@ int main(int argc, char** argv) {
   app.add_option("--mode", mode, "first plan, optimal (proven least cost) or anytime (better plans until a limit)")
       ->check(CLI::IsMember({"first", "optimal", "anytime"}));
   app.add_option("--timeout", options.planner.timeout_seconds, "stop after this many seconds (0: no limit)")
-      ->check(CLI::NonNegativeNumber);
-  app.add_option("--max-nodes", options.planner.max_nodes, "stop after expanding this many nodes (0: no limit)");
+      ->check(usage::non_negative_number());
+  app.add_option("--max-nodes", options.planner.max_nodes, "stop after expanding this many nodes (0: no limit)")
+      ->check(usage::whole_number());
   double memory_mib = 0;
   app.add_option("--memory", memory_mib, "stop when resident memory exceeds this many MiB (0: no limit)")
-      ->check(CLI::NonNegativeNumber);
-  app.add_option("--seed", options.planner.seed, "seed, recorded in the plan's header");
+      ->check(usage::non_negative_number());
+  app.add_option("--seed", options.planner.seed, "seed, recorded in the plan's header")->check(usage::whole_number());
   bool quiet = false;
   bool verbose = false;
   app.add_flag("-q,--quiet", quiet, "print errors only");
   app.add_flag("-v,--verbose", verbose, "print grounding and search statistics");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& error) {
-    int status = app.exit(error);
-    return status == 0 ? 0 : core::to_int(core::ExitCode::BadUsage);
-  }
+  if (std::optional<int> status = usage::parse(app, argc, argv, "hatp-plan", std::cerr)) return *status;
   options.format = *plan::parse_plan_format(format);
   options.planner.strategy = search == "depth-first"  ? hatp::SearchStrategy::DepthFirst
                              : search == "best-first" ? hatp::SearchStrategy::BestFirst

@@ -1,1 +1,1 @@
-saphari_app(trace-replay SOURCES main.cpp DEPENDS saphari::trace CLI11::CLI11)
+saphari_app(trace-replay SOURCES main.cpp DEPENDS saphari::trace saphari_usage)

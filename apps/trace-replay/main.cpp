@@ -3,10 +3,12 @@
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <iostream>
+#include <optional>
 
 #include "saphari/core/exit_code.hpp"
 #include "saphari/core/file_header.hpp"
 #include "saphari/trace/command.hpp"
+#include "usage.hpp"
 
 int main(int argc, char** argv) {
   using namespace saphari;
@@ -34,44 +36,43 @@ int main(int argc, char** argv) {
   summary->add_option("traces", options.inputs, "trace files ('-': standard input)")->required();
   summary->add_option("-o,--output", options.output_path, "summary file to write ('-': standard output)");
   summary->add_option("--entries", options.max_entries, "entries shown per list (0: all)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(usage::whole_number());
   summary->add_option("--format", format, "summary format")->check(CLI::IsMember({"text", "json"}));
   summary->add_flag("-q,--quiet", quiet, "print errors only");
 
   CLI::App* tree = app.add_subcommand("tree", "the WM tree of a trial at a moment, as Graphviz DOT (Figure 8)");
   std::string tree_trace;
   tree->add_option("trace", tree_trace, "trace file ('-': standard input)")->required();
-  tree->add_option("--at", options.at, "the moment, virtual seconds")->required()->check(CLI::NonNegativeNumber);
-  tree->add_option("--trial", options.trial, "the trial (default 0)");
+  tree->add_option("--at", options.at, "the moment, virtual seconds")->required()->check(usage::non_negative_number());
+  tree->add_option("--trial", options.trial, "the trial (default 0)")->check(usage::whole_number());
   tree->add_option("-o,--output", options.output_path, "DOT file to write ('-': standard output)");
   tree->add_flag("-q,--quiet", quiet, "print errors only");
   CLI::App* diff = app.add_subcommand("diff", "compares two traces event by event; exits 1 when they differ");
   diff->add_option("traces", options.inputs, "the two trace files ('-': standard input)")->required()->expected(2);
   diff->add_option("--tolerance", options.tolerance, "numbers closer than this (absolute or relative) are equal")
-      ->check(CLI::NonNegativeNumber);
+      ->check(usage::non_negative_number());
   diff->add_option("--max-differences", options.max_differences, "differences shown (0: all)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(usage::whole_number());
   diff->add_flag("-q,--quiet", quiet, "print nothing: the exit status says whether they differ");
-  CLI::App* replay = app.add_subcommand("replay", "replays who holds what from the actions; checks the recorded world");
+  CLI::App* replay = app.add_subcommand(
+      "replay", "replays the world's holdings, slot flags and robot place from the actions; checks the recorded ones");
   replay->add_option("traces", options.inputs, "trace files ('-': standard input)")->required();
   replay->add_flag("-q,--quiet", quiet, "print errors only");
 
   CLI::App* plot = app.add_subcommand("plot", "1/e and mu of chosen nodes over time as an SVG chart (Figure 15)");
   plot->add_option("trace", options.inputs, "trace file ('-': standard input)")->required()->expected(1);
   plot->add_option("-o,--output", options.output_path, "SVG file to write ('-': standard output)");
-  plot->add_option("--nodes", options.plot.nodes, "node ids to plot, comma-separated")->delimiter(',');
+  plot->add_option("--nodes", options.plot.nodes, "node ids to plot, comma-separated")
+      ->delimiter(',')
+      ->check(usage::whole_number());
   plot->add_option("--match", options.plot.patterns, "plot the nodes whose text matches (glob or substring)");
   std::uint64_t plot_trial = 0;
-  CLI::Option* plot_trial_option = plot->add_option("--trial", plot_trial, "trial number (default: the first)");
+  CLI::Option* plot_trial_option =
+      plot->add_option("--trial", plot_trial, "trial number (default: the first)")->check(usage::whole_number());
   std::string plot_value = "both";
   plot->add_option("--value", plot_value, "what to plot")->check(CLI::IsMember({"emphasis", "mu", "both"}));
   plot->add_flag("-q,--quiet", quiet, "print errors only");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& error) {
-    int status = app.exit(error);
-    return status == 0 ? 0 : core::to_int(core::ExitCode::BadUsage);
-  }
+  if (std::optional<int> status = usage::parse(app, argc, argv, "trace-replay", std::cerr)) return *status;
   options.subcommand = check->parsed()     ? trace::Subcommand::Check
                        : summary->parsed() ? trace::Subcommand::Summary
                        : tree->parsed()    ? trace::Subcommand::Tree

@@ -1,1 +1,1 @@
-saphari_app(wm-run SOURCES main.cpp DEPENDS saphari::wm CLI11::CLI11)
+saphari_app(wm-run SOURCES main.cpp DEPENDS saphari::wm saphari_usage)

@@ -4,11 +4,14 @@
 
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <optional>
 
+#include "saphari/core/budget.hpp"
 #include "saphari/core/exit_code.hpp"
 #include "saphari/core/file_header.hpp"
 #include "saphari/core/memory.hpp"
 #include "saphari/wm/command.hpp"
+#include "usage.hpp"
 
 int main(int argc, char** argv) {
   using namespace saphari;
@@ -28,9 +31,14 @@ int main(int argc, char** argv) {
   app.add_option("--config", options.config_path, "TOML file whose [executive] table sets parameters");
   std::vector<std::string> settings;
   app.add_option("--set", settings, "NAME=VALUE: set one parameter (after --config); repeatable");
-  app.add_option("--seed", options.seed, "seed of trial 0; trial k uses seed + k");
-  auto* trials =
-      app.add_option("--trials", options.trial_count, "number of trials, from trial 0")->check(CLI::PositiveNumber);
+  app.add_option("--seed", options.seed, "seed of trial 0; trial k uses seed + k")->check(usage::whole_number());
+  auto* trials = app.add_option("--trials", options.trial_count, "number of trials, from trial 0")
+                     ->check(usage::positive_whole_number());
+  app.add_option("--timeout", options.timeout_seconds, "stop the batch after this many seconds (0: none)")
+      ->check(usage::non_negative_number());
+  std::size_t memory_mib = 0;
+  app.add_option("--memory", memory_mib, "stop the batch beyond this resident memory in MiB (0: none)")
+      ->check(usage::whole_number());
   std::string range;
   app.add_option("--trial-range", range, "A:B: run trials A to B-1 only (to split a batch)")->excludes(trials);
   std::string events = "all";
@@ -42,27 +50,29 @@ int main(int argc, char** argv) {
   bool verbose = false;
   app.add_flag("-q,--quiet", quiet, "print errors only");
   app.add_flag("-v,--verbose", verbose, "print each trial's outcome and time split");
+  if (std::optional<int> status = usage::parse(app, argc, argv, "wm-run", std::cerr)) return *status;
+  const auto bad_usage = [](const std::string& message) {
+    std::cerr << "wm-run: error: " << message << "; see wm-run --help\n";
+    return core::to_int(core::ExitCode::BadUsage);
+  };
+  if (!options.list_behaviours && (options.files.world.empty() || options.files.ltm.empty())) {
+    return bad_usage("--ltm and --world are required (unless --list-behaviours)");
+  }
   try {
-    app.parse(argc, argv);
-    if (!options.list_behaviours && (options.files.world.empty() || options.files.ltm.empty())) {
-      throw CLI::ValidationError("--ltm and --world", "are required (unless --list-behaviours)");
-    }
     if (!range.empty()) {
       auto [a, b] = wm::parse_trial_range(range);
       options.first_trial = a;
       options.trial_count = b - a;
     }
     for (const std::string& s : settings) options.settings.push_back(wm::parse_setting(s));
-  } catch (const CLI::ParseError& error) {
-    int status = app.exit(error);
-    return status == 0 ? 0 : core::to_int(core::ExitCode::BadUsage);
   } catch (const std::invalid_argument& error) {
-    std::cerr << "wm-run: " << error.what() << '\n';
-    return core::to_int(core::ExitCode::BadUsage);
+    return bad_usage(error.what());
   }
+  options.memory_bytes = memory_mib * 1024 * 1024;
   options.details = events == "all";
   options.verbosity = quiet ? -1 : verbose ? 1 : 0;
   options.progress = !quiet && options.trial_count > 1 && isatty(STDERR_FILENO) != 0;
+  core::install_stop_signal_handlers();
   try {
     return core::to_int(wm::run_command(options, std::cout, std::cerr));
   } catch (const std::exception& error) {

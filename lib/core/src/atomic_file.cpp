@@ -82,6 +82,29 @@ void AtomicOutput::commit() {
   committed_ = true;
 }
 
+bool AtomicOutput::commit_with_first_line(const std::string& line) {
+  if (to_stdout_ || direct_) {
+    commit();
+    return false;
+  }
+  file_.flush();
+  const bool written = static_cast<bool>(file_);
+  file_.close();
+  if (!written || file_.fail()) throw OutputError("cannot write '" + path_ + "' (disk full?)");
+  {
+    AtomicOutput rewritten(path_);
+    std::ifstream in(temporary_path_, std::ios::binary);
+    std::string first;
+    std::getline(in, first);
+    rewritten.stream() << line << '\n';
+    if (in.peek() != std::ifstream::traits_type::eof()) rewritten.stream() << in.rdbuf();
+    rewritten.commit();
+  }
+  std::remove(temporary_path_.c_str());
+  committed_ = true;
+  return true;
+}
+
 std::string read_text_file(const std::string& path) {
   std::string text;
   if (path == "-") {

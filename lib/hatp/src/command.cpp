@@ -97,9 +97,9 @@ core::ExitCode run_command(const CommandOptions& options, std::ostream& err) {
           err << fmt::format("hatp-plan: plan of {} actions found by {} search\n", result.plan->actions.size(),
                              s.solved_by);
         }
-        // --mode optimal promises the least cost: a limit that stopped the proof is a limit reached, although
-        // the best plan found is written.
-        bool unproven = options.planner.mode == SearchMode::Optimal && !result.optimality_proven;
+        // --mode optimal and anytime seek the least cost: a limit or a signal that stopped them before the proof
+        // is a limit reached (exit 20), although the best plan found is written.
+        bool unproven = options.planner.mode != SearchMode::First && !result.optimality_proven;
         if (options.verbosity >= 0 && options.planner.mode != SearchMode::First) {
           err << fmt::format(
               "hatp-plan: {}: plan of cost {}, {}\n", options.problem_path, plan::format_number(result.plan->cost),

@@ -3,10 +3,13 @@
 #include <fmt/format.h>
 
 #include <charconv>
+#include <sstream>
 #include <stdexcept>
+#include <vector>
 
 #include "saphari/behaviour/table.hpp"
 #include "saphari/core/atomic_file.hpp"
+#include "saphari/core/budget.hpp"
 #include "saphari/core/diagnostic.hpp"
 #include "saphari/core/file_header.hpp"
 #include "saphari/core/sha256.hpp"
@@ -49,28 +52,60 @@ std::pair<std::string, double> parse_setting(const std::string& text) {
 
 namespace {
 
-// Writes every event to the trace and keeps what the metrics need.
+// Writes each trial's events to the trace once the trial is over, and keeps what the metrics need. A trial is
+// held until it ends so that one a stop request cut into (its replanning stopped early) can be left out whole.
 class TraceObserver : public Observer {
  public:
-  TraceObserver(trace::Writer& writer, bool details, bool keep_metrics)
-      : writer_(writer), details_(details), keep_(keep_metrics) {}
+  TraceObserver(std::ostream& out, bool details, bool keep_metrics)
+      : out_(out), trial_writer_(trial_text_), details_(details), keep_(keep_metrics) {}
   void event(const trace::Event& event) override {
-    writer_.write(event);
+    trial_writer_.write(event);
     if (keep_ && (std::holds_alternative<trace::TrialBegin>(event) || std::holds_alternative<trace::Decision>(event) ||
                   std::holds_alternative<trace::TrialEnd>(event))) {
-      metrics_.add(event, "wm-run", ++line_);
+      trial_decisions_.push_back(event);
     }
   }
   bool wants_details() const override { return details_; }
+  void commit_trial() {
+    out_ << trial_text_.view();
+    for (const trace::Event& event : trial_decisions_) metrics_.add(event, "wm-run", ++line_);
+    discard_trial();
+  }
+  void discard_trial() {
+    trial_text_.str({});
+    trial_decisions_.clear();
+  }
   trace::Metrics metrics() const { return metrics_.result(); }
 
  private:
-  trace::Writer& writer_;
+  std::ostream& out_;
+  std::ostringstream trial_text_;
+  trace::Writer trial_writer_;
   bool details_;
   bool keep_;
+  std::vector<trace::Event> trial_decisions_;
   trace::MetricsBuilder metrics_;
   std::uint32_t line_ = 0;
 };
+
+// A limit or a signal stopped the batch after `done` trials: the trace keeps those, its header saying so, and the
+// message says how to run the rest.
+core::ExitCode stop_early(const CommandOptions& options, trace::Header header, std::uint64_t done,
+                          core::StopReason reason, core::AtomicOutput& output, std::ostream& err) {
+  const std::string why(core::describe(reason));
+  if (done == 0) {
+    err << fmt::format("wm-run: stopped ({}) before the first trial ended: no trace written\n", why);
+    return core::ExitCode::LimitReached;
+  }
+  header.trial_count = done;
+  const std::uint64_t end = options.first_trial + options.trial_count;
+  const bool rewritten = output.commit_with_first_line(trace::to_line(header));
+  err << fmt::format("wm-run: stopped ({}) after {} of {} trials: the trace holds trials {} to {}", why, done,
+                     options.trial_count, options.first_trial, options.first_trial + done - 1);
+  err << (rewritten ? "" : " (its header, already written, still announces them all)");
+  err << fmt::format("; --trial-range {}:{} runs the rest\n", options.first_trial + done, end);
+  return core::ExitCode::LimitReached;
+}
 
 trace::Header header_of(const CommandOptions& options, const Parameters& parameters) {
   trace::Header header;
@@ -126,22 +161,28 @@ core::ExitCode run_command(const CommandOptions& options, std::ostream& out, std
     Scenario scenario = load_scenario(options.files);
     trace::Header header = header_of(options, parameters);
     core::AtomicOutput output(options.output_path);
-    trace::Writer writer(output.stream());
-    writer.write(header);
-    TraceObserver observer(writer, options.details, options.metrics);
-    TrialResult total;
-    for (std::uint64_t k = 0; k < options.trial_count; ++k) {
+    trace::Writer(output.stream()).write(header);
+    TraceObserver observer(output.stream(), options.details, options.metrics);
+    // The limits are looked at between trials: a trial is short, and one cut off would not be the trial a run
+    // of its seed gives.
+    core::Budget budget({options.timeout_seconds, options.memory_bytes});
+    std::uint64_t done = 0;
+    for (std::uint64_t k = 0; k < options.trial_count && !budget.exhausted_now(); ++k) {
       std::uint64_t trial = options.first_trial + k;
       if (options.progress) err << fmt::format("\rwm-run: trial {} of {}", k + 1, options.trial_count) << std::flush;
       TrialResult r = run_trial(scenario, parameters, {trial, options.seed + trial}, &observer);
+      if (core::stop_requested()) {
+        observer.discard_trial();  // a signal came during the trial: its replanning may have stopped early
+        budget.exhausted_now();
+        break;
+      }
+      observer.commit_trial();
+      ++done;
       if (r.outcome == "time-limit") {
         status = core::ExitCode::LimitReached;
       } else if (r.outcome != "achieved" && status == core::ExitCode::Success) {
         status = core::ExitCode::NoResult;
       }
-      total.prolog_seconds += r.prolog_seconds;
-      total.world_seconds += r.world_seconds;
-      total.executive_seconds += r.executive_seconds;
       if (options.verbosity > 0) {
         err << fmt::format(
             "wm-run: trial {}: {} at t={:.2f} s, {} dispatches, {:.2f} m; prolog {:.1f} ms, world "
@@ -151,6 +192,7 @@ core::ExitCode run_command(const CommandOptions& options, std::ostream& out, std
       }
     }
     if (options.progress) err << '\n';
+    if (done < options.trial_count) return stop_early(options, header, done, budget.stop_reason(), output, err);
     output.commit();
     if (options.metrics) {
       std::ostream& table = output.is_stdout() ? err : out;

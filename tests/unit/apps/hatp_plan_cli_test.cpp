@@ -122,10 +122,10 @@ TEST_F(HatpPlanCli, WritesTheBestPlanWithExit20WhenALimitStopsTheOptimalSearch) 
   EXPECT_NE(run.err.find("best found, optimality not proven: stopped by the node limit"), std::string::npos) << run.err;
 }
 
-TEST_F(HatpPlanCli, PrintsEveryBetterPlanInModeAnytimeAndExits0AtTheLimit) {
+TEST_F(HatpPlanCli, PrintsEveryBetterPlanInModeAnytimeAndExits20AtTheLimit) {
   ToolRun run = hatp_plan("domains/airbus/domain.hddl problems/airbus/p3.hddl --mode anytime --max-nodes 200000 -o " +
                           scratch("p3.plan"));
-  EXPECT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(run.status, 20) << run.err;
   std::istringstream lines(run.err);
   std::vector<double> costs;
   for (std::string line; std::getline(lines, line);) {

@@ -50,6 +50,27 @@ TEST_F(AtomicOutputTest, CommitReplacesTheTargetWhole) {
   EXPECT_EQ(files_in_directory(), 1u);
 }
 
+TEST_F(AtomicOutputTest, CommitWithAFirstLineReplacesOnlyThatLine) {
+  fs::path target = directory_ / "out.trace";
+  {
+    AtomicOutput out(target.string());
+    out.stream() << "{\"trial_count\":100}\nline 2\nline 3\n";
+    EXPECT_TRUE(out.commit_with_first_line("{\"trial_count\":2}"));
+  }
+  EXPECT_EQ(contents(target), "{\"trial_count\":2}\nline 2\nline 3\n");
+  EXPECT_EQ(files_in_directory(), 1u) << "both temporary files are gone";
+}
+
+TEST_F(AtomicOutputTest, CommitWithAFirstLineOfAOneLineFile) {
+  fs::path target = directory_ / "out.trace";
+  {
+    AtomicOutput out(target.string());
+    out.stream() << "header\n";
+    EXPECT_TRUE(out.commit_with_first_line("new header"));
+  }
+  EXPECT_EQ(contents(target), "new header\n");
+}
+
 TEST_F(AtomicOutputTest, WithoutCommitLeavesNoFileBehind) {
   fs::path target = directory_ / "out.plan";
   {

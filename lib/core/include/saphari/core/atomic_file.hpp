@@ -35,6 +35,10 @@ class AtomicOutput {
   std::ostream& stream();
   /// Flushes and renames the temporary file over the target. Throws OutputError.
   void commit();
+  /// Commits with the first line written replaced by `line` (a header that announced more than was written:
+  /// a run stopped early). False when the output is written in place (standard output, a device, a pipe): that
+  /// one is committed as written, its first line unchanged. Throws OutputError.
+  bool commit_with_first_line(const std::string& line);
   bool is_stdout() const noexcept { return to_stdout_; }
   const std::string& path() const noexcept { return path_; }
 
