@@ -32,7 +32,7 @@ struct CommandOptions {
   std::uint64_t trial_count = 1;
   double timeout_seconds = 0;    ///< stop the batch after this wall time (0: none), between trials
   std::size_t memory_bytes = 0;  ///< stop the batch beyond this resident memory (0: none), between trials
-  bool details = true;  ///< activation, contention and WMV events (off: --events decisions)
+  bool details = true;           ///< activation, contention and WMV events (off: --events decisions)
   bool metrics = false;
   bool list_behaviours = false;
   bool progress = false;  ///< draw a progress line on `err` (the app sets it when stderr is a terminal)
