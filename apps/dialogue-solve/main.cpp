@@ -51,6 +51,10 @@ int main(int argc, char** argv) {
   common(compile, false);
   CLI::App* simulate = app.add_subcommand("simulate", "mean discounted reward of a policy, with a 95% interval");
   common(simulate, true);
+  simulate->add_option("--timeout", options.timeout_seconds, "stop after this many seconds (0: none)")
+      ->check(usage::non_negative_number());
+  simulate->add_option("--memory", options.memory_megabytes, "stop at this resident memory in MiB (0: none)")
+      ->check(usage::whole_number());
   simulate->add_option("--runs", options.runs, "runs to average")->check(usage::positive_whole_number());
   simulate->add_option("--steps", options.steps, "steps per run (0: until discount^t < 1e-6)")
       ->check(usage::whole_number());

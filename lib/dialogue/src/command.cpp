@@ -136,8 +136,18 @@ core::ExitCode simulate_command(const CommandOptions& options, std::ostream& err
   const pomdp::Policy policy = load_policy(options, model);
   std::size_t steps = options.steps;
   if (steps == 0 && options.horizon > 0) steps = options.horizon;
-  const pomdp::SimulationResult result =
-      pomdp::simulate(model, policy, {.runs = options.runs, .steps = steps, .seed = options.seed});
+  core::install_stop_signal_handlers();
+  const pomdp::SimulationResult result = pomdp::simulate(
+      model, policy,
+      {.runs = options.runs,
+       .steps = steps,
+       .seed = options.seed,
+       .limits = {.timeout_seconds = options.timeout_seconds, .memory_bytes = options.memory_megabytes * 1024 * 1024}});
+  if (result.runs == 0) {
+    err << fmt::format("{}: stopped ({}) before the first run ended: nothing written\n", tool,
+                       core::describe(result.stopped));
+    return core::ExitCode::LimitReached;
+  }
   std::ostream& out = output.stream();
   out << header(options, "saphari-simulation") << '\n';
   out << fmt::format("runs {}\nsteps {}\nmean {:.6f}\nstandard-error {:.6f}\nconfidence-95 {:.6f} {:.6f}\n",
@@ -148,6 +158,11 @@ core::ExitCode simulate_command(const CommandOptions& options, std::ostream& err
   if (options.verbosity >= 0)
     err << fmt::format("{}: mean discounted reward {:.4f} (95% interval {:.4f} to {:.4f}) over {} runs of {} steps\n",
                        tool, result.mean, result.confidence_low, result.confidence_high, result.runs, result.steps);
+  if (result.stopped != core::StopReason::None) {
+    err << fmt::format("{}: stopped ({}) after {} of {} runs\n", tool, core::describe(result.stopped), result.runs,
+                       options.runs);
+    return core::ExitCode::LimitReached;
+  }
   return core::ExitCode::Success;
 }
 

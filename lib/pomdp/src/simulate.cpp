@@ -51,7 +51,10 @@ SimulationResult simulate(const Model& model, const Policy& policy, const Simula
   std::mt19937_64 rng = core::RandomStreams(options.seed).stream("pomdp.simulate");
   std::vector<detail::SparseBelief> successors;
   double sum = 0, sum_of_squares = 0;
-  for (std::size_t run = 0; run < options.runs; ++run) {
+  core::Budget budget(options.limits);
+  std::size_t done = 0;
+  for (; done < options.runs; ++done) {
+    if (budget.exhausted()) break;
     detail::SparseBelief belief = start;
     std::size_t state = draw_state(rng, belief);
     double total = 0, weight = 1;
@@ -72,12 +75,13 @@ SimulationResult simulate(const Model& model, const Policy& policy, const Simula
     sum_of_squares += total * total;
   }
   SimulationResult result;
-  result.runs = options.runs;
+  result.runs = done;
   result.steps = steps;
-  const double n = static_cast<double>(options.runs);
+  result.stopped = budget.stop_reason();
+  if (done == 0) return result;
+  const double n = static_cast<double>(done);
   result.mean = sum / n;
-  const double variance =
-      options.runs > 1 ? std::max(0.0, (sum_of_squares - n * result.mean * result.mean) / (n - 1)) : 0;
+  const double variance = done > 1 ? std::max(0.0, (sum_of_squares - n * result.mean * result.mean) / (n - 1)) : 0;
   result.standard_error = std::sqrt(variance / n);
   result.confidence_low = result.mean - 1.96 * result.standard_error;
   result.confidence_high = result.mean + 1.96 * result.standard_error;

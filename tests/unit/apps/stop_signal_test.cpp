@@ -138,6 +138,24 @@ TEST_F(StopSignal, DialogueSolveStoppedBySigtermWritesThePolicyItReached) {
   EXPECT_EQ(simulate.status, 0) << "the policy written reads back: " << simulate.err;
 }
 
+TEST_F(StopSignal, DialogueSolveSimulateStoppedBySigintWritesTheRunsItDid) {
+  const std::string result = scratch("simulation.txt");
+  const pid_t pid = start(DIALOGUE_SOLVE_EXECUTABLE,
+                          {"simulate", "domains/airbus/dialogue.toml", "tests/golden/policies/airbus-dialogue.policy",
+                           "--runs", "1000000000", "-o", result});
+  ASSERT_TRUE(wait_until(pid, [&] { return !no_temporary_file_left(); })) << test::read_file(scratch("stderr"));
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  EXPECT_EQ(stop(pid, SIGINT), 20) << test::read_file(scratch("stderr"));
+  EXPECT_TRUE(no_temporary_file_left());
+  std::smatch runs;
+  const std::string text = test::read_file(result);
+  ASSERT_TRUE(std::regex_search(text, runs, std::regex(R"(\nruns (\d+)\n)"))) << text;
+  EXPECT_GT(std::stoull(runs[1]), 0u);
+  EXPECT_LT(std::stoull(runs[1]), 1000000000u);
+  EXPECT_NE(test::read_file(scratch("stderr")).find("stopped (interrupted) after " + std::string(runs[1]) + " of"),
+            std::string::npos);
+}
+
 // A transport problem far too large to prove optimal within the test: 40 parcels over a chain of 40 sites.
 std::string large_transport_problem() {
   std::string locations, init =

@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "saphari/core/budget.hpp"
 #include "saphari/pomdp/model.hpp"
 #include "saphari/pomdp/solver.hpp"
 
@@ -71,6 +72,7 @@ struct SimulationOptions {
   std::size_t runs = 1000;
   std::size_t steps = 0;  ///< per run; 0: until discount^t falls below 1e-6 (or the horizon)
   std::uint64_t seed = 0;
+  core::BudgetLimits limits{};  ///< time and memory, looked at between runs (SIGINT/SIGTERM too)
 };
 
 struct SimulationResult {
@@ -78,11 +80,13 @@ struct SimulationResult {
   std::size_t steps = 0;
   double mean = 0;  ///< mean discounted reward from b0
   double standard_error = 0;
-  double confidence_low = 0, confidence_high = 0;  ///< 95%, normal approximation
+  double confidence_low = 0, confidence_high = 0;     ///< 95%, normal approximation
+  core::StopReason stopped = core::StopReason::None;  ///< a limit or a signal ended it before options.runs
 };
 
 /// Runs the policy in the model: the state drawn from b0, then each step the policy's action at the belief,
-/// the next state and the observation drawn, the belief updated. Deterministic for a seed.
+/// the next state and the observation drawn, the belief updated. Deterministic for a seed. A limit or a signal
+/// ends it after the runs done (`runs` says how many; none when it came before the first ended).
 SimulationResult simulate(const Model& model, const Policy& policy, const SimulationOptions& options);
 
 }  // namespace saphari::pomdp
