@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Builds saphari with AddressSanitizer and UndefinedBehaviorSanitizer and runs every test under them: a memory
+# error, a leak or undefined behaviour anywhere fails the run. CI runs it after scripts/test.sh.
+# Usage: scripts/test-sanitized.sh [BUILD_DIR]          (default: build-asan)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${1:-build-asan}
+
+bash scripts/install-deps.sh
+
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSAPHARI_SANITIZE=ON -DSAPHARI_WERROR=ON \
+  -DSAPHARI_BUILD_BENCH=OFF
+cmake --build "$build" -j2
+# Every finding stops the process with a report; the tools' own exit statuses stay what the tests expect
+# otherwise. tests/sanitizers/lsan.supp names the leaks that are not saphari's (libraries that keep their
+# allocations for the life of the process).
+export ASAN_OPTIONS="abort_on_error=0:halt_on_error=1:exitcode=86:detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1"
+export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:exitcode=87"
+export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0"
+ctest --test-dir "$build" -j2 --output-on-failure --timeout 900
