@@ -7,6 +7,7 @@
 #include <iostream>
 #include <optional>
 
+#include "saphari/core/budget.hpp"
 #include "saphari/core/exit_code.hpp"
 #include "saphari/core/file_header.hpp"
 #include "saphari/dialogue/command.hpp"
@@ -70,6 +71,7 @@ int main(int argc, char** argv) {
   options.format = format == "alpha" ? dialogue::PolicyFormat::Alpha : dialogue::PolicyFormat::Saphari;
   options.verbosity = quiet ? -1 : verbose ? 1 : 0;
   options.progress_on_terminal = isatty(STDERR_FILENO) != 0;
+  core::install_exit_signal_handlers();  // solve and simulate stop at a signal instead, writing what they reached
   try {
     return core::to_int(dialogue::run_command(options, std::cerr));
   } catch (const std::exception& error) {

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <optional>
 
+#include "saphari/core/budget.hpp"
 #include "saphari/core/exit_code.hpp"
 #include "saphari/core/file_header.hpp"
 #include "saphari/trace/command.hpp"
@@ -88,6 +89,7 @@ int main(int argc, char** argv) {
   options.plot.value = plot_value == "emphasis" ? trace::PlotValue::Emphasis
                        : plot_value == "mu"     ? trace::PlotValue::Mu
                                                 : trace::PlotValue::Both;
+  core::install_exit_signal_handlers();  // a signal ends it at once, leaving no temporary file behind
   try {
     return core::to_int(trace::run_command(options, std::cerr));
   } catch (const std::exception& error) {

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
@@ -15,6 +16,38 @@
 #include "saphari/core/diagnostic.hpp"
 
 namespace saphari::core {
+namespace {
+
+// The temporary files not yet committed, for a signal handler to remove: fixed storage, so that the handler
+// reads no memory a half-done allocation could be changing. A tool has a few outputs at a time.
+constexpr std::size_t max_registered = 16;
+constexpr std::size_t max_path = 4096;
+char registered_paths[max_registered][max_path];
+volatile std::sig_atomic_t registered_in_use[max_registered];
+
+int register_temporary(const std::string& path) {
+  if (path.size() >= max_path) return -1;
+  for (std::size_t i = 0; i < max_registered; ++i) {
+    if (registered_in_use[i] == 0) {
+      std::memcpy(registered_paths[i], path.c_str(), path.size() + 1);
+      registered_in_use[i] = 1;
+      return static_cast<int>(i);
+    }
+  }
+  return -1;  // more outputs at once than slots: that one is only removed by its destructor
+}
+
+void unregister_temporary(int slot) {
+  if (slot >= 0) registered_in_use[slot] = 0;
+}
+
+}  // namespace
+
+void remove_uncommitted_outputs() noexcept {
+  for (std::size_t i = 0; i < max_registered; ++i) {
+    if (registered_in_use[i] != 0) ::unlink(registered_paths[i]);
+  }
+}
 
 AtomicOutput::AtomicOutput(std::string path) : path_(std::move(path)) {
   if (path_.empty() || path_ == "-") {
@@ -45,9 +78,11 @@ AtomicOutput::AtomicOutput(std::string path) : path_(std::move(path)) {
   ::fchmod(fd, 0666 & ~mask);
   ::close(fd);
   temporary_path_ = buffer.data();
+  registration_ = register_temporary(temporary_path_);
   file_.open(temporary_path_, std::ios::binary | std::ios::trunc);
   if (!file_) {
     std::remove(temporary_path_.c_str());
+    unregister_temporary(registration_);
     throw OutputError("cannot write '" + path_ + "'");
   }
 }
@@ -57,6 +92,7 @@ AtomicOutput::~AtomicOutput() {
     file_.close();
     std::remove(temporary_path_.c_str());
   }
+  unregister_temporary(registration_);
 }
 
 std::ostream& AtomicOutput::stream() { return to_stdout_ ? std::cout : static_cast<std::ostream&>(file_); }
@@ -79,6 +115,8 @@ void AtomicOutput::commit() {
   if (std::rename(temporary_path_.c_str(), path_.c_str()) != 0) {
     throw OutputError("cannot write '" + path_ + "': " + std::strerror(errno));
   }
+  unregister_temporary(registration_);
+  registration_ = -1;
   committed_ = true;
 }
 
@@ -101,6 +139,8 @@ bool AtomicOutput::commit_with_first_line(const std::string& line) {
     rewritten.commit();
   }
   std::remove(temporary_path_.c_str());
+  unregister_temporary(registration_);
+  registration_ = -1;
   committed_ = true;
   return true;
 }

@@ -2,6 +2,7 @@
 
 #include <csignal>
 
+#include "saphari/core/atomic_file.hpp"
 #include "saphari/core/memory.hpp"
 
 namespace saphari::core {
@@ -9,7 +10,18 @@ namespace {
 
 volatile std::sig_atomic_t stop_flag = 0;
 
-extern "C" void handle_stop_signal(int) { stop_flag = 1; }
+// Ends the process as the signal would, without the temporary files of its uncommitted outputs.
+extern "C" void handle_exit_signal(int signal) {
+  remove_uncommitted_outputs();
+  std::signal(signal, SIG_DFL);
+  std::raise(signal);
+}
+
+// The first signal asks the work to stop; a second one (the user insists) ends the process at once.
+extern "C" void handle_stop_signal(int signal) {
+  if (stop_flag != 0) handle_exit_signal(signal);
+  stop_flag = 1;
+}
 
 // How many exhausted() calls pass between two looks at the clock and the memory.
 constexpr std::uint32_t check_interval = 1024;
@@ -60,6 +72,11 @@ bool stop_requested() noexcept { return stop_flag != 0; }
 void install_stop_signal_handlers() {
   std::signal(SIGINT, handle_stop_signal);
   std::signal(SIGTERM, handle_stop_signal);
+}
+
+void install_exit_signal_handlers() {
+  std::signal(SIGINT, handle_exit_signal);
+  std::signal(SIGTERM, handle_exit_signal);
 }
 
 }  // namespace saphari::core

@@ -4,6 +4,7 @@
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -27,11 +28,13 @@ namespace fs = std::filesystem;
 class StopSignal : public test::CliTest {
  protected:
   // Starts `executable arguments...` from the repository root, its stdout and stderr into the scratch folder.
-  pid_t start(const std::string& executable, const std::vector<std::string>& arguments) {
+  // Standard input is `input` when given (a FIFO the test writes), else the test's own.
+  pid_t start(const std::string& executable, const std::vector<std::string>& arguments, const std::string& input = "") {
     const std::string out = scratch("stdout"), err = scratch("stderr");
     const pid_t pid = ::fork();
     if (pid == 0) {
       if (::chdir(SAPHARI_SOURCE_DIR) != 0) ::_exit(127);
+      if (!input.empty()) ::dup2(::open(input.c_str(), O_RDONLY), 0);
       const int out_fd = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
       const int err_fd = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
       ::dup2(out_fd, 1);
@@ -55,6 +58,14 @@ class StopSignal : public test::CliTest {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
     return false;
+  }
+
+  // The signal that ended the process, or 0 when it exited.
+  static int kill_and_wait(pid_t pid, int signal) {
+    ::kill(pid, signal);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    return WIFSIGNALED(status) ? WTERMSIG(status) : 0;
   }
 
   static int stop(pid_t pid, int signal) {
@@ -154,6 +165,21 @@ TEST_F(StopSignal, DialogueSolveSimulateStoppedBySigintWritesTheRunsItDid) {
   EXPECT_LT(std::stoull(runs[1]), 1000000000u);
   EXPECT_NE(test::read_file(scratch("stderr")).find("stopped (interrupted) after " + std::string(runs[1]) + " of"),
             std::string::npos);
+}
+
+TEST_F(StopSignal, AToolEndedByASignalLeavesNoTemporaryFileBehind) {
+  // trace-replay summary waits on a pipe that stays open: the signal comes while its output is a temporary file.
+  const std::string fifo = scratch("trace.fifo");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const std::string output = scratch("summary.txt");
+  const pid_t pid = start(TRACE_REPLAY_EXECUTABLE, {"summary", "-", "-o", output}, fifo);
+  std::ofstream writer(fifo);
+  writer << test::read_file(std::string(SAPHARI_SOURCE_DIR) + "/traces/airbus/p1-nominal.trace").substr(0, 2000)
+         << std::flush;
+  ASSERT_TRUE(wait_until(pid, [&] { return !no_temporary_file_left(); })) << test::read_file(scratch("stderr"));
+  EXPECT_EQ(kill_and_wait(pid, SIGINT), SIGINT) << "ended by the signal, as a user expects";
+  EXPECT_TRUE(no_temporary_file_left());
+  EXPECT_FALSE(fs::exists(output));
 }
 
 // A transport problem far too large to prove optimal within the test: 40 parcels over a chain of 40 sites.

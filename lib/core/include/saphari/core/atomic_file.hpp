@@ -49,7 +49,12 @@ class AtomicOutput {
   bool to_stdout_ = false;
   bool direct_ = false;  // the target is a device or a pipe: written in place
   bool committed_ = false;
+  int registration_ = -1;  // its slot among the temporary files a signal handler removes
 };
+
+/// Removes the temporary file of every AtomicOutput not yet committed. Async-signal-safe: for the handler of a
+/// signal that ends the process, which runs no destructor (install_exit_signal_handlers in budget.hpp).
+void remove_uncommitted_outputs() noexcept;
 
 /// Reads a whole input file ("-" reads standard input). Throws InputError when it cannot be opened or
 /// holds a NUL byte (a binary file is never a saphari input).

@@ -48,7 +48,11 @@ void request_stop() noexcept;
 /// Forgets a stop request (for a process that goes on with new work, and for tests).
 void clear_stop_request() noexcept;
 bool stop_requested() noexcept;
-/// Installs SIGINT and SIGTERM handlers that call request_stop().
+/// Installs SIGINT and SIGTERM handlers that call request_stop(): for work that stops at its next check and
+/// writes what it reached. A second signal ends the process at once, as install_exit_signal_handlers does.
 void install_stop_signal_handlers();
+/// Installs SIGINT and SIGTERM handlers that end the process as the signal does, after removing the temporary
+/// files of its uncommitted outputs (core::AtomicOutput): for work too short to stop part way.
+void install_exit_signal_handlers();
 
 }  // namespace saphari::core
