@@ -1,6 +1,7 @@
 #include "saphari/core/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <fmt/format.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -82,6 +83,51 @@ void AtomicOutput::commit() {
   committed_ = true;
 }
 
+namespace {
+
+// The length of the UTF-8 character that starts text[i], 0 when the bytes there are not one (RFC 3629: no
+// overlong forms, no surrogates, nothing above U+10FFFF).
+std::size_t utf8_length(std::string_view text, std::size_t i) {
+  auto byte = [&](std::size_t k) { return k < text.size() ? static_cast<unsigned char>(text[k]) : 0u; };
+  auto in = [](unsigned value, unsigned low, unsigned high) { return value >= low && value <= high; };
+  unsigned b0 = byte(i);
+  if (b0 < 0x80) return 1;
+  if (in(b0, 0xC2, 0xDF)) return in(byte(i + 1), 0x80, 0xBF) ? 2 : 0;
+  if (in(b0, 0xE0, 0xEF)) {
+    unsigned low = b0 == 0xE0 ? 0xA0 : 0x80;   // overlong below U+0800
+    unsigned high = b0 == 0xED ? 0x9F : 0xBF;  // surrogates U+D800..DFFF
+    return in(byte(i + 1), low, high) && in(byte(i + 2), 0x80, 0xBF) ? 3 : 0;
+  }
+  if (in(b0, 0xF0, 0xF4)) {
+    unsigned low = b0 == 0xF0 ? 0x90 : 0x80;   // overlong below U+10000
+    unsigned high = b0 == 0xF4 ? 0x8F : 0xBF;  // above U+10FFFF
+    return in(byte(i + 1), low, high) && in(byte(i + 2), 0x80, 0xBF) && in(byte(i + 3), 0x80, 0xBF) ? 4 : 0;
+  }
+  return 0;
+}
+
+}  // namespace
+
+void check_text(std::string_view text, const std::string& file) {
+  std::uint32_t line = 1;
+  std::uint32_t column = 1;
+  for (std::size_t i = 0; i < text.size();) {
+    if (text[i] == '\0') throw InputError({file, line, column}, "binary file: NUL byte where text was expected");
+    std::size_t length = utf8_length(text, i);
+    if (length == 0) {
+      throw InputError({file, line, column}, fmt::format("not UTF-8 text: byte 0x{:02x} where a character was expected",
+                                                         static_cast<unsigned char>(text[i])));
+    }
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      column += static_cast<std::uint32_t>(length);
+    }
+    i += length;
+  }
+}
+
 std::string read_text_file(const std::string& path) {
   std::string text;
   if (path == "-") {
@@ -95,19 +141,7 @@ std::string read_text_file(const std::string& path) {
     contents << in.rdbuf();
     text = std::move(contents).str();
   }
-  if (std::size_t nul = text.find('\0'); nul != std::string::npos) {
-    std::uint32_t line = 1;
-    std::uint32_t column = 1;
-    for (std::size_t i = 0; i < nul; ++i) {
-      if (text[i] == '\n') {
-        ++line;
-        column = 1;
-      } else {
-        ++column;
-      }
-    }
-    throw InputError({path, line, column}, "binary file: NUL byte where text was expected");
-  }
+  check_text(text, path);
   return text;
 }
 

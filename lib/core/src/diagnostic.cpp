@@ -21,13 +21,43 @@ const char* severity_word(Severity severity) {
   return "error";
 }
 
+// A message quotes the input's names and values, which hostile input can make megabytes long; a person needs only
+// their beginning and end. Every run of non-blank bytes longer than long_word is cut to its first head_bytes
+// and last tail_bytes around "...", at UTF-8 character boundaries.
+constexpr std::size_t long_word = 200;
+constexpr std::size_t head_bytes = 100;
+constexpr std::size_t tail_bytes = 20;
+
+bool is_continuation_byte(char c) { return (static_cast<unsigned char>(c) & 0xC0) == 0x80; }
+
+std::string shorten_words(const std::string& message) {
+  std::string out;
+  std::size_t i = 0;
+  while (i < message.size()) {
+    std::size_t end = message.find_first_of(" \t\n", i);
+    if (end == std::string::npos) end = message.size();
+    if (end - i <= long_word) {
+      out.append(message, i, end - i);
+    } else {
+      std::size_t head = i + head_bytes;
+      while (head > i && is_continuation_byte(message[head])) --head;
+      std::size_t tail = end - tail_bytes;
+      while (tail < end && is_continuation_byte(message[tail])) ++tail;
+      out.append(message, i, head - i).append("...").append(message, tail, end - tail);
+    }
+    if (end < message.size()) out += message[end];
+    i = end + 1;
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string format(const Diagnostic& diagnostic) {
-  std::string text =
-      format_location(diagnostic.location) + severity_word(diagnostic.severity) + ": " + diagnostic.message;
+  std::string text = format_location(diagnostic.location) + severity_word(diagnostic.severity) + ": " +
+                     shorten_words(diagnostic.message);
   for (const DiagnosticNote& note : diagnostic.notes) {
-    text += "\n" + format_location(note.location) + "note: " + note.message;
+    text += "\n" + format_location(note.location) + "note: " + shorten_words(note.message);
   }
   return text;
 }

@@ -514,8 +514,10 @@ class Reader {
     if (intent.expect == nullptr) return;
     for (auto&& [key, node] : *intent.expect) {
       Location key_where = core::toml_location(file_, key.source().begin.line != 0 ? key.source() : node.source());
+      // Named apart: clang 14 (the fuzz build) cannot capture a structured binding in a lambda (C++20, clang 16).
+      const std::string_view key_name = key.str();
       auto channel = std::find_if(channels_.begin(), channels_.end(),
-                                  [&](const ChannelSpec& c) { return c.channel.name == key.str(); });
+                                  [&](const ChannelSpec& c) { return c.channel.name == key_name; });
       if (channel == channels_.end()) {
         throw core::InputError(
             key_where, fmt::format("unknown channel '{}'{}", key.str(),

@@ -1409,6 +1409,7 @@ class ProblemReader : public Reader {
 }  // namespace
 
 Domain read_domain(std::string_view text, const std::string& file) {
+  core::check_text(text, file);  // names become JSON plans and Prolog atoms, which take only UTF-8
   std::vector<SExpr> top = detail::parse_sexprs(text, file);
   Domain domain;
   DomainReader reader(file, domain);
@@ -1417,6 +1418,7 @@ Domain read_domain(std::string_view text, const std::string& file) {
 }
 
 Problem read_problem(std::string_view text, const std::string& file, const Domain& domain) {
+  core::check_text(text, file);
   std::vector<SExpr> top = detail::parse_sexprs(text, file);
   Problem problem;
   ProblemReader reader(file, domain, problem);

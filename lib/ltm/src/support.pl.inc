@@ -34,10 +34,30 @@ ltm_load_terms(M, S, File, Refs0) :-
     catch(ltm_read(M, S, Term, Names, Line, Col), E, (ltm_erase(Refs0), throw(E))),
     (   Term == end_of_file
     ->  true
+    ;   ltm_deep(Term, 1000)
+    ->  ltm_erase(Refs0),
+        throw(ltm_error(Line, Col, 'nesting deeper than 1000 levels'))
     ;   catch(ltm_handle(M, Term, Names, pos(File, Line, Col), Refs0, Refs1), E2,
               (ltm_erase(Refs0), throw(E2))),
         ltm_load_terms(M, S, File, Refs1)
     ).
+
+% True when Term nests deeper than Max levels, a list of n elements being n levels deep. SWI-Prolog compiles and
+% writes terms by recursion on the C stack, which the embedded engine does not guard (see memory.cpp); this walk
+% is on Prolog's own stacks and stops at Max.
+ltm_deep(Term, Max) :- \+ ltm_within(Term, Max).
+
+ltm_within(T, D) :-
+    (   compound(T)
+    ->  D > 0,
+        D1 is D - 1,
+        compound_name_arity(T, _, N),
+        ltm_args_within(N, T, D1)
+    ;   true
+    ).
+
+ltm_args_within(0, _, _) :- !.
+ltm_args_within(I, T, D) :- arg(I, T, A), ltm_within(A, D), I1 is I - 1, ltm_args_within(I1, T, D).
 
 ltm_erase(Refs) :- forall(member(R, Refs), erase(R)).
 
@@ -86,7 +106,13 @@ ltm_stored((H :- B), M, Names, Pos, Stored) :- !, ltm_stored(H, B, M, Names, Pos
 ltm_stored(H, M, Names, Pos, Stored) :- ltm_stored(H, true, M, Names, Pos, Stored).
 
 ltm_stored(H, B, M, Names, Pos, Stored) :-
-    (   nonvar(H), H = schema(I, L)
+    (   nonvar(H), H = _:_
+    ->  % Asserted as written, it would land in another module: user's hooks, another memory's clauses.
+        Pos = pos(_, Line, Col),
+        ltm_goal_text(H, Text),
+        format(string(Msg), 'a clause may not name a module: ~w', [Text]),
+        throw(ltm_error(Line, Col, Msg))
+    ;   nonvar(H), H = schema(I, L)
     ->  ltm_wrap(B, M, Pos, WB), Stored = ('$ltm_schema'(I, L, Names, Pos) :- WB)
     ;   nonvar(H), H = goal(I, L)
     ->  ltm_wrap(B, M, Pos, WB), Stored = ('$ltm_goal'(I, L, Names, Pos) :- WB)
@@ -126,7 +152,16 @@ ltm_rethrow(E, _) :- E = ltm_clause_error(_, _), !, throw(E).
 ltm_rethrow('$aborted', _) :- !, throw('$aborted').
 ltm_rethrow(E, Pos) :- ltm_error_text(E, Msg), throw(ltm_clause_error(Pos, Msg)).
 
+% A directive runs while the file loads, so only declarations run: any other goal (halt/0, shell/1, a loop) would
+% let an LTM file stop, hang or change the process that reads it. No declaration may name another module.
 ltm_directive(M, Goal, pos(_, Line, Col)) :-
+    (   ltm_allowed_directive(Goal)
+    ->  true
+    ;   ltm_goal_text(Goal, Text),
+        format(string(Msg), 'directive not allowed: ~w (an LTM file may only declare op/3, dynamic/1, \c
+                             discontiguous/1, and use_module/1,2 or ensure_loaded/1 of a library(...))', [Text]),
+        throw(ltm_error(Line, Col, Msg))
+    ),
     (   catch(M:Goal, E, ltm_load_error(Line, Col, E))
     ->  true
     ;   ltm_goal_text(Goal, Text),
@@ -134,11 +169,32 @@ ltm_directive(M, Goal, pos(_, Line, Col)) :-
         throw(ltm_error(Line, Col, Msg))
     ).
 
+ltm_allowed_directive(Goal) :-
+    callable(Goal),
+    \+ ( sub_term(T, Goal), compound(T), T = _:_ ),
+    ltm_declaration(Goal).
+
+ltm_declaration(op(_, _, _)).
+ltm_declaration(dynamic(_)).
+ltm_declaration(discontiguous(_)).
+ltm_declaration(use_module(Library)) :- ltm_library(Library).
+ltm_declaration(use_module(Library, _)) :- ltm_library(Library).
+ltm_declaration(ensure_loaded(Library)) :- ltm_library(Library).
+
+% library(lists), library(clp/clpfd): a system library, never a file of the caller's choosing.
+ltm_library(Library) :- nonvar(Library), Library = library(Name), ltm_library_name(Name).
+ltm_library_name(Name) :- atom(Name), !.
+ltm_library_name(Dir/Name) :- ltm_library_name(Dir), atom(Name).
+
 ltm_load_error(_, _, E) :- E = ltm_error(_, _, _), !, throw(E).
 ltm_load_error(Line, Col, E) :- ltm_error_text(E, Msg), throw(ltm_error(Line, Col, Msg)).
 
+% Variables as A, B, ...: their internal names (_123) would differ from run to run.
 ltm_goal_text(Goal, Text) :-
-    with_output_to(string(Text), write_term(Goal, [quoted(true), max_depth(10), portray(false)])).
+    copy_term(Goal, Copy),
+    numbervars(Copy, 0, _),
+    with_output_to(string(Text),
+                   write_term(Copy, [quoted(true), numbervars(true), max_depth(10), portray(false)])).
 
 % Prolog's own message for an exception, without the module of the memory and lower case first.
 ltm_error_text(E, Msg) :-

@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <optional>
 #include <string_view>
 
 #include "saphari/core/diagnostic.hpp"
@@ -220,7 +221,28 @@ class Reader {
     ++pos_;
   }
 
+  // A term is a tree that everything after the reader walks recursively (to_text, ==, the destructor), a list
+  // of n elements being n levels deep: past this depth hostile input would overflow the stack.
+  static constexpr std::size_t max_depth = 1000;
+
+  // Counts one level of nesting for as long as it lives.
+  class Level {
+   public:
+    Level(Reader& reader, std::size_t levels = 1) : reader_(reader), levels_(levels) {
+      reader_.depth_ += levels_;
+      if (reader_.depth_ > max_depth) reader_.fail(fmt::format("nesting deeper than {} levels", max_depth));
+    }
+    ~Level() { reader_.depth_ -= levels_; }
+    Level(const Level&) = delete;
+    Level& operator=(const Level&) = delete;
+
+   private:
+    Reader& reader_;
+    std::size_t levels_;
+  };
+
   Term read_term(int max_priority) {
+    Level level(*this);
     int priority = 0;
     Term left = read_primary(max_priority, priority);
     skip_layout();
@@ -285,7 +307,15 @@ class Reader {
     }
     std::string digits(text_.substr(start, pos_ - start));
     if (negative) digits.insert(digits.begin(), '-');
-    if (real) return Term::float_term(std::strtod(digits.c_str(), nullptr));
+    if (real) {
+      double value = std::strtod(digits.c_str(), nullptr);
+      // 1e999 would be infinity, which to_text() writes as SWI-Prolog's 1.0Inf: not a number of this syntax.
+      if (std::isinf(value)) {
+        pos_ = start;
+        fail("number out of range");
+      }
+      return Term::float_term(value);
+    }
     errno = 0;
     long long value = std::strtoll(digits.c_str(), nullptr, 10);
     if (errno == ERANGE) {
@@ -334,7 +364,10 @@ class Reader {
         return name_or_compound("[]");
       }
       std::vector<Term> elements;
+      std::optional<Level> cells;  // the list's n cells nest n deep
       do {
+        cells.reset();
+        cells.emplace(*this, elements.size());
         elements.push_back(read_term(999));
         skip_layout();
       } while (peek() == ',' && ++pos_);
@@ -383,6 +416,7 @@ class Reader {
   std::string_view text_;
   const std::string& source_;
   std::size_t pos_ = 0;
+  std::size_t depth_ = 0;
 };
 
 }  // namespace

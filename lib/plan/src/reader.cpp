@@ -962,6 +962,7 @@ std::optional<PlanFormat> detect_plan_format(std::string_view text) {
 }
 
 Plan read_plan(std::string_view text, const std::string& file) {
+  core::check_text(text, file);  // a plan's names go into JSON plans and traces, which take only UTF-8
   std::vector<Line> first = split_lines(text.substr(0, text.find('\n')));
   if (!(first.size() == 1 && looks_like_header(first[0].text)) && looks_like_json(text)) {
     return JsonReader(text, file).read();

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string_view>
 #include <thread>
 
 #include "saphari/core/diagnostic.hpp"
@@ -105,6 +106,33 @@ TEST(ReadTextFile, RejectsABinaryFileWithThePositionOfTheNulByte) {
     EXPECT_EQ(format(error.diagnostic()), path.string() + ":2:5: error: binary file: NUL byte where text was expected");
   }
   fs::remove(path);
+}
+
+std::string text_error(std::string_view text) {
+  try {
+    check_text(text, "t.hddl");
+  } catch (const InputError& error) {
+    return format(error.diagnostic());
+  }
+  return "";
+}
+
+// Found by fuzz/plan_fuzz.cpp: a name that is not UTF-8 was read, then writing the plan as JSON threw
+// std::invalid_argument, an internal error (hatp-plan --format json exited 40 on such a problem).
+TEST(CheckText, RefusesBytesThatAreNotUtf8AtTheirLineAndColumn) {
+  EXPECT_EQ(text_error("(a\n (b\xff c"), "t.hddl:2:4: error: not UTF-8 text: byte 0xff where a character was expected");
+  EXPECT_EQ(text_error("\xc3"), "t.hddl:1:1: error: not UTF-8 text: byte 0xc3 where a character was expected");
+  EXPECT_EQ(text_error("\xc0\x80"), "t.hddl:1:1: error: not UTF-8 text: byte 0xc0 where a character was expected");
+  EXPECT_EQ(text_error("\xed\xa0\x80"), "t.hddl:1:1: error: not UTF-8 text: byte 0xed where a character was expected");
+  EXPECT_EQ(text_error("\xf4\x90\x80\x80"),
+            "t.hddl:1:1: error: not UTF-8 text: byte 0xf4 where a character was expected");
+  EXPECT_EQ(text_error(std::string_view("ab\0", 3)),
+            "t.hddl:1:3: error: binary file: NUL byte where text was expected");
+}
+
+TEST(CheckText, AcceptsUtf8TextAndCountsColumnsInBytes) {
+  EXPECT_EQ(text_error("caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\xa4\x96\r\n"), "");
+  EXPECT_EQ(text_error("\xc3\xa9\xff"), "t.hddl:1:3: error: not UTF-8 text: byte 0xff where a character was expected");
 }
 
 TEST(ReadTextFile, ReportsAMissingFile) {

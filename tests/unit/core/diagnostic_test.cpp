@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+
 namespace saphari::core {
 namespace {
 
@@ -19,6 +21,23 @@ TEST(Diagnostic, LeavesOutUnknownPartsOfTheLocation) {
 TEST(Diagnostic, PrintsNotesOnLinesOfTheirOwn) {
   Diagnostic d{{"d.hddl", 9, 3}, "task 'move' is declared twice", {{{"d.hddl", 2, 9}, "first declared here"}}};
   EXPECT_EQ(format(d), "d.hddl:9:3: error: task 'move' is declared twice\nd.hddl:2:9: note: first declared here");
+}
+
+// A hostile file's megabyte-long name must not make a megabyte-long message: its beginning and end are kept.
+TEST(Diagnostic, CutsAVeryLongWordToItsBeginningAndEnd) {
+  std::string name = "'" + std::string(1'000'000, 'w') + "'";
+  EXPECT_EQ(format(Diagnostic{{"t.pomdp", 6, 4}, "unknown action " + name + " here", {{{}, "see " + name}}}),
+            "t.pomdp:6:4: error: unknown action '" + std::string(99, 'w') + "..." + std::string(19, 'w') +
+                "' here\nnote: see '" + std::string(99, 'w') + "..." + std::string(19, 'w') + "'");
+  std::string short_enough(200, 'x');
+  EXPECT_EQ(format(Diagnostic{{}, short_enough, {}}), "error: " + short_enough);
+}
+
+// Cutting inside a UTF-8 character would leave an invalid byte sequence in the message.
+TEST(Diagnostic, CutsALongWordBetweenUtf8Characters) {
+  std::string word = "a";
+  for (int i = 0; i < 101; ++i) word += "\xc3\xa9";  // é, two bytes each: byte 100 is the second byte of one
+  EXPECT_EQ(format(Diagnostic{{}, word, {}}), "error: " + word.substr(0, 99) + "..." + word.substr(183));
 }
 
 TEST(Diagnostic, InputErrorCarriesItsDiagnosticAndText) {

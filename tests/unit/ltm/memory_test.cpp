@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "saphari/core/diagnostic.hpp"
 #include "test_paths.hpp"
 
@@ -149,11 +151,49 @@ TEST(Memory, AFileThatFailsToLoadLeavesNoClauses) {
   EXPECT_TRUE(memory.schemata(a("a")).empty());
 }
 
-TEST(Memory, ReportsAFailingOrThrowingDirective) {
+TEST(Memory, ReportsAThrowingDirective) {
   Memory memory;
-  EXPECT_EQ(error_of([&] { memory.load_text("a.\n:- fail.\n", "d.pl"); }), "d.pl:2:1: error: directive failed: fail");
-  EXPECT_EQ(error_of([&] { memory.load_text("\n\n   :- atom_length(X, Y).\n", "e.pl"); }),
-            "e.pl:3:4: error: atom_length/2: Arguments are not sufficiently instantiated");
+  EXPECT_EQ(error_of([&] { memory.load_text("a.\n\n   :- op(1201, xfx, foo).\n", "e.pl"); }),
+            "e.pl:3:4: error: op/3: Domain error: `operator_priority' expected, found `1201'");
+}
+
+// A directive runs while the file loads: anything but a declaration could stop the process (halt/0), run a
+// program (shell/1) or never end, so it is refused unrun, at the directive.
+TEST(Memory, RefusesADirectiveThatIsNoDeclarationWithoutRunningIt) {
+  Memory memory;
+  const std::string allowed =
+      " (an LTM file may only declare op/3, dynamic/1, discontiguous/1, and use_module/1,2 "
+      "or ensure_loaded/1 of a library(...))";
+  EXPECT_EQ(error_of([&] { memory.load_text("a.\n:- halt.\n", "d.pl"); }),
+            "d.pl:2:1: error: directive not allowed: halt" + allowed);
+  EXPECT_EQ(error_of([&] { memory.load_text("?- shell('touch ltm-ran-a-shell').\n", "d.pl"); }),
+            "d.pl:1:1: error: directive not allowed: shell('touch ltm-ran-a-shell')" + allowed);
+  EXPECT_FALSE(std::filesystem::exists("ltm-ran-a-shell"));
+  EXPECT_EQ(error_of([&] { memory.load_text(":- repeat, fail.\n", "d.pl"); }),
+            "d.pl:1:1: error: directive not allowed: repeat,fail" + allowed);
+  EXPECT_EQ(error_of([&] { memory.load_text(":- use_module('/tmp/x.pl').\n", "d.pl"); }),
+            "d.pl:1:1: error: directive not allowed: use_module('/tmp/x.pl')" + allowed);
+  EXPECT_EQ(error_of([&] { memory.load_text(":- dynamic(user:foo/1).\n", "d.pl"); }),
+            "d.pl:1:1: error: directive not allowed: dynamic user:foo/1" + allowed);
+}
+
+TEST(Memory, RunsTheDeclarationsALtmFileMayHold) {
+  Memory memory;
+  memory.load_text(
+      ":- op(700, xfx, ===>).\n:- dynamic(seen/1).\n:- discontiguous(schema/2).\n"
+      ":- use_module(library(lists)).\n:- ensure_loaded(library(apply)).\n"
+      "schema(t, [[a,1,[\"TRUE\"]]]) :- X = (p ===> q), X \\== none, memberchk(a, [a]).\n",
+      "decl.pl");
+  EXPECT_EQ(memory.schemata(a("t")).size(), 1u);
+}
+
+// user:foo. would be asserted into the module user, and ltm_0:schema(...) into another memory's module.
+TEST(Memory, RefusesAClauseThatNamesAModule) {
+  Memory memory;
+  EXPECT_EQ(error_of([&] { memory.load_text("ok.\n user:term_expansion(a, b).\n", "q.pl"); }),
+            "q.pl:2:2: error: a clause may not name a module: user:term_expansion(a,b)");
+  EXPECT_EQ(error_of([&] { memory.load_text("ltm_0:schema(x, []) :- true.\n", "q.pl"); }),
+            "q.pl:1:1: error: a clause may not name a module: ltm_0:schema(x,[])");
 }
 
 TEST(Memory, ReportsAMissingFile) {

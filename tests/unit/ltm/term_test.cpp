@@ -91,6 +91,36 @@ TEST(TermParser, ReportsTheColumnOfWhatItCannotRead) {
   EXPECT_EQ(error_of("take(bracket1"), "cli:1:14: error: expected ',' or ')'");
   EXPECT_EQ(error_of("take(a) b"), "cli:1:9: error: unexpected text after the term");
   EXPECT_EQ(error_of("'open"), "cli:1:1: error: unterminated quoted text");
+  // Found by fuzz/ltm_term_fuzz.cpp: read as infinity, it printed as 1.0Inf, which did not read back.
+  EXPECT_EQ(error_of("f(1e999)"), "cli:1:3: error: number out of range");
+  EXPECT_EQ(error_of("-1.5e400"), "cli:1:2: error: number out of range");
+}
+
+// The reader, to_text(), == and the destructor all recurse, one frame per level: 10^5 levels overflowed the stack.
+TEST(TermParser, RefusesNestingDeeperThanAThousandLevels) {
+  auto error_of = [](const std::string& text) {
+    try {
+      parse_term(text, "cli");
+    } catch (const core::InputError& error) {
+      return core::format(error.diagnostic());
+    }
+    return std::string("(no error)");
+  };
+  const int deep = 100'000;
+  EXPECT_EQ(error_of(std::string(deep, '(') + "a" + std::string(deep, ')')),
+            "cli:1:1001: error: nesting deeper than 1000 levels");
+  std::string calls;
+  for (int k = 0; k < deep; ++k) calls += "f(";
+  EXPECT_EQ(error_of(calls + "a"), "cli:1:2001: error: nesting deeper than 1000 levels");
+  std::string dots;
+  for (int k = 0; k < deep; ++k) dots += "a.";
+  EXPECT_EQ(error_of(dots + "a"), "cli:1:2001: error: nesting deeper than 1000 levels");
+  std::string list = "[a";
+  for (int k = 0; k < deep; ++k) list += ",a";
+  EXPECT_EQ(error_of(list + "]"), "cli:1:2000: error: nesting deeper than 1000 levels");
+  std::string shallow = "[a";
+  for (int k = 0; k < 900; ++k) shallow += ",a";
+  EXPECT_EQ(parse_term(shallow + "]").list_elements()->size(), 901u);
 }
 
 }  // namespace

@@ -365,6 +365,13 @@ TEST(PlanReader, NeverFailsOtherwiseThanWithAnInputErrorOnRandomBytes) {
   }
 }
 
+// Found by fuzz/plan_fuzz.cpp: the native reader kept a name that is not UTF-8, and writing that plan as JSON
+// threw std::invalid_argument (an internal error in a tool).
+TEST(PlanReader, RefusesTextThatIsNotUtf8) {
+  EXPECT_EQ(error_of(";; saphari-plan 1 hatp-plan 0.1.0 seed=0\naction 0 dr\xe9ve truck1 a b\nroot 0\n"),
+            "p.plan:2:12: error: not UTF-8 text: byte 0xe9 where a character was expected");
+}
+
 TEST(PlanReader, SurvivesDeeplyNestedJson) {
   std::string deep = std::string(200000, '[') + std::string(200000, ']');
   EXPECT_EQ(error_of(deep, "p.json"), "p.json:1:65: error: JSON nested more than 64 levels deep");

@@ -14,6 +14,7 @@
 #include <ostream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace saphari::core {
 
@@ -48,7 +49,12 @@ class AtomicOutput {
 };
 
 /// Reads a whole input file ("-" reads standard input). Throws InputError when it cannot be opened or
-/// holds a NUL byte (a binary file is never a saphari input).
+/// fails check_text.
 std::string read_text_file(const std::string& path);
+
+/// Throws InputError, at `file`'s line and column (counted in bytes), for the first NUL byte (a binary file is
+/// never a saphari input) or the first bytes that are not UTF-8: names read from the text are written to JSON
+/// plans and traces and to Prolog, which take only UTF-8.
+void check_text(std::string_view text, const std::string& file);
 
 }  // namespace saphari::core

@@ -12,7 +12,7 @@
 /// as an action's cost, `:duration EXPR`, and `(:social-rule ...)` sections.
 ///
 /// Every error throws core::InputError with the file, line and column of the offending token, e.g.
-/// `p01.hddl:12:5: error: unknown object 'truck9'`.
+/// `p01.hddl:12:5: error: unknown object 'truck9'`. The text must be UTF-8 without NUL bytes (core::check_text).
 
 #include <string>
 #include <string_view>

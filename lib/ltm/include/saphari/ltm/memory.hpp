@@ -22,11 +22,14 @@
 ///
 /// Every Memory loads into its own Prolog module, so two memories never see each other's clauses; the
 /// clauses of several files accumulate (a second file adds clauses to a predicate, it does not replace
-/// them). Clauses are asserted, not consulted: a file may hold clauses, directives (`:- op(...)`,
-/// `:- use_module(library(lists))`) and DCG rules, but not `:- module/2` or `:- include/1`.
+/// them). Clauses are asserted, not consulted: a file may hold clauses, DCG rules and declarations as directives
+/// (`:- op/3`, `:- dynamic/1`, `:- discontiguous/1`, `:- use_module/1,2` or `:- ensure_loaded/1` of a
+/// `library(...)`); any other directive (`:- halt.`, `:- shell(...)`, `:- module/2`, `:- include/1`) is refused
+/// unrun, since loading a file must not stop, hang or change the process. Neither a clause nor a directive may
+/// name another module (`user:foo.`): that would reach past the memory's own.
 ///
 /// Errors are core::InputError naming the LTM file: a syntax error at its exact `file:line:col`, a missing
-/// file, a directive that throws or fails; when a query runs a clause body that throws (an undefined
+/// file, a directive not allowed, one that throws or fails; when a query runs a clause body that throws (an undefined
 /// predicate, a type error), the location is the clause's first line and column. A file that fails to
 /// load leaves none of its clauses behind (what its directives did stays). Not thread safe: use a Memory
 /// from one thread at a time.

@@ -10,7 +10,8 @@
 /// The reader checks the form, not the content: ids are numbers, unique across actions and decompositions,
 /// and every id in `root` or in a subtask list names an action or a decomposition. Whether the plan solves
 /// a problem is for validator.hpp. Every error throws core::InputError with file, line and column, e.g.
-/// `p01.plan:12:27: error: unknown subtask id 17`, whatever the bytes.
+/// `p01.plan:12:27: error: unknown subtask id 17`, whatever the bytes; bytes that are not UTF-8 text are one
+/// (core::check_text).
 ///
 ///     plan::Plan plan = plan::read_plan_file("p01.plan");
 

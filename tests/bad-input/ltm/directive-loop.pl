@@ -1,0 +1,3 @@
+% A directive that never ends: refused unrun.
+loop :- loop.
+:- loop.
