@@ -20,8 +20,10 @@
 #endif
 #if defined(__SANITIZE_ADDRESS__) || defined(SAPHARI_ASAN)
 // The embedded engine lives until the process ends and SWI-Prolog does not free what it allocated, which
-// LeakSanitizer would report at exit in the sanitized build: its allocations are not leaks of ours.
-extern "C" const char* __lsan_default_suppressions() { return "leak:libswipl.so\n"; }
+// LeakSanitizer would report at exit in the sanitized build: its allocations are not leaks of ours. Nor are its
+// big integers', which GMP allocates (libswipl has no frame pointers, so the stack shows only libgmp; nothing
+// else here uses GMP).
+extern "C" const char* __lsan_default_suppressions() { return "leak:libswipl.so\nleak:libgmp.so\n"; }
 #endif
 
 namespace saphari::ltm {

@@ -75,10 +75,12 @@ int priority(const Term& term) {
 
 std::string text_of(const Term& term);
 
-// A number beside '.' is bracketed: `(1).a`, since `1.5` would read as a float.
+// A number beside '.' is bracketed: `(1).a`, since `1.5` would read as a float; so is an operand that begins or
+// ends with a symbol character, which would run into the '.' as one atom (`'..'.a` is not `...a`).
 std::string operand(const Term& term, int max_priority, bool beside_dot = false) {
   std::string text = text_of(term);
-  if (priority(term) > max_priority || (beside_dot && is_number(term))) return "(" + text + ")";
+  bool merges = !text.empty() && (is_symbol_char(text.front()) || is_symbol_char(text.back()));
+  if (priority(term) > max_priority || (beside_dot && (is_number(term) || merges))) return "(" + text + ")";
   return text;
 }
 

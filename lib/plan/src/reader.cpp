@@ -627,6 +627,13 @@ class JsonReader {
       document = ordered_json::parse(text_.begin(), text_.end());
     } catch (const ordered_json::parse_error& error) {
       fail(error.byte == 0 ? 0 : error.byte - 1, "invalid JSON: " + describe(error));
+    } catch (const ordered_json::out_of_range& error) {
+      // A number beyond a double (1e400): nlohmann gives its text, not its place; its first occurrence is it.
+      std::string what = error.what();
+      std::size_t open = what.find('\'');
+      std::string number = open == std::string::npos ? "" : what.substr(open + 1, what.size() - open - 2);
+      std::size_t at = number.empty() ? std::string_view::npos : text_.find(number);
+      fail(at == std::string_view::npos ? 0 : at, "invalid JSON: number " + number + " is out of range");
     }
     JsonPlaces places(text_);
     Plan plan;

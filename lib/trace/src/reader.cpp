@@ -83,6 +83,14 @@ class LineDecoder {
       std::string reason = colon == std::string::npos ? what : what.substr(colon + 2);
       auto column = static_cast<std::uint32_t>(std::max<std::size_t>(error.byte, 1));
       fail(column, "malformed JSON: " + reason);
+    } catch (const json::out_of_range& error) {
+      // A number beyond a double (1e400): nlohmann gives its text, not its place; its first occurrence is it.
+      std::string what = error.what();
+      std::size_t open = what.find('\'');
+      std::string number = open == std::string::npos ? "" : what.substr(open + 1, what.size() - open - 2);
+      std::size_t at = number.empty() ? std::string_view::npos : text_.find(number);
+      fail(static_cast<std::uint32_t>(at == std::string_view::npos ? 1 : at + 1),
+           "malformed JSON: number " + number + " is out of range");
     }
   }
 

@@ -97,6 +97,17 @@ TEST(TermParser, ReportsTheColumnOfWhatItCannotRead) {
 }
 
 // The reader, to_text(), == and the destructor all recurse, one frame per level: 10^5 levels overflowed the stack.
+// Found by fuzz/ltm_term_fuzz.cpp: `..... .......` is '.'('.....', '......'), printed as twelve dots, which read
+// back as one atom.
+TEST(Term, BracketsSymbolAtomsBesideADot) {
+  Term term = Term::compound(".", {a("....."), a("......")});
+  EXPECT_EQ(term.to_text(), "(.....).(......)");
+  EXPECT_EQ(parse_term(term.to_text()), term);
+  EXPECT_EQ(parse_term("..... ......."), term);
+  Term minus = Term::compound(".", {a("a"), a("-")});
+  EXPECT_EQ(parse_term(minus.to_text()), minus);
+}
+
 TEST(TermParser, RefusesNestingDeeperThanAThousandLevels) {
   auto error_of = [](const std::string& text) {
     try {

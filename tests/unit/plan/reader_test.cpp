@@ -372,6 +372,13 @@ TEST(PlanReader, RefusesTextThatIsNotUtf8) {
             "p.plan:2:12: error: not UTF-8 text: byte 0xe9 where a character was expected");
 }
 
+// Found by fuzz/trace_fuzz.cpp in the trace reader, and in this one too: nlohmann throws out_of_range, not
+// parse_error, for a number beyond a double, which escaped as an internal error (exit 40).
+TEST(PlanReader, RefusesAJsonNumberBeyondADoubleAtIt) {
+  EXPECT_EQ(error_of("{\"format\": 1e400}", "p.json"),
+            "p.json:1:12: error: invalid JSON: number 1e400 is out of range");
+}
+
 TEST(PlanReader, SurvivesDeeplyNestedJson) {
   std::string deep = std::string(200000, '[') + std::string(200000, ']');
   EXPECT_EQ(error_of(deep, "p.json"), "p.json:1:65: error: JSON nested more than 64 levels deep");
