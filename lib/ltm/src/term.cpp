@@ -110,8 +110,11 @@ std::string text_of(const Term& term) {
     // `-1` would read as the integer: the compound is `-(1)`.
     if (is_number(term.args[0])) return "-(" + text_of(term.args[0]) + ")";
     std::string arg = operand(term.args[0], 599);
-    // `- -a` must not become the atom `--`.
-    return (!arg.empty() && is_symbol_char(arg[0]) ? "- " : "-") + arg;
+    // `- -a` must not become the atom `--`, nor `- (1).a` the compound `-(1)` followed by `.a` (an operand
+    // bracketed whole, `-(-a)`, reads as the compound it is).
+    bool bracketed_whole = arg.size() != text_of(term.args[0]).size();
+    bool space = !arg.empty() && (is_symbol_char(arg[0]) || (arg[0] == '(' && !bracketed_whole));
+    return (space ? "- " : "-") + arg;
   }
   std::string text = atom_text(term.name) + "(";
   for (std::size_t i = 0; i < term.args.size(); ++i) {

@@ -108,6 +108,13 @@ TEST(Term, BracketsSymbolAtomsBesideADot) {
   EXPECT_EQ(parse_term(minus.to_text()), minus);
 }
 
+// Found by fuzz/ltm_term_fuzz.cpp: -((5).p) printed as `-(5).p`, which reads as '.'(-(5), p).
+TEST(Term, SpacesAPrefixMinusFromABracketedOperand) {
+  Term term = Term::compound("-", {Term::compound(".", {i(5), a("p")})});
+  EXPECT_EQ(term.to_text(), "- (5).p");
+  EXPECT_EQ(parse_term(term.to_text()), term);
+}
+
 TEST(TermParser, RefusesNestingDeeperThanAThousandLevels) {
   auto error_of = [](const std::string& text) {
     try {
