@@ -20,7 +20,8 @@ bool is_alnum(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') 
 // characters other than a lone '.', or one of the solo atoms.
 bool needs_quotes(const std::string& name) {
   if (name.empty()) return true;
-  if (name == "[]" || name == "!" || name == ";" || name == "{}" || name == ",") return name == ",";
+  // parse_term() reads no curly terms, so '{}' is quoted to read back.
+  if (name == "[]" || name == "!" || name == ";" || name == "{}" || name == ",") return name == "," || name == "{}";
   if (name[0] >= 'a' && name[0] <= 'z') {
     for (char c : name) {
       if (!is_alnum(c)) return true;

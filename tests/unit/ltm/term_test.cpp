@@ -108,6 +108,13 @@ TEST(Term, BracketsSymbolAtomsBesideADot) {
   EXPECT_EQ(parse_term(minus.to_text()), minus);
 }
 
+// Found by fuzz/ltm_term_fuzz.cpp: the atom '{}' printed bare, which parse_term() does not read.
+TEST(Term, QuotesTheCurlyAtom) {
+  Term term = Term::compound("op", {i(500), a("xfy"), a("{}")});
+  EXPECT_EQ(term.to_text(), "op(500,xfy,'{}')");
+  EXPECT_EQ(parse_term(term.to_text()), term);
+}
+
 // Found by fuzz/ltm_term_fuzz.cpp: -((5).p) printed as `-(5).p`, which reads as '.'(-(5), p).
 TEST(Term, SpacesAPrefixMinusFromABracketedOperand) {
   Term term = Term::compound("-", {Term::compound(".", {i(5), a("p")})});
