@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <optional>
 #include <string_view>
 
 #include "saphari/core/diagnostic.hpp"
@@ -19,7 +20,8 @@ bool is_alnum(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') 
 // characters other than a lone '.', or one of the solo atoms.
 bool needs_quotes(const std::string& name) {
   if (name.empty()) return true;
-  if (name == "[]" || name == "!" || name == ";" || name == "{}" || name == ",") return name == ",";
+  // parse_term() reads no curly terms, so '{}' is quoted to read back.
+  if (name == "[]" || name == "!" || name == ";" || name == "{}" || name == ",") return name == "," || name == "{}";
   if (name[0] >= 'a' && name[0] <= 'z') {
     for (char c : name) {
       if (!is_alnum(c)) return true;
@@ -74,10 +76,12 @@ int priority(const Term& term) {
 
 std::string text_of(const Term& term);
 
-// A number beside '.' is bracketed: `(1).a`, since `1.5` would read as a float.
+// A number beside '.' is bracketed: `(1).a`, since `1.5` would read as a float; so is an operand that begins or
+// ends with a symbol character, which would run into the '.' as one atom (`'..'.a` is not `...a`).
 std::string operand(const Term& term, int max_priority, bool beside_dot = false) {
   std::string text = text_of(term);
-  if (priority(term) > max_priority || (beside_dot && is_number(term))) return "(" + text + ")";
+  bool merges = !text.empty() && (is_symbol_char(text.front()) || is_symbol_char(text.back()));
+  if (priority(term) > max_priority || (beside_dot && (is_number(term) || merges))) return "(" + text + ")";
   return text;
 }
 
@@ -107,8 +111,11 @@ std::string text_of(const Term& term) {
     // `-1` would read as the integer: the compound is `-(1)`.
     if (is_number(term.args[0])) return "-(" + text_of(term.args[0]) + ")";
     std::string arg = operand(term.args[0], 599);
-    // `- -a` must not become the atom `--`.
-    return (!arg.empty() && is_symbol_char(arg[0]) ? "- " : "-") + arg;
+    // `- -a` must not become the atom `--`, nor `- (1).a` the compound `-(1)` followed by `.a` (an operand
+    // bracketed whole, `-(-a)`, reads as the compound it is).
+    bool bracketed_whole = arg.size() != text_of(term.args[0]).size();
+    bool space = !arg.empty() && (is_symbol_char(arg[0]) || (arg[0] == '(' && !bracketed_whole));
+    return (space ? "- " : "-") + arg;
   }
   std::string text = atom_text(term.name) + "(";
   for (std::size_t i = 0; i < term.args.size(); ++i) {
@@ -220,7 +227,28 @@ class Reader {
     ++pos_;
   }
 
+  // A term is a tree that everything after the reader walks recursively (to_text, ==, the destructor), a list
+  // of n elements being n levels deep: past this depth hostile input would overflow the stack.
+  static constexpr std::size_t max_depth = 1000;
+
+  // Counts one level of nesting for as long as it lives.
+  class Level {
+   public:
+    Level(Reader& reader, std::size_t levels = 1) : reader_(reader), levels_(levels) {
+      reader_.depth_ += levels_;
+      if (reader_.depth_ > max_depth) reader_.fail(fmt::format("nesting deeper than {} levels", max_depth));
+    }
+    ~Level() { reader_.depth_ -= levels_; }
+    Level(const Level&) = delete;
+    Level& operator=(const Level&) = delete;
+
+   private:
+    Reader& reader_;
+    std::size_t levels_;
+  };
+
   Term read_term(int max_priority) {
+    Level level(*this);
     int priority = 0;
     Term left = read_primary(max_priority, priority);
     skip_layout();
@@ -285,7 +313,15 @@ class Reader {
     }
     std::string digits(text_.substr(start, pos_ - start));
     if (negative) digits.insert(digits.begin(), '-');
-    if (real) return Term::float_term(std::strtod(digits.c_str(), nullptr));
+    if (real) {
+      double value = std::strtod(digits.c_str(), nullptr);
+      // 1e999 would be infinity, which to_text() writes as SWI-Prolog's 1.0Inf: not a number of this syntax.
+      if (std::isinf(value)) {
+        pos_ = start;
+        fail("number out of range");
+      }
+      return Term::float_term(value);
+    }
     errno = 0;
     long long value = std::strtoll(digits.c_str(), nullptr, 10);
     if (errno == ERANGE) {
@@ -334,7 +370,10 @@ class Reader {
         return name_or_compound("[]");
       }
       std::vector<Term> elements;
+      std::optional<Level> cells;  // the list's n cells nest n deep
       do {
+        cells.reset();
+        cells.emplace(*this, elements.size());
         elements.push_back(read_term(999));
         skip_layout();
       } while (peek() == ',' && ++pos_);
@@ -383,6 +422,7 @@ class Reader {
   std::string_view text_;
   const std::string& source_;
   std::size_t pos_ = 0;
+  std::size_t depth_ = 0;
 };
 
 }  // namespace
