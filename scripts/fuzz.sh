@@ -35,6 +35,7 @@ max_len() {
 }
 
 # --- build ---------------------------------------------------------------------------------------------------
+bash "$root/scripts/install-deps.sh" --fuzz
 if [[ ! -f $build/CMakeCache.txt ]]; then
   CXX=${CXX_FUZZ:-clang++} cmake -S "$root" -B "$build" -DSAPHARI_FUZZ=ON -DSAPHARI_BUILD_TESTS=OFF \
     -DSAPHARI_BUILD_BENCH=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages saphari builds and tests with, only those missing.
 # Runs as root or through sudo; does nothing when everything is already installed.
+# Usage: scripts/install-deps.sh [--fuzz]      (--fuzz: also clang and its libFuzzer runtime, for scripts/fuzz.sh)
 set -euo pipefail
 
 packages=(
@@ -10,6 +11,7 @@ packages=(
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
+if [ "${1:-}" = "--fuzz" ]; then packages+=(clang libclang-rt-14-dev); fi
 
 missing=()
 for p in "${packages[@]}"; do
