@@ -18,6 +18,7 @@
 
 #include "saphari/core/diagnostic.hpp"
 #include "saphari/htn/hddl.hpp"
+#include "test_names.hpp"
 #include "test_paths.hpp"
 
 namespace saphari::htn {
@@ -104,10 +105,7 @@ TEST_P(BadInput, ReaderReportsTheExpectedDiagnostic) {
 }
 
 std::string test_name(const ::testing::TestParamInfo<BadInputCase>& info) {
-  std::string name = info.param.name;
-  std::replace_if(
-      name.begin(), name.end(), [](char ch) { return !std::isalnum(static_cast<unsigned char>(ch)); }, '_');
-  return name;
+  return test::case_identifier(info.param.name);
 }
 
 INSTANTIATE_TEST_SUITE_P(Hddl, BadInput, ::testing::ValuesIn(discover_cases()), test_name);

@@ -18,6 +18,7 @@
 
 #include "saphari/core/diagnostic.hpp"
 #include "saphari/ltm/memory.hpp"
+#include "test_names.hpp"
 #include "test_paths.hpp"
 
 namespace saphari::ltm {
@@ -72,12 +73,7 @@ TEST_P(LtmBadInput, LoaderReportsTheExpectedDiagnostic) {
   EXPECT_EQ(reported, expected) << file;
 }
 
-std::string test_name(const ::testing::TestParamInfo<std::string>& info) {
-  std::string name = info.param;
-  std::replace_if(
-      name.begin(), name.end(), [](char ch) { return !std::isalnum(static_cast<unsigned char>(ch)); }, '_');
-  return name;
-}
+std::string test_name(const ::testing::TestParamInfo<std::string>& info) { return test::case_identifier(info.param); }
 
 INSTANTIATE_TEST_SUITE_P(Ltm, LtmBadInput, ::testing::ValuesIn(case_names()), test_name);
 
