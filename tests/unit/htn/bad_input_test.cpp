@@ -47,17 +47,7 @@ std::string stem_of(const std::string& file, const std::string& suffix) {
   return file.substr(0, file.size() - suffix.size());
 }
 
-// The names of the files in the cases folder, sorted so that the tests run in a stable order.
-std::vector<std::string> case_files() {
-  std::vector<std::string> files;
-  fs::path folder = fs::path(SAPHARI_SOURCE_DIR) / cases_folder;
-  if (!fs::is_directory(folder)) return files;
-  for (const fs::directory_entry& entry : fs::directory_iterator(folder)) {
-    if (entry.is_regular_file()) files.push_back(entry.path().filename().string());
-  }
-  std::sort(files.begin(), files.end());
-  return files;
-}
+std::vector<std::string> case_files() { return test::files_in_source_folder(cases_folder); }
 
 std::vector<BadInputCase> discover_cases() {
   std::vector<std::string> files = case_files();

@@ -28,16 +28,7 @@ namespace fs = std::filesystem;
 
 constexpr const char* cases_folder = "tests/bad-input/ltm";
 
-std::vector<std::string> case_files() {
-  std::vector<std::string> files;
-  fs::path folder = fs::path(SAPHARI_SOURCE_DIR) / cases_folder;
-  if (!fs::is_directory(folder)) return files;
-  for (const fs::directory_entry& entry : fs::directory_iterator(folder)) {
-    if (entry.is_regular_file()) files.push_back(entry.path().filename().string());
-  }
-  std::sort(files.begin(), files.end());
-  return files;
-}
+std::vector<std::string> case_files() { return test::files_in_source_folder(cases_folder); }
 
 std::vector<std::string> case_names() {
   std::vector<std::string> names;
