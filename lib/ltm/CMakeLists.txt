@@ -1,5 +1,5 @@
 saphari_module(ltm
-  SOURCES src/term.cpp src/memory.cpp
+  SOURCES src/term.cpp src/memory.cpp src/prolog_source.cpp
   DEPENDS saphari::core
   PRIVATE_DEPENDS fmt::fmt swipl::libswipl)
 # PL_initialise needs argv[0] to find SWI-Prolog's home (its boot file and libraries).

@@ -10,6 +10,7 @@
 #include <string_view>
 #include <utility>
 
+#include "prolog_source.hpp"
 #include "saphari/core/atomic_file.hpp"
 #include "saphari/core/diagnostic.hpp"
 
@@ -254,76 +255,6 @@ constexpr std::size_t max_nesting = 1000;
 // A string this long does not fit the engine's 64 MB stacks with the terms read from it; LTM files are KBs.
 constexpr std::size_t max_text_bytes = 16u << 20;
 
-bool is_symbol_char(char c) { return std::string_view("+-*/\\^<>=~:.?@#&$").find(c) != std::string_view::npos; }
-bool is_alnum(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_'; }
-
-// The position of the first bracket of `text` nested deeper than max_nesting, outside comments and quoted text
-// as SWI-Prolog reads them: `%` to the end of the line, a symbol-char token that begins with `/*` up to `*/`,
-// quoted text with its `\` escapes and doubled quotes, `0'c` character codes and `16'FF` radix numbers.
-std::optional<core::SourceLocation> too_deep(const std::string& text, const std::string& file) {
-  std::size_t depth = 0;
-  std::uint32_t line = 1;
-  std::size_t line_start = 0;
-  std::size_t i = 0;
-  const std::size_t n = text.size();
-  auto skip_to = [&](std::size_t end) {
-    for (; i < end && i < n; ++i) {
-      if (text[i] == '\n') {
-        ++line;
-        line_start = i + 1;
-      }
-    }
-  };
-  while (i < n) {
-    char c = text[i];
-    if (c == '%') {
-      std::size_t end = text.find('\n', i);
-      skip_to(end == std::string::npos ? n : end);
-    } else if (is_symbol_char(c)) {
-      if (c == '/' && i + 1 < n && text[i + 1] == '*') {
-        std::size_t end = text.find("*/", i + 2);
-        skip_to(end == std::string::npos ? n : end + 2);
-      } else {
-        while (i < n && is_symbol_char(text[i])) ++i;
-      }
-    } else if (c == '\'' || c == '"' || c == '`') {
-      std::size_t j = i + 1;
-      while (j < n && !(text[j] == c && !(j + 1 < n && text[j + 1] == c))) {
-        j += (text[j] == '\\' || text[j] == c) ? 2 : 1;  // an escape, or a doubled quote
-      }
-      skip_to(j + 1);
-    } else if (c >= '0' && c <= '9') {
-      std::size_t start = i;
-      while (i < n && is_alnum(text[i])) ++i;
-      if (i < n && text[i] == '\'') {
-        ++i;
-        if (i - start == 2 && text[start] == '0' && i < n) {  // 0'c: the next character is a code, not text
-          if (text[i] == '\\') {
-            skip_to(i + 2);
-          } else if (text[i] == '\'' && i + 1 < n && text[i + 1] == '\'') {
-            skip_to(i + 2);
-          } else {
-            skip_to(i + 1);
-          }
-        }
-      }
-    } else if (is_alnum(c)) {
-      while (i < n && is_alnum(text[i])) ++i;
-    } else if (c == '(' || c == '[' || c == '{') {
-      if (++depth > max_nesting) {
-        return core::SourceLocation{file, line, static_cast<std::uint32_t>(i - line_start + 1)};
-      }
-      ++i;
-    } else if (c == ')' || c == ']' || c == '}') {
-      if (depth > 0) --depth;
-      ++i;
-    } else {
-      skip_to(i + 1);
-    }
-  }
-  return std::nullopt;
-}
-
 // Replaces every name token of `text` that is a variable of `names` by the text of its value.
 std::string substitute(const std::string& text, const std::map<std::string, Term>& names) {
   auto is_name_char = [](char c) {
@@ -397,14 +328,15 @@ void Memory::load_text(const std::string& text, const std::string& file) {
                                                      text.size(), max_text_bytes >> 20));
   }
   core::check_text(text, file);  // REP_UTF8 below: other bytes would become other characters
-  if (std::optional<core::SourceLocation> where = too_deep(text, file)) {
+  if (std::optional<core::SourceLocation> where = detail::first_bracket_deeper_than(text, file, max_nesting)) {
     throw core::InputError(*where, fmt::format("nesting deeper than {} levels", max_nesting));
   }
+  const std::string readable = detail::step_around_reader_buffer_growth(text, file);
   ensure_engine();
   Frame frame;
   term_t args = PL_new_term_refs(3);
   if (!PL_put_chars(args, PL_ATOM | REP_UTF8, state_->module.size(), state_->module.data()) ||
-      !PL_put_chars(args + 1, PL_STRING | REP_UTF8, text.size(), text.data()) ||
+      !PL_put_chars(args + 1, PL_STRING | REP_UTF8, readable.size(), readable.data()) ||
       !PL_put_chars(args + 2, PL_ATOM | REP_UTF8, file.size(), file.data())) {
     // Left pending, the engine's exception would break the next query (this memory's destructor's).
     PL_clear_exception();

@@ -2,14 +2,21 @@ R"PROLOG(
 :- module(saphari_ltm, []).
 
 % The loader and query driver of lib/ltm, read in traditional mode with the LTM operators.
-% Each ltm::Memory is a fresh module ltm_N; its clauses are asserted, never consulted, so two
+% Each ltm::Memory has a module ltm_N of its own; its clauses are asserted, never consulted, so two
 % memories loading the same file do not share clauses. schema/2 and goal/2 clauses are stored as
 % '$ltm_schema'(Instance, List, Names, Pos) with the clause's variable names and position, and every
 % goal of their bodies is wrapped so that an exception names the clause.
 
+% A memory's module: a spare one that an earlier memory left clean, or a new ltm_N. A module cannot be deleted,
+% so without reuse every memory would keep its module's tables for the rest of the process.
+:- dynamic ltm_spare_module/1.
+
 ltm_new_module(M) :-
-    flag(saphari_ltm_modules, N, N+1),
-    atom_concat(ltm_, N, M),
+    (   retract(ltm_spare_module(M))
+    ->  true
+    ;   flag(saphari_ltm_modules, N, N+1),
+        atom_concat(ltm_, N, M)
+    ),
     set_prolog_flag(M:double_quotes, string),
     set_prolog_flag(M:unknown, error),
     dynamic(M:('$ltm_schema'/4)),
@@ -18,12 +25,28 @@ ltm_new_module(M) :-
     assertz(M:(schema(I, L) :- '$ltm_schema'(I, L, _, _))),
     assertz(M:(goal(I, L) :- '$ltm_goal'(I, L, _, _))).
 
-% Forgets everything a memory defined: its module's own predicates are abolished.
+% Forgets everything a memory defined: its module's own predicates are abolished, its own operators removed. The
+% module is spared for the next memory only when nothing else of this one is left in it: an import (use_module,
+% an autoloaded library predicate) or an operator it hid would change how the next memory's files read and run.
 ltm_drop_module(M) :-
     forall(( current_predicate(M:Name/Arity),
              functor(H, Name, Arity),
              \+ predicate_property(M:H, imported_from(_)) ),
-           catch(abolish(M:Name/Arity), _, true)).
+           catch(abolish(M:Name/Arity), _, true)),
+    forall(ltm_own_op(M, _, Type, Op), catch(op(0, Type, M:Op), _, true)),
+    (   ltm_left_clean(M)
+    ->  assertz(ltm_spare_module(M))
+    ;   true
+    ).
+
+ltm_left_clean(M) :-
+    \+ ( current_predicate(M:Name/Arity),
+         functor(H, Name, Arity),
+         predicate_property(M:H, imported_from(_)) ),
+    \+ ltm_own_op(M, _, _, _),
+    \+ ( current_op(P, T, user:Op), \+ current_op(P, T, M:Op) ).
+
+ltm_own_op(M, P, T, Op) :- current_op(P, T, M:Op), \+ current_op(P, T, user:Op).
 
 ltm_load_text(M, Text, File) :-
     setup_call_cleanup(open_string(Text, S),
@@ -162,12 +185,18 @@ ltm_directive(M, Goal, pos(_, Line, Col)) :-
                              discontiguous/1, and use_module/1,2 or ensure_loaded/1 of a library(...))', [Text]),
         throw(ltm_error(Line, Col, Msg))
     ),
-    (   catch(M:Goal, E, ltm_load_error(Line, Col, E))
+    ltm_local_goal(Goal, M, Local),
+    (   catch(M:Local, E, ltm_load_error(Line, Col, E))
     ->  true
     ;   ltm_goal_text(Goal, Text),
         format(string(Msg), 'directive failed: ~w', [Text]),
         throw(ltm_error(Line, Col, Msg))
     ).
+
+% op/3 outside the loading of a module file declares its operators in module user, for every memory after this
+% one and every later read: qualified with the memory's module, they are the memory's own.
+ltm_local_goal(op(P, T, Names), M, op(P, T, M:Names)) :- !.
+ltm_local_goal(Goal, _, Goal).
 
 ltm_allowed_directive(Goal) :-
     callable(Goal),

@@ -188,6 +188,29 @@ TEST(Memory, RunsTheDeclarationsALtmFileMayHold) {
 }
 
 // user:foo. would be asserted into the module user, and ltm_0:schema(...) into another memory's module.
+TEST(Memory, AFilesOperatorsAreItsMemorysOwn) {
+  Memory declaring;
+  declaring.load_text(":- op(700, xfx, ===>).\ngoal(x, [p ===> q]).\n", "ops.pl");
+  EXPECT_EQ(declaring.goal(a("x")), (std::vector<Term>{Term::compound("===>", {a("p"), a("q")})}));
+  Memory other;
+  EXPECT_EQ(error_of([&] { other.load_text("goal(y, [p ===> q]).\n", "plain.pl"); }).rfind("plain.pl:1:", 0), 0u);
+}
+
+TEST(Memory, AMemoryMadeAfterAnotherEndedSeesNoneOfItsClausesOrOperators) {
+  for (int round = 0; round < 3; ++round) {
+    {
+      Memory first;
+      first.load_text(":- op(700, xfx, ===>).\n:- dynamic(seen/1).\nschema(t, [[a,1,[\"TRUE\"]]]).\n", "first.pl");
+      ASSERT_EQ(first.schemata(a("t")).size(), 1u);
+    }
+    Memory next;  // may reuse the first one's module
+    EXPECT_TRUE(next.schemata(a("t")).empty());
+    EXPECT_EQ(error_of([&] { next.load_text("goal(y, [p ===> q]).\n", "next.pl"); }).rfind("next.pl:1:", 0), 0u);
+    next.load_text("schema(u, [[b,1,[\"TRUE\"]]]).\n", "next.pl");
+    EXPECT_EQ(next.schemata(a("u")).size(), 1u);
+  }
+}
+
 TEST(Memory, RefusesAClauseThatNamesAModule) {
   Memory memory;
   EXPECT_EQ(error_of([&] { memory.load_text("ok.\n user:term_expansion(a, b).\n", "q.pl"); }),
@@ -250,6 +273,45 @@ TEST(Memory, GoalReturnsItsList) {
   auto goal = memory.goal(Term::compound("take", {a("bracket1")}));
   ASSERT_TRUE(goal);
   EXPECT_EQ(Term::list(*goal).to_text(), "[hand.bracket1,-bracket1.present]");
+}
+
+// SWI-Prolog 9.0.4's reader reads freed memory when the quote of a number is the byte at which its clause buffer
+// grows (512 bytes, then 1024, ...); the sanitized build stops on it. Here a character code's quote is byte 512
+// of its clause and a radix number's byte 1024 once the first is moved.
+std::string clause_with_quotes_where_the_reader_grows(const std::string& code) {
+  std::string text = "goal(x, [\n" + std::string(501, ' ') + code + ",\n";
+  text += std::string(1023 - text.size() - 2, ' ') + "16'FF]).\n";
+  return text;
+}
+
+TEST(Memory, ReadsNumbersWhoseQuoteFallsWhereTheReadersBufferGrows) {
+  const std::string text = clause_with_quotes_where_the_reader_grows("0'a");
+  ASSERT_EQ(text.find("0'a") + 1, 512u);
+  ASSERT_EQ(text.find("16'FF") + 2, 1023u);  // 1024 once a space moves the first quote
+  Memory memory;
+  memory.load_text(text, "codes.pl");
+  EXPECT_EQ(memory.goal(a("x")), (std::vector<Term>{i(97), i(255)}));
+}
+
+TEST(Memory, MovingAQuoteOffTheReadersBufferGrowthKeepsEveryColumn) {
+  // The same syntax error after the numbers, at the same place, whether or not a quote had to be moved.
+  std::string moved = clause_with_quotes_where_the_reader_grows("0'a");
+  std::string unmoved = clause_with_quotes_where_the_reader_grows("97 ");
+  moved.insert(moved.size() - 4, " )");
+  unmoved.insert(unmoved.size() - 4, " )");
+  Memory memory;
+  const std::string error = error_of([&] { memory.load_text(moved, "codes.pl"); });
+  EXPECT_NE(error.find("codes.pl:3:"), std::string::npos) << error;
+  EXPECT_EQ(error, error_of([&] { memory.load_text(unmoved, "codes.pl"); }));
+}
+
+TEST(Memory, RefusesAOneLineClauseWhoseQuoteFallsWhereTheReadersBufferGrows) {
+  const std::string text = "goal(x, [" + std::string(502, ' ') + "0'a]).\n";
+  Memory memory;
+  EXPECT_EQ(error_of([&] { memory.load_text(text, "line.pl"); }),
+            "line.pl:1:513: error: SWI-Prolog 9.0.4's reader misreads a number whose quote follows exactly 512 bytes "
+            "of its clause; break the clause's line anywhere before it");
+  EXPECT_FALSE(memory.goal(a("x")));
 }
 
 TEST(Memory, MalformedSubSchemaNamesTheClause) {

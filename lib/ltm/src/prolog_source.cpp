@@ -1,0 +1,184 @@
+#include "prolog_source.hpp"
+
+#include <fmt/format.h>
+
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+namespace saphari::ltm::detail {
+namespace {
+
+bool is_symbol_char(char c) { return std::string_view("+-*/\\^<>=~:.?@#&$").find(c) != std::string_view::npos; }
+bool is_alnum(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_'; }
+bool is_layout(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
+
+// One token of Prolog source as SWI-Prolog's reader splits it, as far as the checks here need: `%` to the end
+// of the line and `/*` to `*/` are comments, quoted text runs to its closing quote over `\` escapes and doubled
+// quotes, a number that starts with a digit takes in a `'` after it (`0'c` takes the code's character too).
+struct Token {
+  enum class Kind { Layout, Comment, Quoted, Number, Name, Symbol, Open, Close, Other };
+  Kind kind = Kind::Other;
+  std::size_t begin = 0;
+  std::size_t end = 0;
+  std::size_t quote = std::string::npos;  // a Number's `'`
+};
+
+class Tokenizer {
+ public:
+  explicit Tokenizer(const std::string& text) : text_(text) {}
+
+  bool next(Token& token) {
+    const std::size_t n = text_.size();
+    if (i_ >= n) return false;
+    token = Token{Token::Kind::Other, i_, i_ + 1};
+    const char c = text_[i_];
+    if (is_layout(c)) {
+      token.kind = Token::Kind::Layout;
+    } else if (c == '%') {
+      token.kind = Token::Kind::Comment;
+      std::size_t end = text_.find('\n', i_);
+      token.end = end == std::string::npos ? n : end;
+    } else if (c == '/' && i_ + 1 < n && text_[i_ + 1] == '*') {
+      token.kind = Token::Kind::Comment;
+      std::size_t end = text_.find("*/", i_ + 2);
+      token.end = end == std::string::npos ? n : end + 2;
+    } else if (is_symbol_char(c)) {
+      token.kind = Token::Kind::Symbol;
+      std::size_t j = i_;
+      while (j < n && is_symbol_char(text_[j])) ++j;
+      token.end = j;
+    } else if (c == '\'' || c == '"' || c == '`') {
+      token.kind = Token::Kind::Quoted;
+      std::size_t j = i_ + 1;
+      while (j < n && !(text_[j] == c && !(j + 1 < n && text_[j + 1] == c))) {
+        j += (text_[j] == '\\' || text_[j] == c) ? 2 : 1;  // an escape, or a doubled quote
+      }
+      token.end = j + 1 < n ? j + 1 : n;
+    } else if (c >= '0' && c <= '9') {
+      token.kind = Token::Kind::Number;
+      std::size_t j = i_;
+      while (j < n && is_alnum(text_[j])) ++j;
+      if (j < n && text_[j] == '\'') {
+        token.quote = j++;
+        if (j - i_ == 2 && text_[i_] == '0' && j < n) {  // 0'c: the next character is a code, not text
+          if (text_[j] == '\\' || (text_[j] == '\'' && j + 1 < n && text_[j + 1] == '\'')) {
+            j += 2;
+          } else {
+            j += 1;
+          }
+        }
+      }
+      token.end = j < n ? j : n;
+    } else if (is_alnum(c)) {
+      token.kind = Token::Kind::Name;
+      std::size_t j = i_;
+      while (j < n && is_alnum(text_[j])) ++j;
+      token.end = j;
+    } else if (c == '(' || c == '[' || c == '{') {
+      token.kind = Token::Kind::Open;
+    } else if (c == ')' || c == ']' || c == '}') {
+      token.kind = Token::Kind::Close;
+    }
+    i_ = token.end;
+    return true;
+  }
+
+  // True when `token`, a Symbol, is a clause's end: a lone `.` before layout, a comment or the end of the text.
+  bool is_end(const Token& token) const {
+    if (token.kind != Token::Kind::Symbol || token.end - token.begin != 1 || text_[token.begin] != '.') return false;
+    return token.end == text_.size() || is_layout(text_[token.end]) || text_[token.end] == '%';
+  }
+
+ private:
+  const std::string& text_;
+  std::size_t i_ = 0;
+};
+
+core::SourceLocation location_at(const std::string& text, const std::string& file, std::size_t offset) {
+  std::uint32_t line = 1;
+  std::size_t line_start = 0;
+  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      line_start = i + 1;
+    }
+  }
+  return {file, line, static_cast<std::uint32_t>(offset - line_start + 1)};
+}
+
+// The size at which the reader's clause buffer starts, and the sizes it doubles to.
+constexpr std::size_t reader_buffer_bytes = 512;
+
+bool is_buffer_growth(std::size_t offset) {
+  if (offset < reader_buffer_bytes || offset % reader_buffer_bytes != 0) return false;
+  const std::size_t blocks = offset / reader_buffer_bytes;
+  return (blocks & (blocks - 1)) == 0;
+}
+
+}  // namespace
+
+std::optional<core::SourceLocation> first_bracket_deeper_than(const std::string& text, const std::string& file,
+                                                              std::size_t max_nesting) {
+  Tokenizer tokenizer(text);
+  Token token;
+  std::size_t depth = 0;
+  while (tokenizer.next(token)) {
+    if (token.kind == Token::Kind::Open && ++depth > max_nesting) return location_at(text, file, token.begin);
+    if (token.kind == Token::Kind::Close && depth > 0) --depth;
+  }
+  return std::nullopt;
+}
+
+std::string step_around_reader_buffer_growth(const std::string& text, const std::string& file) {
+  // Where a space goes (before each of these line breaks), in the order of the text.
+  std::vector<std::size_t> spaces_before;
+  Tokenizer tokenizer(text);
+  Token token;
+  std::size_t clause_start = std::string::npos;  // npos: between clauses, where layout and comments are skipped
+  std::size_t spaces_in_clause = 0;
+  std::size_t last_line_break = std::string::npos;  // the clause's last line break outside quoted text
+  auto note_line_breaks = [&](const Token& t) {
+    std::size_t at = text.rfind('\n', t.end - 1);
+    if (at != std::string::npos && at >= t.begin) last_line_break = at;
+  };
+  while (tokenizer.next(token)) {
+    const bool is_space = token.kind == Token::Kind::Layout || token.kind == Token::Kind::Comment;
+    if (clause_start == std::string::npos) {
+      if (is_space) continue;
+      clause_start = token.begin;
+      spaces_in_clause = 0;
+      last_line_break = std::string::npos;
+    }
+    if (is_space) {
+      note_line_breaks(token);
+    } else if (token.kind == Token::Kind::Number && token.quote != std::string::npos &&
+               is_buffer_growth(token.quote - clause_start + spaces_in_clause)) {
+      if (last_line_break == std::string::npos) {
+        throw core::InputError(
+            location_at(text, file, token.quote),
+            fmt::format("SWI-Prolog 9.0.4's reader misreads a number whose quote follows exactly {} bytes of its "
+                        "clause; break the clause's line anywhere before it",
+                        token.quote - clause_start));
+      }
+      spaces_before.push_back(last_line_break > 0 && text[last_line_break - 1] == '\r' ? last_line_break - 1
+                                                                                       : last_line_break);
+      ++spaces_in_clause;
+    } else if (tokenizer.is_end(token)) {
+      clause_start = std::string::npos;
+    }
+  }
+  if (spaces_before.empty()) return text;
+  std::string adjusted;
+  adjusted.reserve(text.size() + spaces_before.size());
+  std::size_t copied = 0;
+  for (std::size_t at : spaces_before) {
+    adjusted.append(text, copied, at - copied);
+    adjusted.push_back(' ');
+    copied = at;
+  }
+  adjusted.append(text, copied, std::string::npos);
+  return adjusted;
+}
+
+}  // namespace saphari::ltm::detail
