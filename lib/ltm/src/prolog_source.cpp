@@ -11,11 +11,28 @@ namespace {
 
 bool is_symbol_char(char c) { return std::string_view("+-*/\\^<>=~:.?@#&$").find(c) != std::string_view::npos; }
 bool is_alnum(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_'; }
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+
+// Whether `c` is a digit of the base `digits` names (2 to 36), as in 16'FF or 2'101.
+bool is_digit_in_base(char c, std::string_view digits) {
+  while (digits.size() > 1 && digits.front() == '0') digits.remove_prefix(1);
+  if (digits.size() > 2) return false;
+  int base = 0;
+  for (char d : digits) base = base * 10 + (d - '0');
+  if (base < 2 || base > 36) return false;
+  int value = is_digit(c)              ? c - '0'
+              : (c >= 'a' && c <= 'z') ? c - 'a' + 10
+              : (c >= 'A' && c <= 'Z') ? c - 'A' + 10
+                                       : 99;
+  return value < base;
+}
+
 bool is_layout(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
 
 // One token of Prolog source as SWI-Prolog's reader splits it, as far as the checks here need: `%` to the end
 // of the line and `/*` to `*/` are comments, quoted text runs to its closing quote over `\` escapes and doubled
-// quotes, a number that starts with a digit takes in a `'` after it (`0'c` takes the code's character too).
+// quotes, a number's digits take in a `'` after them when it is a character code (`0'c`, with the code's
+// character) or a number in a base (`16'FF`); any other quote after digits opens quoted text (`6',`).
 struct Token {
   enum class Kind { Layout, Comment, Quoted, Number, Name, Symbol, Open, Close, Other };
   Kind kind = Kind::Other;
@@ -55,19 +72,24 @@ class Tokenizer {
         j += (text_[j] == '\\' || text_[j] == c) ? 2 : 1;  // an escape, or a doubled quote
       }
       token.end = j + 1 < n ? j + 1 : n;
-    } else if (c >= '0' && c <= '9') {
+    } else if (is_digit(c)) {
       token.kind = Token::Kind::Number;
       std::size_t j = i_;
-      while (j < n && is_alnum(text_[j])) ++j;
+      while (j < n && is_digit(text_[j])) ++j;
       if (j < n && text_[j] == '\'') {
-        token.quote = j++;
-        if (j - i_ == 2 && text_[i_] == '0' && j < n) {  // 0'c: the next character is a code, not text
-          if (text_[j] == '\\' || (text_[j] == '\'' && j + 1 < n && text_[j + 1] == '\'')) {
+        token.quote = j;
+        if (j - i_ == 1 && text_[i_] == '0') {  // 0'c: the next character is a code, not text
+          ++j;
+          if (j < n && (text_[j] == '\\' || (text_[j] == '\'' && j + 1 < n && text_[j + 1] == '\''))) {
             j += 2;
-          } else {
+          } else if (j < n) {
             j += 1;
           }
+        } else if (j + 1 < n && is_digit_in_base(text_[j + 1], std::string_view(text_).substr(i_, j - i_))) {
+          j += 1;  // 16'FF: a number in that base
+          while (j < n && is_alnum(text_[j])) ++j;
         }
+        // Otherwise the quote opens quoted text: 6',5 reads as 6 then ',5...'.
       }
       token.end = j < n ? j : n;
     } else if (is_alnum(c)) {
