@@ -18,7 +18,7 @@ std::string header_line(const FileHeader& header, std::string_view comment) {
 }
 
 FileHeader parse_header_line(std::string_view line, std::string_view expected_format, int newest_version,
-                             const SourceLocation& where) {
+                             const SourceLocation& where, std::string_view comment) {
   std::istringstream words{std::string(line)};
   std::vector<std::string> fields;
   for (std::string word; words >> word;) fields.push_back(word);
@@ -26,7 +26,7 @@ FileHeader parse_header_line(std::string_view line, std::string_view expected_fo
   if (fields.size() != 6 || (fields[0] != ";;" && fields[0] != "#" && fields[0] != "%") ||
       fields[5].rfind("seed=", 0) != 0) {
     return fail(fmt::format("expected a '{}' header line ({} {} VERSION TOOL TOOL-VERSION seed=N)", expected_format,
-                            fields.empty() ? ";;" : fields[0], expected_format));
+                            comment, expected_format));
   }
   FileHeader header;
   header.format = fields[1];

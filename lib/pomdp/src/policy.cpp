@@ -167,7 +167,7 @@ Policy read_policy(std::istream& in, const std::string& file_name) {
     throw core::InputError({file_name, 1, 1}, "a policy is a text file; this one holds a NUL byte");
   const std::size_t limit = text.size() / 2 + 1;
   LineReader reader(std::move(text), file_name);
-  core::parse_header_line(reader.raw_first_line(), policy_format, policy_version, {file_name, 1, 1});
+  core::parse_header_line(reader.raw_first_line(), policy_format, policy_version, {file_name, 1, 1}, "#");
   reader.next_line();  // the header
   Policy policy;
   policy.states = read_names(reader, "states", limit, policy.states_at);

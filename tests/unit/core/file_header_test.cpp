@@ -50,5 +50,16 @@ TEST(FileHeader, RefusesALineThatIsNoHeader) {
                InputError);
 }
 
+TEST(FileHeader, ShowsTheHeaderExpectedOpenedByTheFormatsOwnMarker) {
+  try {
+    parse_header_line("hello world", "saphari-policy", 1, {"a.policy", 1, 1}, "#");
+    FAIL() << "no error";
+  } catch (const InputError& error) {
+    EXPECT_EQ(format(error.diagnostic()),
+              "a.policy:1:1: error: expected a 'saphari-policy' header line (# saphari-policy VERSION TOOL "
+              "TOOL-VERSION seed=N)");
+  }
+}
+
 }  // namespace
 }  // namespace saphari::core

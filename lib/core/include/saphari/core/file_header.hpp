@@ -27,10 +27,11 @@ struct FileHeader {
 /// are written).
 std::string header_line(const FileHeader& header, std::string_view comment = ";;");
 
-/// Parses a header line written by header_line. Throws InputError at `where` when the line is not a
-/// header, names another format than `expected_format`, or has a version above `newest_version`.
+/// Parses a header line written by header_line (opened by any of the three markers). Throws InputError at
+/// `where` when the line is not a header (the message shows the header expected, opened by `comment`, the
+/// format's own marker), names another format than `expected_format`, or has a version above `newest_version`.
 FileHeader parse_header_line(std::string_view line, std::string_view expected_format, int newest_version,
-                             const SourceLocation& where);
+                             const SourceLocation& where, std::string_view comment = ";;");
 
 /// saphari's version, as every tool prints it for --version and in its headers.
 std::string_view saphari_version();
