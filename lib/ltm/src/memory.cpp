@@ -34,16 +34,25 @@ constexpr const char* support_source =
 #include "support.pl.inc"
     ;
 
-// A foreign frame: every term reference made inside it is released when it closes.
+// A foreign frame: every term reference made inside it is released when it closes, and so are the buffers the
+// engine converted text into (to UTF-8) meanwhile. Outside a foreign predicate nothing else releases those:
+// without the mark every memory and every query grew the process by half a KB.
 class Frame {
  public:
-  Frame() : frame_(PL_open_foreign_frame()) {}
-  ~Frame() { PL_discard_foreign_frame(frame_); }
+  Frame() {
+    PL_mark_string_buffers(&strings_);
+    frame_ = PL_open_foreign_frame();
+  }
+  ~Frame() {
+    PL_discard_foreign_frame(frame_);
+    PL_release_string_buffers_from_mark(strings_);
+  }
   Frame(const Frame&) = delete;
   Frame& operator=(const Frame&) = delete;
 
  private:
-  fid_t frame_;
+  buf_mark_t strings_{};
+  fid_t frame_ = 0;
 };
 
 // An open query, closed (and its bindings undone) when it goes out of scope.

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "saphari/core/diagnostic.hpp"
+#include "saphari/core/memory.hpp"
 #include "test_paths.hpp"
 
 namespace saphari::ltm {
@@ -209,6 +210,23 @@ TEST(Memory, AMemoryMadeAfterAnotherEndedSeesNoneOfItsClausesOrOperators) {
     next.load_text("schema(u, [[b,1,[\"TRUE\"]]]).\n", "next.pl");
     EXPECT_EQ(next.schemata(a("u")).size(), 1u);
   }
+}
+
+TEST(Memory, MemoriesMadeQueriedAndEndedOneAfterAnotherDoNotGrowTheProcess) {
+  // The engine's UTF-8 text buffers are released with each foreign frame, and an ended memory's module is
+  // reused: without either, every memory that loaded a file and ran a query kept about 6 KB (50 MB here).
+  auto make_query_and_end = [](int count) {
+    for (int k = 0; k < count; ++k) {
+      Memory memory;
+      memory.load_text(":- dynamic(seen/1).\nschema(t(X), [[a(X),1,[\"X.near\"]]]).\nhelper(X) :- X > 1.\n", "m.pl");
+      ASSERT_EQ(memory.schemata(Term::compound("t", {a("red")})).size(), 1u);
+    }
+  };
+  make_query_and_end(500);  // the engine's own tables settle first
+  const std::size_t before = core::current_rss_bytes();
+  make_query_and_end(8000);
+  const std::size_t after = core::current_rss_bytes();
+  EXPECT_LT(after, before + (8u << 20)) << "grew by " << (after - before) << " bytes";
 }
 
 TEST(Memory, RefusesAClauseThatNamesAModule) {
