@@ -140,6 +140,11 @@ for target in $targets; do
   dict=$root/fuzz/${target%%_*}.dict  # hddl_domain and hddl_problem share hddl.dict
   [[ -f $root/fuzz/$target.dict ]] && dict=$root/fuzz/$target.dict
   [[ -f $dict ]] && options+=(-dict="$dict")
+  # SWI-Prolog frees atoms and clauses later, by its own collectors, so nearly every LTM input ends with more
+  # blocks allocated than freed, and libFuzzer would stop after each for a whole-heap leak check (40 executions
+  # a second instead of 2000). The loader's own leaks show in the sanitized test suite (LeakSanitizer at exit)
+  # and in the LTM memory-growth test.
+  [[ $target == ltm ]] && options+=(-detect_leaks=0)
   status=0
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 "$binary" "${options[@]}" "$corpus" "$seeds/$target" \
     >"$log" 2>&1 || status=$?
