@@ -11,6 +11,7 @@
 #include "arguments.hpp"
 #include "candidate_heap.hpp"
 #include "saphari/behaviour/table.hpp"
+#include "saphari/core/budget.hpp"
 #include "saphari/core/diagnostic.hpp"
 #include "saphari/core/rng.hpp"
 #include "saphari/dialogue/manager.hpp"
@@ -490,13 +491,20 @@ class Executive {
     htn::Problem problem = *scenario_.problem;
     problem.init = current_state();
     hatp::PlannerOptions options;
+    options.max_nodes = static_cast<std::uint64_t>(p_.replan_nodes);
     options.timeout_seconds = p_.replan_timeout;
     options.seed = spec_.seed;
     Clock::time_point started = Clock::now();
     hatp::PlanningResult planned = hatp::plan(*scenario_.domain, problem, options);
     result_.planning_seconds += seconds_since(started);  // wall time stays out of the trace: it is no input
     if (planned.status != hatp::PlanningStatus::Solved) {
-      return give_up("failed", "no plan from the current state: " + planned.explanation);
+      std::string limit;  // which parameter to raise
+      if (planned.node_limit) {
+        limit = fmt::format(" (--set replan_nodes={:g})", p_.replan_nodes);
+      } else if (planned.stop_reason == core::StopReason::Timeout) {
+        limit = fmt::format(" (--set replan_timeout={:g})", p_.replan_timeout);
+      }
+      return give_up("failed", "no plan from the current state: " + planned.explanation + limit);
     }
     plan::annotate_streams(*scenario_.domain, problem, *planned.plan);
     auto input = std::make_unique<PlanInput>();

@@ -37,7 +37,8 @@ const std::vector<ParameterInfo>& parameter_table() {
       {"time_limit", &Parameters::time_limit, "virtual s before a trial ends time-limit", 1e-6},
       {"stuck_time", &Parameters::stuck_time, "virtual s with nothing to do before a trial ends stuck", 1e-6},
       {"max_replans", &Parameters::max_replans, "plan-level repairs allowed per trial before it ends failed", 0},
-      {"replan_timeout", &Parameters::replan_timeout, "wall s the planner may take for one repair", 1e-6},
+      {"replan_nodes", &Parameters::replan_nodes, "search nodes the planner may expand for one repair", 1},
+      {"replan_timeout", &Parameters::replan_timeout, "wall s the planner may take for one repair (0: no limit)", 0},
   };
   return table;
 }

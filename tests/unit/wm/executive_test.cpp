@@ -364,6 +364,25 @@ TEST(Supervision, ReplansFromTheCurrentStateWhenThePlanCanNoLongerGoOn) {
   EXPECT_GT(observed_attach, 0) << "the new plan's step, done by the human, is observed";
 }
 
+TEST(Supervision, ARepairBeyondItsNodeBudgetEndsTheTrialFailedNamingTheBudget) {
+  // The budget is counted in search nodes, so the trial ends the same way on every machine.
+  Scenario scenario = load_scenario(airbus_p1("p1-replan.world.toml"));
+  Parameters p = airbus_parameters();
+  p.replan_nodes = 10;
+  Recorder first, second;
+  TrialResult result = run_trial(scenario, p, {0, 1}, &first);
+  run_trial(scenario, p, {0, 1}, &second);
+  EXPECT_EQ(result.outcome, "failed");
+  std::vector<std::string> repairs;
+  for (const trace::Supervision& s : first.all<trace::Supervision>()) {
+    if (s.kind == "plan-repair") repairs.push_back(s.detail);
+  }
+  ASSERT_EQ(repairs.size(), 1u);
+  EXPECT_EQ(repairs[0],
+            "a plan step failed: no plan from the current state: stopped by the node limit (--set replan_nodes=10)");
+  EXPECT_EQ(first.lines, second.lines);
+}
+
 TEST(Supervision, GivesUpAfterTheReplansAllowedWhenTheHumanKeepsTheBracket) {
   Recorder r;
   TrialResult result = run_airbus(airbus_p1("p1-hostile.world.toml"), r);

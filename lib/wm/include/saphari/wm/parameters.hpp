@@ -46,7 +46,10 @@ struct Parameters {
   double time_limit = 600;     ///< s of virtual time before a trial ends "time-limit"
   double stuck_time = 20;      ///< s with nothing released, running or to expand before a trial ends "stuck"
   double max_replans = 3;      ///< plan-level repairs allowed in a trial before it ends "failed"
-  double replan_timeout = 10;  ///< wall s the planner may take for one repair
+  // A repair's search is bounded by nodes, which every machine counts alike; a wall-clock bound would make the
+  // trace of a trial whose repair reaches it depend on the machine, so it is off unless asked for.
+  double replan_nodes = 200000;  ///< search nodes the planner may expand for one repair
+  double replan_timeout = 0;     ///< wall s the planner may take for one repair; 0: no limit
 };
 
 struct ParameterInfo {
