@@ -43,9 +43,9 @@ struct Parameters {
   double attach_time = 4.0;          ///< s that attaching a bracket takes
   double motion_iterations = 20000;  ///< RRTConnect's bound per move
   // Runs.
-  double time_limit = 600;     ///< s of virtual time before a trial ends "time-limit"
-  double stuck_time = 20;      ///< s with nothing released, running or to expand before a trial ends "stuck"
-  double max_replans = 3;      ///< plan-level repairs allowed in a trial before it ends "failed"
+  double time_limit = 600;  ///< s of virtual time before a trial ends "time-limit"
+  double stuck_time = 20;   ///< s with nothing released, running or to expand before a trial ends "stuck"
+  double max_replans = 3;   ///< plan-level repairs allowed in a trial before it ends "failed"
   // A repair's search is bounded by nodes, which every machine counts alike; a wall-clock bound would make the
   // trace of a trial whose repair reaches it depend on the machine, so it is off unless asked for.
   double replan_nodes = 200000;  ///< search nodes the planner may expand for one repair
