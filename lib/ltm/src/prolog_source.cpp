@@ -13,9 +13,9 @@ bool is_symbol_char(char c) { return std::string_view("+-*/\\^<>=~:.?@#&$").find
 bool is_alnum(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_'; }
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
 
-// Whether `c` is a digit of the base `digits` names (2 to 36), as in 16'FF or 2'101.
+// Whether `c` is a digit of the base `digits` names (2 to 36, in at most two digits: 016'FF is no number), as in
+// 16'FF or 2'101.
 bool is_digit_in_base(char c, std::string_view digits) {
-  while (digits.size() > 1 && digits.front() == '0') digits.remove_prefix(1);
   if (digits.size() > 2) return false;
   int base = 0;
   for (char d : digits) base = base * 10 + (d - '0');
@@ -31,8 +31,9 @@ bool is_layout(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' 
 
 // One token of Prolog source as SWI-Prolog's reader splits it, as far as the checks here need: `%` to the end
 // of the line and `/*` to `*/` are comments, quoted text runs to its closing quote over `\` escapes and doubled
-// quotes, a number's digits take in a `'` after them when it is a character code (`0'c`, with the code's
-// character) or a number in a base (`16'FF`); any other quote after digits opens quoted text (`6',`).
+// quotes, a number's digits take in a `'` after them when it is a character code (`0'c` or `00'c`, with the
+// code's character) or a number in a base (`16'FF`); any other quote after digits opens quoted text (`6',`,
+// `000'x'`), as SWI-Prolog 9.0.4's reader has it.
 struct Token {
   enum class Kind { Layout, Comment, Quoted, Number, Name, Symbol, Open, Close, Other };
   Kind kind = Kind::Other;
@@ -78,14 +79,15 @@ class Tokenizer {
       while (j < n && is_digit(text_[j])) ++j;
       if (j < n && text_[j] == '\'') {
         token.quote = j;
-        if (j - i_ == 1 && text_[i_] == '0') {  // 0'c: the next character is a code, not text
+        const std::string_view digits = std::string_view(text_).substr(i_, j - i_);
+        if (digits == "0" || digits == "00") {  // 0'c: the next character is a code, not text
           ++j;
           if (j < n && (text_[j] == '\\' || (text_[j] == '\'' && j + 1 < n && text_[j + 1] == '\''))) {
             j += 2;
           } else if (j < n) {
             j += 1;
           }
-        } else if (j + 1 < n && is_digit_in_base(text_[j + 1], std::string_view(text_).substr(i_, j - i_))) {
+        } else if (j + 1 < n && is_digit_in_base(text_[j + 1], digits)) {
           j += 1;  // 16'FF: a number in that base
           while (j < n && is_alnum(text_[j])) ++j;
         }
