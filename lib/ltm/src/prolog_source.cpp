@@ -10,7 +10,11 @@ namespace saphari::ltm::detail {
 namespace {
 
 bool is_symbol_char(char c) { return std::string_view("+-*/\\^<>=~:.?@#&$").find(c) != std::string_view::npos; }
-bool is_alnum(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_'; }
+// Letters beyond ASCII (a UTF-8 byte) count as letters: SWI-Prolog reads most as the letters of a name.
+bool is_alnum(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+         static_cast<unsigned char>(c) >= 0x80;
+}
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
 
 // Whether `c` is a digit of the base `digits` names (2 to 36, in at most two digits: 016'FF is no number), as in
@@ -77,8 +81,11 @@ class Tokenizer {
       token.kind = Token::Kind::Number;
       std::size_t j = i_;
       while (j < n && is_digit(text_[j])) ++j;
-      if (j < n && text_[j] == '\'') {
-        token.quote = j;
+      // Digits right after a letter (x02'1, where x ends the code 00'x) are no number to the reader: it looks
+      // back from the quote, and the quote opens quoted text.
+      const bool after_letter = i_ > 0 && is_alnum(text_[i_ - 1]);
+      if (j < n && text_[j] == '\'') token.quote = j;
+      if (token.quote != std::string::npos && !after_letter) {
         const std::string_view digits = std::string_view(text_).substr(i_, j - i_);
         if (digits == "0" || digits == "00") {  // 0'c: the next character is a code, not text
           ++j;
@@ -86,6 +93,8 @@ class Tokenizer {
             j += 2;
           } else if (j < n) {
             j += 1;
+            while (j < n && (static_cast<unsigned char>(text_[j]) & 0xC0) == 0x80)
+              ++j;  // the rest of a UTF-8 character
           }
         } else if (j + 1 < n && is_digit_in_base(text_[j + 1], digits)) {
           j += 1;  // 16'FF: a number in that base
