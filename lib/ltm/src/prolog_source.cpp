@@ -9,7 +9,8 @@
 namespace saphari::ltm::detail {
 namespace {
 
-bool is_symbol_char(char c) { return std::string_view("+-*/\\^<>=~:.?@#&$").find(c) != std::string_view::npos; }
+// In traditional mode, which the engine runs in, a backquote is a symbol character, not a quote.
+bool is_symbol_char(char c) { return std::string_view("+-*/\\^<>=~:.?@#&$`").find(c) != std::string_view::npos; }
 // Letters beyond ASCII (a UTF-8 byte) count as letters: SWI-Prolog reads most as the letters of a name.
 bool is_alnum(char c) {
   return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
@@ -70,7 +71,7 @@ class Tokenizer {
       std::size_t j = i_;
       while (j < n && is_symbol_char(text_[j])) ++j;
       token.end = j;
-    } else if (c == '\'' || c == '"' || c == '`') {
+    } else if (c == '\'' || c == '"') {
       token.kind = Token::Kind::Quoted;
       std::size_t j = i_ + 1;
       while (j < n && !(text_[j] == c && !(j + 1 < n && text_[j + 1] == c))) {
