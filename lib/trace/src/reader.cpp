@@ -15,6 +15,7 @@
 
 #include "canonical.hpp"
 #include "fields.hpp"
+#include "saphari/core/atomic_file.hpp"
 #include "saphari/core/diagnostic.hpp"
 
 namespace saphari::trace {
@@ -76,6 +77,12 @@ class LineDecoder {
     try {
       return json::parse(text_.begin(), text_.end());
     } catch (const json::parse_error& error) {
+      // A NUL byte or bytes that are not UTF-8 are said as such, not as the JSON error they make.
+      try {
+        core::check_text(text_, file_);
+      } catch (const core::InputError& not_text) {
+        fail(not_text.diagnostic().location.column, not_text.diagnostic().message);
+      }
       // what() reads "[json.exception.parse_error.101] parse error at line 1, column 6: syntax error ...": keep
       // what comes after the position, which this diagnostic gives itself.
       std::string what = error.what();

@@ -616,10 +616,15 @@ class Executive {
   // Another agent's action: nothing to run, its goal to observe through situation assessment.
   void watch(std::uint32_t n) {
     if (!nodes_[n].goal) {
-      throw core::InputError(core::SourceLocation{},
-                             fmt::format("{} is an action of another agent and has no goal/2 in "
-                                         "the LTM: wm-run cannot observe when it is done",
-                                         nodes_[n].text));
+      // At the plan's line for that action when the plan was read from a file.
+      core::SourceLocation where;
+      const Node& node = nodes_[n];
+      if (node.plan >= 0 && node.step >= 0 && plans_[node.plan].steps[node.step].action != nullptr) {
+        where = plans_[node.plan].steps[node.step].action->location;
+      }
+      throw core::InputError(where, fmt::format("{} is an action of another agent and has no goal/2 in "
+                                                "the LTM: wm-run cannot observe when it is done",
+                                                nodes_[n].text));
     }
     watched_.push_back(n);
     nodes_[n].watching = true;

@@ -383,6 +383,21 @@ TEST(Supervision, ARepairBeyondItsNodeBudgetEndsTheTrialFailedNamingTheBudget) {
   EXPECT_EQ(first.lines, second.lines);
 }
 
+TEST(Supervision, AnotherAgentsActionWithoutAGoalIsReportedAtItsPlanLine) {
+  ScenarioFiles files = airbus_p1("p1-nominal.world.toml");
+  files.ltm.clear();  // no goal/2 says when the human's clean is done
+  Scenario scenario = load_scenario(files);
+  Recorder r;
+  try {
+    run_trial(scenario, airbus_parameters(), {0, 1}, &r);
+    FAIL() << "no error";
+  } catch (const core::InputError& error) {
+    EXPECT_EQ(error.diagnostic().location.file, files.plans[0]);
+    EXPECT_GT(error.diagnostic().location.line, 0u);
+    EXPECT_NE(error.diagnostic().message.find("is an action of another agent and has no goal/2"), std::string::npos);
+  }
+}
+
 TEST(Supervision, GivesUpAfterTheReplansAllowedWhenTheHumanKeepsTheBracket) {
   Recorder r;
   TrialResult result = run_airbus(airbus_p1("p1-hostile.world.toml"), r);
