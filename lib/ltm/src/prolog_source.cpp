@@ -9,8 +9,9 @@
 namespace saphari::ltm::detail {
 namespace {
 
-// In traditional mode, which the engine runs in, a backquote is a symbol character, not a quote.
-bool is_symbol_char(char c) { return std::string_view("+-*/\\^<>=~:.?@#&$`").find(c) != std::string_view::npos; }
+// In traditional mode, which the engine runs in, a backquote is neither a quote nor a symbol character: the
+// reader takes it alone, as it does a comma (`. ends a clause, `/* opens a comment).
+bool is_symbol_char(char c) { return std::string_view("+-*/\\^<>=~:.?@#&$").find(c) != std::string_view::npos; }
 // Letters beyond ASCII (a UTF-8 byte) count as letters: SWI-Prolog reads most as the letters of a name.
 bool is_alnum(char c) {
   return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
@@ -34,17 +35,17 @@ bool is_digit_in_base(char c, std::string_view digits) {
 
 bool is_layout(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
 
-// One token of Prolog source as SWI-Prolog's reader splits it, as far as the checks here need: `%` to the end
-// of the line and `/*` to `*/` are comments, quoted text runs to its closing quote over `\` escapes and doubled
-// quotes, a number's digits take in a `'` after them when it is a character code (`0'c` or `00'c`, with the
-// code's character) or a number in a base (`16'FF`); any other quote after digits opens quoted text (`6',`,
-// `000'x'`), as SWI-Prolog 9.0.4's reader has it.
+// One token of Prolog source as SWI-Prolog 9.0.4's reader splits it, as far as the checks here need: `%` to the
+// end of the line and `/*` to `*/` are comments, quoted text runs to its closing quote over `\` escapes and
+// doubled quotes. A quote right after digits that follow no letter belongs to a number when it makes a
+// character code (`0'c` or `00'c`, with the code's character) or a number in a base of one or two digits
+// (`16'FF`); after other digits it opens quoted text (`6',`, `000'x'`).
 struct Token {
   enum class Kind { Layout, Comment, Quoted, Number, Name, Symbol, Open, Close, Other };
   Kind kind = Kind::Other;
   std::size_t begin = 0;
   std::size_t end = 0;
-  std::size_t quote = std::string::npos;  // a Number's `'`
+  std::size_t quote = std::string::npos;  // a quote after digits: where the reader reads them back
 };
 
 class Tokenizer {
@@ -71,39 +72,36 @@ class Tokenizer {
       std::size_t j = i_;
       while (j < n && is_symbol_char(text_[j])) ++j;
       token.end = j;
+    } else if (c == '\'' && number_before(i_)) {
+      // The digits before this quote make it part of a number, as the reader sees it: it looks back from each
+      // quote it meets outside quoted text, whatever token the digits belong to (16'ff1'...: the 1 after f is
+      // no number, 0.5'16' is 5'16 then 16'...).
+      const std::string_view digits = digits_before(i_);
+      token.quote = i_;
+      std::size_t j = i_ + 1;
+      if (digits == "0" || digits == "00") {  // 0'c, 00'c: the next character is a code, not text
+        token.kind = Token::Kind::Number;
+        if (j < n && (text_[j] == '\\' || (text_[j] == '\'' && j + 1 < n && text_[j + 1] == '\''))) {
+          j += 2;
+        } else if (j < n) {
+          j += 1;
+          while (j < n && (static_cast<unsigned char>(text_[j]) & 0xC0) == 0x80) ++j;  // the rest of a UTF-8 character
+        }
+        token.end = j < n ? j : n;
+      } else if (j < n && is_digit_in_base(text_[j], digits)) {
+        token.kind = Token::Kind::Number;  // 16'FF: the digits in that base follow
+      } else {
+        token.kind = Token::Kind::Quoted;  // 6',5 reads as 6 then ',5...'
+        token.end = end_of_quoted(i_);
+      }
     } else if (c == '\'' || c == '"') {
       token.kind = Token::Kind::Quoted;
-      std::size_t j = i_ + 1;
-      while (j < n && !(text_[j] == c && !(j + 1 < n && text_[j + 1] == c))) {
-        j += (text_[j] == '\\' || text_[j] == c) ? 2 : 1;  // an escape, or a doubled quote
-      }
-      token.end = j + 1 < n ? j + 1 : n;
+      token.end = end_of_quoted(i_);
     } else if (is_digit(c)) {
       token.kind = Token::Kind::Number;
       std::size_t j = i_;
       while (j < n && is_digit(text_[j])) ++j;
-      // Digits right after a letter (x02'1, where x ends the code 00'x) are no number to the reader: it looks
-      // back from the quote, and the quote opens quoted text.
-      const bool after_letter = i_ > 0 && is_alnum(text_[i_ - 1]);
-      if (j < n && text_[j] == '\'') token.quote = j;
-      if (token.quote != std::string::npos && !after_letter) {
-        const std::string_view digits = std::string_view(text_).substr(i_, j - i_);
-        if (digits == "0" || digits == "00") {  // 0'c: the next character is a code, not text
-          ++j;
-          if (j < n && (text_[j] == '\\' || (text_[j] == '\'' && j + 1 < n && text_[j + 1] == '\''))) {
-            j += 2;
-          } else if (j < n) {
-            j += 1;
-            while (j < n && (static_cast<unsigned char>(text_[j]) & 0xC0) == 0x80)
-              ++j;  // the rest of a UTF-8 character
-          }
-        } else if (j + 1 < n && is_digit_in_base(text_[j + 1], digits)) {
-          j += 1;  // 16'FF: a number in that base
-          while (j < n && is_alnum(text_[j])) ++j;
-        }
-        // Otherwise the quote opens quoted text: 6',5 reads as 6 then ',5...'.
-      }
-      token.end = j < n ? j : n;
+      token.end = j;
     } else if (is_alnum(c)) {
       token.kind = Token::Kind::Name;
       std::size_t j = i_;
@@ -116,6 +114,25 @@ class Tokenizer {
     }
     i_ = token.end;
     return true;
+  }
+
+  // The digits right before `quote`, when the character before them is no letter or digit (x02'1 has none).
+  std::string_view digits_before(std::size_t quote) const {
+    std::size_t k = quote;
+    while (k > 0 && is_digit(text_[k - 1])) --k;
+    if (k > 0 && is_alnum(text_[k - 1])) return {};
+    return std::string_view(text_).substr(k, quote - k);
+  }
+  bool number_before(std::size_t quote) const { return !digits_before(quote).empty(); }
+
+  // Where the quoted text opened at `open` ends: after its closing quote, over `\` escapes and doubled quotes.
+  std::size_t end_of_quoted(std::size_t open) const {
+    const char quote = text_[open];
+    std::size_t j = open + 1;
+    while (j < text_.size() && !(text_[j] == quote && !(j + 1 < text_.size() && text_[j + 1] == quote))) {
+      j += (text_[j] == '\\' || text_[j] == quote) ? 2 : 1;  // an escape, or a doubled quote
+    }
+    return j + 1 < text_.size() ? j + 1 : text_.size();
   }
 
   // True when `token`, a Symbol, is a clause's end: a lone `.` before layout, a comment or the end of the text.
@@ -186,8 +203,7 @@ std::string step_around_reader_buffer_growth(const std::string& text, const std:
     }
     if (is_space) {
       note_line_breaks(token);
-    } else if (token.kind == Token::Kind::Number && token.quote != std::string::npos &&
-               is_buffer_growth(token.quote - clause_start + spaces_in_clause)) {
+    } else if (token.quote != std::string::npos && is_buffer_growth(token.quote - clause_start + spaces_in_clause)) {
       if (last_line_break == std::string::npos) {
         throw core::InputError(
             location_at(text, file, token.quote),
