@@ -20,7 +20,8 @@
 /// C++ side replaces every name token in the string by the to_text() of its binding, so `"X.near"` with
 /// X = red becomes the string "red.near". `"TRUE"` names no variable and stays as it is.
 ///
-/// Every Memory loads into its own Prolog module, so two memories never see each other's clauses; the
+/// Every Memory loads into its own Prolog module, so two memories never see each other's clauses or
+/// operators (an ended memory's module, emptied, may serve the next one); the
 /// clauses of several files accumulate (a second file adds clauses to a predicate, it does not replace
 /// them). Clauses are asserted, not consulted: a file may hold clauses, DCG rules and declarations as directives
 /// (`:- op/3`, `:- dynamic/1`, `:- discontiguous/1`, `:- use_module/1,2` or `:- ensure_loaded/1` of a
@@ -33,6 +34,11 @@
 /// predicate, a type error), the location is the clause's first line and column. A file that fails to
 /// load leaves none of its clauses behind (what its directives did stays). Not thread safe: use a Memory
 /// from one thread at a time.
+///
+/// SWI-Prolog 9.0.4's reader reads freed memory when the quote of a number (`0'a`, `16'FF`) is the byte at
+/// which its clause buffer grows (512, 1024, ... bytes into the clause): the loader adds a space at the end of
+/// an earlier line of that clause first, which changes no line or column, and refuses, at the quote, a clause
+/// with no line break before it.
 
 #include <memory>
 #include <optional>
