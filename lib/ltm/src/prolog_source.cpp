@@ -182,17 +182,23 @@ std::optional<core::SourceLocation> first_bracket_deeper_than(const std::string&
 }
 
 std::string step_around_reader_buffer_growth(const std::string& text, const std::string& file) {
-  // Where a space goes (before each of these line breaks), in the order of the text.
-  std::vector<std::size_t> spaces_before;
+  struct Spaces {
+    std::size_t before = 0;  // a line break (or the \r of a \r\n)
+    std::size_t count = 0;
+  };
+  std::vector<Spaces> insertions;  // in the order of the text
   Tokenizer tokenizer(text);
   Token token;
   std::size_t clause_start = std::string::npos;  // npos: between clauses, where layout and comments are skipped
   std::size_t spaces_in_clause = 0;
   std::size_t last_line_break = std::string::npos;  // the clause's last line break outside quoted text
+  std::vector<std::size_t> quotes_in_clause;        // the quotes after digits met so far
   auto note_line_breaks = [&](const Token& t) {
     std::size_t at = text.rfind('\n', t.end - 1);
     if (at != std::string::npos && at >= t.begin) last_line_break = at;
   };
+  // Where the quote at `quote` is in the reader's buffer, the spaces added so far (all before it) counted.
+  auto in_buffer = [&](std::size_t quote) { return quote - clause_start + spaces_in_clause; };
   while (tokenizer.next(token)) {
     const bool is_space = token.kind == Token::Kind::Layout || token.kind == Token::Kind::Comment;
     if (clause_start == std::string::npos) {
@@ -200,32 +206,48 @@ std::string step_around_reader_buffer_growth(const std::string& text, const std:
       clause_start = token.begin;
       spaces_in_clause = 0;
       last_line_break = std::string::npos;
+      quotes_in_clause.clear();
     }
     if (is_space) {
       note_line_breaks(token);
-    } else if (token.quote != std::string::npos && is_buffer_growth(token.quote - clause_start + spaces_in_clause)) {
-      if (last_line_break == std::string::npos) {
-        throw core::InputError(
-            location_at(text, file, token.quote),
-            fmt::format("SWI-Prolog 9.0.4's reader misreads a number whose quote follows exactly {} bytes of its "
-                        "clause; break the clause's line anywhere before it",
-                        token.quote - clause_start));
+    } else if (token.quote != std::string::npos) {
+      if (is_buffer_growth(in_buffer(token.quote))) {
+        if (last_line_break == std::string::npos) {
+          throw core::InputError(
+              location_at(text, file, token.quote),
+              fmt::format("SWI-Prolog 9.0.4's reader misreads a number whose quote follows exactly {} bytes of its "
+                          "clause; break the clause's line anywhere before it",
+                          token.quote - clause_start));
+        }
+        // The spaces move every quote between the line break and this one as well: as many as put none of
+        // them where the buffer grows (one, unless that lands another quote there).
+        std::size_t count = 1;
+        auto lands_one = [&](std::size_t k) {
+          if (is_buffer_growth(in_buffer(token.quote) + k)) return true;
+          for (std::size_t q : quotes_in_clause) {
+            if (q > last_line_break && is_buffer_growth(in_buffer(q) + k)) return true;
+          }
+          return false;
+        };
+        while (lands_one(count)) ++count;
+        const std::size_t before =
+            last_line_break > 0 && text[last_line_break - 1] == '\r' ? last_line_break - 1 : last_line_break;
+        insertions.push_back({before, count});
+        spaces_in_clause += count;
       }
-      spaces_before.push_back(last_line_break > 0 && text[last_line_break - 1] == '\r' ? last_line_break - 1
-                                                                                       : last_line_break);
-      ++spaces_in_clause;
+      quotes_in_clause.push_back(token.quote);
     } else if (tokenizer.is_end(token)) {
       clause_start = std::string::npos;
     }
   }
-  if (spaces_before.empty()) return text;
+  if (insertions.empty()) return text;
   std::string adjusted;
-  adjusted.reserve(text.size() + spaces_before.size());
+  adjusted.reserve(text.size() + insertions.size());
   std::size_t copied = 0;
-  for (std::size_t at : spaces_before) {
-    adjusted.append(text, copied, at - copied);
-    adjusted.push_back(' ');
-    copied = at;
+  for (const Spaces& spaces : insertions) {
+    adjusted.append(text, copied, spaces.before - copied);
+    adjusted.append(spaces.count, ' ');
+    copied = spaces.before;
   }
   adjusted.append(text, copied, std::string::npos);
   return adjusted;

@@ -311,6 +311,17 @@ TEST(Memory, ReadsNumbersWhoseQuoteFallsWhereTheReadersBufferGrows) {
   EXPECT_EQ(memory.goal(a("x")), (std::vector<Term>{i(97), i(255)}));
 }
 
+TEST(Memory, MovesAQuoteOffTheReadersBufferGrowthWithoutMovingAnotherOntoIt) {
+  // One line break, then a code whose quote is byte 511 and one whose quote is byte 1024: a single space before
+  // the line break would put the first on byte 512; two move both off.
+  std::string text = "goal(x, [\n" + std::string(500, ' ') + "0'a, " + std::string(508, ' ') + "0'b]).\n";
+  ASSERT_EQ(text.find("0'a") + 1, 511u);
+  ASSERT_EQ(text.find("0'b") + 1, 1024u);
+  Memory memory;
+  memory.load_text(text, "codes.pl");
+  EXPECT_EQ(memory.goal(a("x")), (std::vector<Term>{i(97), i(98)}));
+}
+
 TEST(Memory, MovingAQuoteOffTheReadersBufferGrowthKeepsEveryColumn) {
   // The same syntax error after the numbers, at the same place, whether or not a quote had to be moved.
   std::string moved = clause_with_quotes_where_the_reader_grows("0'a");
