@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace saphari::ltm::detail {
@@ -192,13 +193,15 @@ std::string step_around_reader_buffer_growth(const std::string& text, const std:
   std::size_t clause_start = std::string::npos;  // npos: between clauses, where layout and comments are skipped
   std::size_t spaces_in_clause = 0;
   std::size_t last_line_break = std::string::npos;  // the clause's last line break outside quoted text
-  std::vector<std::size_t> quotes_in_clause;        // the quotes after digits met so far
+  // The reader keeps a comment's characters, not its bytes: a UTF-8 character beyond ASCII in a comment is one
+  // byte of its buffer, not two to four.
+  std::size_t comment_bytes_not_kept = 0;
+  // The quotes after digits met so far in the clause: in the text, and in the reader's buffer before the spaces.
+  std::vector<std::pair<std::size_t, std::size_t>> quotes_in_clause;
   auto note_line_breaks = [&](const Token& t) {
     std::size_t at = text.rfind('\n', t.end - 1);
     if (at != std::string::npos && at >= t.begin) last_line_break = at;
   };
-  // Where the quote at `quote` is in the reader's buffer, the spaces added so far (all before it) counted.
-  auto in_buffer = [&](std::size_t quote) { return quote - clause_start + spaces_in_clause; };
   while (tokenizer.next(token)) {
     const bool is_space = token.kind == Token::Kind::Layout || token.kind == Token::Kind::Comment;
     if (clause_start == std::string::npos) {
@@ -206,36 +209,43 @@ std::string step_around_reader_buffer_growth(const std::string& text, const std:
       clause_start = token.begin;
       spaces_in_clause = 0;
       last_line_break = std::string::npos;
+      comment_bytes_not_kept = 0;
       quotes_in_clause.clear();
     }
     if (is_space) {
       note_line_breaks(token);
+      if (token.kind == Token::Kind::Comment) {
+        for (std::size_t k = token.begin; k < token.end; ++k) {
+          if ((static_cast<unsigned char>(text[k]) & 0xC0) == 0x80) ++comment_bytes_not_kept;
+        }
+      }
     } else if (token.quote != std::string::npos) {
-      if (is_buffer_growth(in_buffer(token.quote))) {
+      const std::size_t at = token.quote - clause_start - comment_bytes_not_kept;
+      if (is_buffer_growth(at + spaces_in_clause)) {
         if (last_line_break == std::string::npos) {
           throw core::InputError(
               location_at(text, file, token.quote),
               fmt::format("SWI-Prolog 9.0.4's reader misreads a number whose quote follows exactly {} bytes of its "
                           "clause; break the clause's line anywhere before it",
-                          token.quote - clause_start));
+                          at));
         }
         // The spaces move every quote between the line break and this one as well: as many as put none of
         // them where the buffer grows (one, unless that lands another quote there).
-        std::size_t count = 1;
-        auto lands_one = [&](std::size_t k) {
-          if (is_buffer_growth(in_buffer(token.quote) + k)) return true;
-          for (std::size_t q : quotes_in_clause) {
-            if (q > last_line_break && is_buffer_growth(in_buffer(q) + k)) return true;
+        auto lands_one = [&](std::size_t count) {
+          if (is_buffer_growth(at + spaces_in_clause + count)) return true;
+          for (const auto& [quote, quote_at] : quotes_in_clause) {
+            if (quote > last_line_break && is_buffer_growth(quote_at + spaces_in_clause + count)) return true;
           }
           return false;
         };
+        std::size_t count = 1;
         while (lands_one(count)) ++count;
         const std::size_t before =
             last_line_break > 0 && text[last_line_break - 1] == '\r' ? last_line_break - 1 : last_line_break;
         insertions.push_back({before, count});
         spaces_in_clause += count;
       }
-      quotes_in_clause.push_back(token.quote);
+      quotes_in_clause.emplace_back(token.quote, at);
     } else if (tokenizer.is_end(token)) {
       clause_start = std::string::npos;
     }

@@ -322,6 +322,15 @@ TEST(Memory, MovesAQuoteOffTheReadersBufferGrowthWithoutMovingAnotherOntoIt) {
   EXPECT_EQ(memory.goal(a("x")), (std::vector<Term>{i(97), i(98)}));
 }
 
+TEST(Memory, CountsACommentsCharactersNotItsBytesWhereTheReadersBufferGrows) {
+  // The reader keeps a comment's characters: after "% é" (é two bytes), byte 513 of the text is its 512.
+  const std::string text = "goal(x, [ % \u00e9\n" + std::string(497, ' ') + "0'a]).\n";
+  ASSERT_EQ(text.find("0'a") + 1, 513u);
+  Memory memory;
+  memory.load_text(text, "comment.pl");
+  EXPECT_EQ(memory.goal(a("x")), (std::vector<Term>{i(97)}));
+}
+
 TEST(Memory, MovingAQuoteOffTheReadersBufferGrowthKeepsEveryColumn) {
   // The same syntax error after the numbers, at the same place, whether or not a quote had to be moved.
   std::string moved = clause_with_quotes_where_the_reader_grows("0'a");
