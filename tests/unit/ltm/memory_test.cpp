@@ -213,6 +213,10 @@ TEST(Memory, AMemoryMadeAfterAnotherEndedSeesNoneOfItsClausesOrOperators) {
 }
 
 TEST(Memory, MemoriesMadeQueriedAndEndedOneAfterAnotherDoNotGrowTheProcess) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "under AddressSanitizer freed memory stays resident (its quarantine): the resident size says "
+                  "nothing; LeakSanitizer checks the leaks there";
+#endif
   // The engine's UTF-8 text buffers are released with each foreign frame, and an ended memory's module is
   // reused: without either, every memory that loaded a file and ran a query kept about 6 KB (50 MB here).
   auto make_query_and_end = [](int count) {
