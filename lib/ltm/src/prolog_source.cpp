@@ -19,6 +19,8 @@ bool is_alnum(char c) {
          static_cast<unsigned char>(c) >= 0x80;
 }
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
+// A byte inside a UTF-8 character, after its first.
+bool is_utf8_continuation(char c) { return (static_cast<unsigned char>(c) & 0xC0) == 0x80; }
 
 // Whether `c` is a digit of the base `digits` names (2 to 36, in at most two digits: 016'FF is no number), as in
 // 16'FF or 2'101.
@@ -58,6 +60,7 @@ class Tokenizer {
     if (i_ >= n) return false;
     token = Token{Token::Kind::Other, i_, i_ + 1};
     const char c = text_[i_];
+    std::string_view digits;  // before a quote
     if (is_layout(c)) {
       token.kind = Token::Kind::Layout;
     } else if (c == '%') {
@@ -73,11 +76,10 @@ class Tokenizer {
       std::size_t j = i_;
       while (j < n && is_symbol_char(text_[j])) ++j;
       token.end = j;
-    } else if (c == '\'' && number_before(i_)) {
+    } else if (c == '\'' && !(digits = digits_before(i_)).empty()) {
       // The digits before this quote make it part of a number, as the reader sees it: it looks back from each
       // quote it meets outside quoted text, whatever token the digits belong to (16'ff1'...: the 1 after f is
       // no number, 0.5'16' is 5'16 then 16'...).
-      const std::string_view digits = digits_before(i_);
       token.quote = i_;
       std::size_t j = i_ + 1;
       if (digits == "0" || digits == "00") {  // 0'c, 00'c: the next character is a code, not text
@@ -86,7 +88,7 @@ class Tokenizer {
           j += 2;
         } else if (j < n) {
           j += 1;
-          while (j < n && (static_cast<unsigned char>(text_[j]) & 0xC0) == 0x80) ++j;  // the rest of a UTF-8 character
+          while (j < n && is_utf8_continuation(text_[j])) ++j;  // the rest of a UTF-8 character
         }
         token.end = j < n ? j : n;
       } else if (j < n && is_digit_in_base(text_[j], digits)) {
@@ -124,7 +126,6 @@ class Tokenizer {
     if (k > 0 && is_alnum(text_[k - 1])) return {};
     return std::string_view(text_).substr(k, quote - k);
   }
-  bool number_before(std::size_t quote) const { return !digits_before(quote).empty(); }
 
   // Where the quoted text opened at `open` ends: after its closing quote, over `\` escapes and doubled quotes.
   std::size_t end_of_quoted(std::size_t open) const {
@@ -216,7 +217,7 @@ std::string step_around_reader_buffer_growth(const std::string& text, const std:
       note_line_breaks(token);
       if (token.kind == Token::Kind::Comment) {
         for (std::size_t k = token.begin; k < token.end; ++k) {
-          if ((static_cast<unsigned char>(text[k]) & 0xC0) == 0x80) ++comment_bytes_not_kept;
+          if (is_utf8_continuation(text[k])) ++comment_bytes_not_kept;
         }
       }
     } else if (token.quote != std::string::npos) {
@@ -252,7 +253,9 @@ std::string step_around_reader_buffer_growth(const std::string& text, const std:
   }
   if (insertions.empty()) return text;
   std::string adjusted;
-  adjusted.reserve(text.size() + insertions.size());
+  std::size_t added = 0;
+  for (const Spaces& spaces : insertions) added += spaces.count;
+  adjusted.reserve(text.size() + added);
   std::size_t copied = 0;
   for (const Spaces& spaces : insertions) {
     adjusted.append(text, copied, spaces.before - copied);
