@@ -42,6 +42,9 @@ int main(int argc, char** argv) {
   double memory_mib = 0;
   app.add_option("--memory", memory_mib, "stop when resident memory exceeds this many MiB (0: no limit)")
       ->check(usage::non_negative_number());
+  bool no_beliefs = false;
+  app.add_flag("--no-beliefs", no_beliefs,
+               "plan as if every agent knew the true state: ignore the problem's belief states (:beliefs)");
   app.add_option("--seed", options.planner.seed, "seed, recorded in the plan's header")->check(usage::whole_number());
   bool quiet = false;
   bool verbose = false;
@@ -57,6 +60,7 @@ int main(int argc, char** argv) {
                          : mode == "anytime" ? hatp::SearchMode::Anytime
                                              : hatp::SearchMode::First;
   options.planner.memory_bytes = static_cast<std::size_t>(memory_mib * 1024 * 1024);
+  options.planner.beliefs = !no_beliefs;
   options.verbosity = quiet ? -1 : verbose ? 1 : 0;
   core::install_stop_signal_handlers();
   try {

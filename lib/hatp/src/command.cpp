@@ -29,6 +29,14 @@ void report_statistics(std::ostream& err, const SearchStatistics& s) {
     err << fmt::format("hatp-plan: branch and bound: {} plans found, {} nodes pruned by the cost bound\n", s.plans,
                        s.bounded);
   }
+  if (s.beliefs.believers > 0) {
+    const htn::BeliefStatistics& b = s.beliefs;
+    err << fmt::format(
+        "hatp-plan: beliefs: {} believers, {} belief facts, {} perception instances ({} effects), {} actions and {} "
+        "methods checked, {} communication actions\n",
+        b.believers, b.belief_facts, b.perception_instances, b.perception_effects, b.wrapped_actions, b.checked_methods,
+        b.communication_actions);
+  }
   for (const std::string& name : s.shed) {
     err << fmt::format("hatp-plan: the {} search was dropped to stay within the memory limit\n", name);
   }
@@ -77,6 +85,12 @@ core::ExitCode run_command(const CommandOptions& options, std::ostream& err) {
     if (options.emit_ltm) return emit_ltm_command(options, domain, err);
     if (!options.validate_path.empty()) return validate_command(options, domain, problem, err);
 
+    if (options.planner.strategy == SearchStrategy::Lifted && options.planner.beliefs && !problem.beliefs.empty()) {
+      err << fmt::format("hatp-plan: error: --search lifted does not plan with beliefs, and {} gives belief states: "
+                         "choose another search, or plan without them (--no-beliefs)\n",
+                         options.problem_path);
+      return core::ExitCode::BadUsage;
+    }
     // Opened before planning, so that an output that cannot be written fails at once, not after the search.
     core::AtomicOutput output(options.output_path);
     PlannerOptions planner = options.planner;

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <memory>
+#include <stdexcept>
 
 #include "best_first.hpp"
 #include "depth_first.hpp"
@@ -156,6 +157,12 @@ PlanningResult optimize(detail::SearchModel& model, const htn::Domain& domain, c
 
 PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, const PlannerOptions& options) {
   htn::require_initial_network(problem);
+  const bool with_beliefs = options.beliefs && !problem.beliefs.empty();
+  if (with_beliefs && options.strategy == SearchStrategy::Lifted) {
+    throw std::invalid_argument(
+        "the lifted search does not plan with beliefs: choose another search, or ignore the "
+        "problem's belief states");
+  }
   core::Budget budget({options.timeout_seconds, options.memory_bytes});
   PlanningResult result;
   SearchStatistics& statistics = result.statistics;
@@ -210,6 +217,11 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
       return stopped.reason() == htn::GroundingStopped::Reason::TooLarge ? Grounded::TooLarge : Grounded::Stopped;
     }
     statistics.grounding_seconds += ground.statistics.seconds;
+    if (with_beliefs) {
+      double compile_start = budget.elapsed_seconds();
+      statistics.beliefs = htn::compile_beliefs(ground);
+      statistics.grounding_seconds += budget.elapsed_seconds() - compile_start;
+    }
     statistics.ground_facts = ground.facts.size();
     statistics.ground_actions = ground.actions.size();
     statistics.ground_methods = ground.methods.size();
@@ -259,7 +271,9 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
   // finds quickly, for which grounding would cost more than their whole search.
   std::unique_ptr<LiftedEngine> lifted;
   bool lifted_exhausted = false;
-  if (options.strategy == SearchStrategy::Lifted || options.strategy == SearchStrategy::Portfolio) {
+  // Beliefs are compiled into the ground model only: with them the portfolio is the ground searches.
+  const bool portfolio_with_lifted = options.strategy == SearchStrategy::Portfolio && !with_beliefs;
+  if (options.strategy == SearchStrategy::Lifted || portfolio_with_lifted) {
     lifted = std::make_unique<LiftedEngine>(factored.domain, factored.problem, statistics, visited_bytes);
   }
   // Runs the lifted search alone for about `nodes` nodes. Generated nodes count too: a node with millions
@@ -278,23 +292,22 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
     }
     return std::nullopt;
   };
-  if (options.strategy == SearchStrategy::Portfolio) {
+  if (portfolio_with_lifted) {
     if (auto done = probe(quick_probe, slice)) return std::move(*done);
   }
 
   bool grounded_small = false;
   if (options.strategy != SearchStrategy::Lifted) {
-    Grounded grounded =
-        try_grounding(options.strategy == SearchStrategy::Portfolio ? small_ground_instances : max_ground_instances);
+    Grounded grounded = try_grounding(portfolio_with_lifted ? small_ground_instances : max_ground_instances);
     if (auto done = after_grounding(grounded)) return std::move(*done);
     grounded_small = grounded == Grounded::Yes;
-    if (grounded == Grounded::TooLarge && options.strategy != SearchStrategy::Portfolio) {
+    if (grounded == Grounded::TooLarge && !portfolio_with_lifted) {
       statistics.grounding_abandoned = true;
       result.explanation = "the ground model is too large for this search; try --search portfolio or lifted";
       return finish(PlanningStatus::LimitReached);
     }
   }
-  if (options.strategy == SearchStrategy::Portfolio && !grounded_small) {
+  if (portfolio_with_lifted && !grounded_small) {
     if (!lifted_exhausted) {
       if (auto done = probe(lifted_probe, least_probe_turn)) return std::move(*done);
     }

@@ -326,9 +326,21 @@ plan::Plan build_plan(const std::string& domain, const std::string& problem, con
       stack.push_back(top);  // the one subtask is refined under the auxiliary task's id
       continue;
     }
+    if (step.belief_role == htn::BeliefRole::Wrapper) {  // (check, action): the action keeps the task's id
+      stack.push_back(top);
+      stack.push_back(next_provisional++);
+      continue;
+    }
+    if (step.belief_role == htn::BeliefRole::Check) {  // () or (communication, check): no parent for either
+      for (std::size_t i = 0; i < step.subtask_count; ++i) stack.push_back(next_provisional++);
+      continue;
+    }
+    // A method decided by a believer refines its belief check first, a task of no decomposition.
+    const std::size_t hidden = step.belief_role == htn::BeliefRole::Checked ? 1 : 0;
     std::vector<std::uint32_t> children;
-    for (std::size_t i = 0; i < step.subtask_count; ++i) children.push_back(next_provisional++);
-    for (std::size_t i = step.subtask_count; i-- > 0;) stack.push_back(children[i]);
+    for (std::size_t i = hidden; i < step.subtask_count; ++i) children.push_back(next_provisional++);
+    for (std::size_t i = children.size(); i-- > 0;) stack.push_back(children[i]);
+    if (hidden == 1) stack.push_back(next_provisional++);
     if (first) {  // the root's refinement: the initial task network
       root_children = children;
       first = false;
@@ -377,6 +389,7 @@ plan::Plan extract_plan(const SearchModel& model, const std::vector<Decision>& d
     } else {
       const htn::GroundMethod& method = ground.methods[decision.id];
       step.subtask_count = method.subtasks.size();
+      step.belief_role = method.belief_role;
       if (method.lifted != htn::none) {
         const htn::GroundTask& task = ground.tasks[method.task];
         step.name = domain.methods[method.lifted].name;

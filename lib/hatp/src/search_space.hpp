@@ -230,6 +230,9 @@ struct RefinementStep {
   std::vector<std::string> task_arguments;
   std::size_t subtask_count = 0;
   bool transparent = false;  ///< an auxiliary method (htn/factoring.hpp): its one subtask takes its place
+  /// A method of htn::compile_beliefs: Wrapper, its last subtask (the action) takes its place and the check
+  /// before it is no task of the plan; Check, its subtasks (a communication action, then a check) stand alone.
+  htn::BeliefRole belief_role = htn::BeliefRole::None;
 };
 
 /// The plan file's model (actions, root, decompositions) of the refinements from the root, in order.

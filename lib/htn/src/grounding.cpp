@@ -1166,7 +1166,7 @@ std::size_t GroundModel::memory_bytes() const {
     total += bytes(m.arguments) + condition_bytes(m.precondition) + bytes(m.subtasks);
   for (const GroundTask& t : tasks) total += bytes(t.arguments) + bytes(t.methods);
   for (const GroundFormula& f : formulas) total += bytes(f.children);
-  return total;
+  return total + bytes(belief_facts);
 }
 
 std::string GroundModel::task_name(GroundTaskId task) const {
@@ -1177,6 +1177,11 @@ std::string GroundModel::task_name(GroundTaskId task) const {
 }
 
 std::string GroundModel::fact_name(FactId fact) const {
+  if (fact >= first_belief_fact && fact - first_belief_fact < belief_facts.size()) {
+    const BeliefFact& belief = belief_facts[fact - first_belief_fact];
+    return fmt::format("({} {} {})", belief.believed_true ? "believes" : "believes-not",
+                       problem->objects[belief.agent].name, fact_name(belief.fact));
+  }
   const GroundAtom& atom = facts[fact];
   std::string name = "(" + domain->predicates[atom.predicate].name;
   for (ObjectId o : atom.arguments) name += " " + problem->objects[o].name;

@@ -134,7 +134,7 @@ class DomainReader : public Reader {
     add_type("object", where(define));
 
     // Declarations first, so that a section may use names declared further down.
-    std::vector<const SExpr*> tasks, actions, methods, types, functions, rules;
+    std::vector<const SExpr*> tasks, actions, methods, types, functions, rules, observations;
     for (std::size_t i = 2; i < define.items.size(); ++i) {
       const SExpr& section = define.items[i];
       if (!section.is_list || section.items.empty() || !section.items[0].is_atom()) {
@@ -149,6 +149,8 @@ class DomainReader : public Reader {
         functions.push_back(&section);
       } else if (keyword == ":social-rule") {
         rules.push_back(&section);
+      } else if (keyword == ":observe") {
+        observations.push_back(&section);
       } else if (keyword == ":constants" || keyword == ":predicates" || keyword == ":task" || keyword == ":action" ||
                  keyword == ":method") {
         if (keyword == ":constants") constants_.push_back(&section);
@@ -171,6 +173,7 @@ class DomainReader : public Reader {
     for (std::size_t i = 0; i < actions.size(); ++i) read_action_body(*actions[i], static_cast<ActionId>(i));
     for (const SExpr* section : methods) read_method(*section);
     for (const SExpr* section : rules) read_rule(*section);
+    for (const SExpr* section : observations) read_observation(*section);
   }
 
   // ---- shared with the problem reader -------------------------------------------------------------
@@ -505,8 +508,8 @@ class DomainReader : public Reader {
     domain_.actions.push_back(std::move(action));
   }
 
-  inline static const std::set<std::string> action_keys = {":parameters", ":precondition", ":effect", ":actors",
-                                                           ":duration"};
+  inline static const std::set<std::string> action_keys = {":parameters", ":precondition", ":effect",
+                                                           ":actors",     ":duration",     ":informs"};
 
   // ---- formulas ------------------------------------------------------------------------------------
 
@@ -827,6 +830,7 @@ class DomainReader : public Reader {
       EffectSink sink{action, std::nullopt};
       effects(scope, *fields[":effect"], {}, Formula{}, sink);
     }
+    if (fields.contains(":informs")) read_informs(*fields[":informs"], action);
     if (fields.contains(":duration")) {
       Expression duration = expression(scope, *fields[":duration"]);
       if (duration.kind == Expression::Kind::Number && duration.number < 0) {
@@ -834,6 +838,97 @@ class DomainReader : public Reader {
       }
       action.duration = std::move(duration);
     }
+  }
+
+  // `:informs (?hearer ?about)`: a communication action, which changes beliefs only.
+  void read_informs(const SExpr& value, Action& action) {
+    const SExpr& key = *(&value - 1);
+    if (!domain_.agent_type) fail(key, "':informs' needs agents, but the domain declares no type 'agent'");
+    const SExpr& list = expect_list(value, "'(?hearer ?about)': the agent told and the object it is told about");
+    if (list.items.size() != 2) {
+      fail(list, fmt::format("':informs' names {} parameter{}; expected '(?hearer ?about)': the agent told and the "
+                             "object it is told about",
+                             list.items.size(), list.items.size() == 1 ? "" : "s"));
+    }
+    auto parameter = [&](const SExpr& item) {
+      if (item.is_list || item.text[0] != '?') {
+        fail(item, fmt::format("expected a parameter of the action such as '?h', found '{}'",
+                               item.is_list ? std::string("(...)") : std::string(item.text)));
+      }
+      for (VariableIndex v = 0; v < action.parameter_count; ++v) {
+        if (action.variables[v].name == item.text) return v;
+      }
+      fail(item, fmt::format("'{}' is not a parameter of action '{}'", item.text, action.name));
+    };
+    Action::Communication communication{parameter(list.items[0]), parameter(list.items[1])};
+    if (!is_agent_type(action.variables[communication.hearer].type)) {
+      fail(list.items[0], fmt::format("the hearer '{}' is of type '{}', which is not an agent type ('agent' or a "
+                                      "subtype)",
+                                      list.items[0].text, type_name(action.variables[communication.hearer].type)));
+    }
+    if (communication.hearer == communication.about) fail(list.items[1], "an agent is not told about itself");
+    if (!action.effects.empty()) {
+      fail(key, fmt::format("communication action '{}' has effects: it may only change the hearer's beliefs (and "
+                            "cost '(increase (total-cost) EXPR)')",
+                            action.name));
+    }
+    action.communication = communication;
+  }
+
+  // `(:observe NAME :parameters (...) [:observer ?o] :fact (p ...) [:condition GD])`.
+  void read_observation(const SExpr& section) {
+    if (section.items.size() < 2) fail(section, "expected a rule name after ':observe'");
+    auto fields = keyed_fields(section, 2, {":parameters", ":observer", ":fact", ":condition"}, "a perception rule");
+    ObservationRule rule;
+    rule.name = std::string(expect_name(section.items[1], "a perception rule name"));
+    rule.location = where(section.items[1]);
+    for (const ObservationRule& other : domain_.observations) {
+      if (other.name == rule.name) {
+        throw core::InputError(core::Diagnostic{where(section.items[1]),
+                                                fmt::format("perception rule '{}' is declared twice", rule.name),
+                                                {{other.location, "first declared here"}}});
+      }
+    }
+    if (!domain_.agent_type) fail(section.items[0], "':observe' needs agents, but the domain declares no type 'agent'");
+    rule.variables = parameters_of(fields.contains(":parameters") ? fields[":parameters"] : nullptr);
+    rule.parameter_count = static_cast<std::uint32_t>(rule.variables.size());
+    if (auto observer = fields.find(":observer"); observer != fields.end()) {
+      const SExpr& item = *observer->second;
+      VariableIndex v = 0;
+      while (v < rule.parameter_count && (item.is_list || rule.variables[v].name != item.text)) ++v;
+      if (v == rule.parameter_count) {
+        fail(item, fmt::format("':observer' must name a parameter of perception rule '{}', found '{}'", rule.name,
+                               item.is_list ? std::string("(...)") : std::string(item.text)));
+      }
+      if (!is_agent_type(rule.variables[v].type)) {
+        fail(item, fmt::format("observer '{}' is of type '{}', which is not an agent type ('agent' or a subtype)",
+                               item.text, type_name(rule.variables[v].type)));
+      }
+      rule.observer = v;
+    } else {
+      VariableIndex v = 0;
+      while (v < rule.parameter_count && !is_agent_type(rule.variables[v].type)) ++v;
+      if (v == rule.parameter_count) {
+        fail(section.items[1], fmt::format("perception rule '{}' has no observer: give it a parameter of an agent "
+                                           "type or ':observer'",
+                                           rule.name));
+      }
+      rule.observer = v;
+    }
+    if (!fields.contains(":fact")) {
+      fail(section.items[1], fmt::format("perception rule '{}' has no ':fact': the fact the observer perceives, "
+                                         "e.g. ':fact (at ?i ?l)'",
+                                         rule.name));
+    }
+    Scope scope = scope_for(rule.variables);
+    const SExpr& fact = expect_list(*fields[":fact"], "a fact '(predicate ?x ...)'");
+    if (fact.items.empty()) fail(fact, "expected a fact '(predicate ?x ...)'");
+    if (is_keyword(fact.items[0], "not") || is_keyword(fact.items[0], "and")) {
+      fail(fact.items[0], "':fact' is one atom '(predicate ?x ...)': the observer perceives whether it holds");
+    }
+    rule.fact = atom(scope, fact);
+    if (fields.contains(":condition")) rule.condition = formula(scope, *fields[":condition"]);
+    domain_.observations.push_back(std::move(rule));
   }
 
   // `:actors (?a ?b)` when given, else the first parameter of an agent type; none in a domain without agents.
@@ -1003,7 +1098,7 @@ class DomainReader : public Reader {
     if (section.items.size() < 2) fail(section, "expected a method name after ':method'");
     auto fields = keyed_fields(section, 2,
                                {":parameters", ":task", ":precondition", ":subtasks", ":tasks", ":ordered-subtasks",
-                                ":ordered-tasks", ":ordering", ":constraints"},
+                                ":ordered-tasks", ":ordering", ":constraints", ":decided-by"},
                                "a method");
     Method method;
     method.name = std::string(expect_name(section.items[1], "a method name"));
@@ -1033,6 +1128,7 @@ class DomainReader : public Reader {
     Subtask task = subtask(scope, task_expr, "");
     method.task = task.task;
     method.task_arguments = std::move(task.arguments);
+    if (fields.contains(":decided-by")) method.decider = decider(*fields[":decided-by"], method);
     if (fields.contains(":precondition")) method.precondition = formula(scope, *fields[":precondition"]);
     task_network(scope, fields, method.network, section.items[1]);
     if (method.network.constraints.kind != Formula::Kind::True) {
@@ -1049,6 +1145,25 @@ class DomainReader : public Reader {
     }
     domain_.method_index.emplace(method.name, static_cast<MethodId>(domain_.methods.size()));
     domain_.methods.push_back(std::move(method));
+  }
+
+  // `:decided-by ?a`: an agent argument of the method's task, whose beliefs the precondition is read in.
+  VariableIndex decider(const SExpr& item, const Method& method) {
+    const SExpr& key = *(&item - 1);
+    if (!domain_.agent_type) fail(key, "':decided-by' needs agents, but the domain declares no type 'agent'");
+    if (item.is_list || item.text[0] != '?') {
+      fail(item, fmt::format("expected a parameter of the method such as '?a', found '{}'",
+                             item.is_list ? std::string("(...)") : std::string(item.text)));
+    }
+    for (const Term& t : method.task_arguments) {
+      if (!t.is_variable() || method.network.variables[t.index].name != item.text) continue;
+      if (!is_agent_type(method.network.variables[t.index].type)) {
+        fail(item, fmt::format("'{}' is of type '{}', which is not an agent type ('agent' or a subtype)", item.text,
+                               type_name(method.network.variables[t.index].type)));
+      }
+      return t.index;
+    }
+    fail(item, fmt::format("':decided-by' must name an argument of the method's task, and '{}' is none", item.text));
   }
 
   // `(:social-rule NAME :kind KIND :penalty NUMBER ...)`; which other keywords a rule takes depends on its kind.
@@ -1241,6 +1356,7 @@ class ProblemReader : public Reader {
     const SExpr* htn = nullptr;
     const SExpr* init = nullptr;
     const SExpr* goal = nullptr;
+    std::vector<const SExpr*> beliefs;
     bool has_domain = false;
     for (std::size_t i = 2; i < define.items.size(); ++i) {
       const SExpr& section = define.items[i];
@@ -1272,6 +1388,8 @@ class ProblemReader : public Reader {
       } else if (keyword == ":goal") {
         if (goal != nullptr) fail(section, "the problem has two ':goal' sections");
         goal = &section;
+      } else if (keyword == ":beliefs") {
+        beliefs.push_back(&section);
       } else {
         fail(section.items[0], fmt::format("unknown problem section '{}'", section.items[0].text));
       }
@@ -1289,6 +1407,7 @@ class ProblemReader : public Reader {
       problem_.goal_variables = std::move(variables);
     }
     if (htn == nullptr && goal == nullptr) fail(define, "the problem has neither an ':htn' nor a ':goal'");
+    for (const SExpr* section : beliefs) read_beliefs(*section);
   }
 
  private:
@@ -1336,6 +1455,60 @@ class ProblemReader : public Reader {
       for (const Term& t : a.arguments) ground.arguments.push_back(t.index);
       problem_.init.push_back(std::move(ground));
     }
+  }
+
+  // `(:beliefs AGENT LITERAL...)`, each literal `(p a b)`, `(not (p a b))` or `(unknown (p a b))`.
+  void read_beliefs(const SExpr& section) {
+    if (!domain_.agent_type) fail(section.items[0], "':beliefs' needs agents, but the domain declares no type 'agent'");
+    if (section.items.size() < 2 || section.items[1].is_list) {
+      fail(section.items.size() < 2 ? section : section.items[1],
+           "expected '(:beliefs AGENT LITERAL...)': the agent whose initial beliefs differ from the true state");
+    }
+    std::vector<Variable> none_variables;
+    auto scope = terms_.scope_for(none_variables);
+    const SExpr& name = section.items[1];
+    Term agent = terms_.term(scope, name);
+    if (!has_type(domain_, problem_, agent.index, *domain_.agent_type)) {
+      fail(name, fmt::format("'{}' is not an agent: a belief state belongs to an object of type 'agent' or a subtype",
+                             name.text));
+    }
+    for (const BeliefState& other : problem_.beliefs) {
+      if (other.agent == agent.index) {
+        throw core::InputError(core::Diagnostic{where(name),
+                                                fmt::format("agent '{}' has two belief states", name.text),
+                                                {{other.location, "first given here"}}});
+      }
+    }
+    BeliefState state{agent.index, {}, where(name)};
+    for (std::size_t i = 2; i < section.items.size(); ++i) {
+      const SExpr* fact =
+          &terms_.expect_list(section.items[i], "a belief '(p ...)', '(not (p ...))' or '(unknown (p ...))'");
+      if (fact->items.empty()) fail(*fact, "expected a belief '(p ...)', '(not (p ...))' or '(unknown (p ...))'");
+      BeliefLiteral literal;
+      literal.location = where(*fact);
+      bool negated = is_keyword(fact->items[0], "not");
+      if (negated || is_keyword(fact->items[0], "unknown")) {
+        if (fact->items.size() != 2 || !fact->items[1].is_list || fact->items[1].items.empty()) {
+          fail(*fact, fmt::format("expected '({} (predicate objects...))'", fact->items[0].text));
+        }
+        literal.value = negated ? BeliefLiteral::Value::False : BeliefLiteral::Value::Unknown;
+        fact = &fact->items[1];
+      }
+      if (is_keyword(fact->items[0], "=")) fail(fact->items[0], "a belief is about a fact, not a function value");
+      Atom a = terms_.atom(scope, *fact);
+      literal.atom.predicate = a.predicate;
+      for (const Term& t : a.arguments) literal.atom.arguments.push_back(t.index);
+      for (const BeliefLiteral& other : state.literals) {
+        if (other.atom == literal.atom) {
+          throw core::InputError(
+              core::Diagnostic{where(*fact),
+                               fmt::format("agent '{}' believes {} twice", name.text, text_of(*fact)),
+                               {{other.location, "first given here"}}});
+        }
+      }
+      state.literals.push_back(std::move(literal));
+    }
+    problem_.beliefs.push_back(std::move(state));
   }
 
   // `(= (f a b) 3.5)` in :init; `(= (total-cost) 0)` is accepted and ignored, every plan's cost starting at 0.

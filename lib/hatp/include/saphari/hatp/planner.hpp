@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "saphari/core/budget.hpp"
+#include "saphari/htn/beliefs.hpp"
 #include "saphari/htn/model.hpp"
 #include "saphari/plan/plan.hpp"
 
@@ -49,6 +50,11 @@ struct PlannerOptions {
   std::uint64_t seed = 0;        ///< recorded in the plan; the search itself is deterministic
   SearchStrategy strategy = SearchStrategy::Portfolio;
   SearchMode mode = SearchMode::First;
+  /// Plans with the problem's belief states (htn/beliefs.hpp): a believer's actions need it to believe their
+  /// preconditions, and communication actions are inserted where it does not. False (`--no-beliefs`): every
+  /// agent is taken to know the true state. The lifted search does not plan with beliefs: with belief states
+  /// the portfolio runs the ground searches only, and SearchStrategy::Lifted throws std::invalid_argument.
+  bool beliefs = true;
   /// Called with each plan that costs less than every earlier one (modes Optimal and Anytime).
   std::function<void(const plan::Plan&)> on_better_plan;
 };
@@ -81,6 +87,7 @@ struct SearchStatistics {
   bool grounding_abandoned = false;  ///< the ground model was too large: the lifted search went on alone
   std::string solved_by;             ///< "lifted depth-first", "depth-first" or "best-first"
   std::vector<std::string> shed;     ///< searches dropped to stay within the memory limit, in order
+  htn::BeliefStatistics beliefs;     ///< what planning with beliefs added to the ground model
 };
 
 struct PlanningResult {
@@ -94,7 +101,8 @@ struct PlanningResult {
   SearchStatistics statistics;
 };
 
-/// Plans for `problem`. Throws core::InputError for a problem the planner cannot take (no :htn).
+/// Plans for `problem`. Throws core::InputError for a problem the planner cannot take (no :htn), and
+/// std::invalid_argument for SearchStrategy::Lifted on a problem with belief states (unless beliefs is false).
 PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, const PlannerOptions& options);
 
 }  // namespace saphari::hatp

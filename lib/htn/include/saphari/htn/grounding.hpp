@@ -67,12 +67,21 @@ struct GroundAction {
   std::vector<ConditionalEffect> conditional;
 };
 
+/// What a method added by htn::compile_beliefs stands for; neither is shown in a plan as a decomposition.
+enum class BeliefRole : std::uint8_t {
+  None,     ///< a method of the domain (or the root's)
+  Wrapper,  ///< subtasks (check, action): the action takes the place of the wrapper task in the plan
+  Check,    ///< subtasks () or (communication action, check): the communication action stands alone in the plan
+  Checked,  ///< a domain method decided by a believer: its first subtask, a belief check, is not shown
+};
+
 struct GroundMethod {
-  MethodId lifted = 0;              ///< htn::none for the root's method
+  MethodId lifted = 0;              ///< htn::none for the root's method and the belief methods
   std::vector<ObjectId> arguments;  ///< the method's parameters
   GroundTaskId task = 0;
   GroundCondition precondition;
   std::vector<GroundTaskId> subtasks;  ///< in execution order
+  BeliefRole belief_role = BeliefRole::None;
 };
 
 struct GroundTask {
@@ -81,6 +90,14 @@ struct GroundTask {
   bool primitive = false;
   GroundActionId action = none;         ///< when primitive
   std::vector<GroundMethodId> methods;  ///< when compound
+};
+
+/// A fact of an agent's belief (htn::compile_beliefs): `agent` believes that `fact` holds (believed_true) or
+/// that it does not. Neither of the two facts of a pair holding means the agent does not know.
+struct BeliefFact {
+  ObjectId agent = 0;
+  FactId fact = 0;
+  bool believed_true = true;
 };
 
 struct GroundingStatistics {
@@ -107,6 +124,11 @@ struct GroundModel {
   std::vector<double> action_costs;
   double action_cost(GroundActionId a) const { return action_costs.empty() ? 1 : action_costs[a]; }
   bool goal_unsatisfiable = false;  ///< the goal is false whatever the state (e.g. an unreachable fact)
+  /// Facts from first_belief_fact on are the agents' beliefs (htn::compile_beliefs), described here in order;
+  /// their atoms in `facts` are placeholders with predicate htn::none. No belief facts: first_belief_fact is
+  /// facts.size().
+  FactId first_belief_fact = 0;
+  std::vector<BeliefFact> belief_facts;
   GroundingStatistics statistics;
 
   /// What the model holds, counted from its vectors' sizes (with a malloc chunk's overhead per vector):

@@ -137,6 +137,14 @@ struct Action {
   std::vector<VariableIndex> actors;
   std::optional<Expression> cost;      ///< `(increase (total-cost) EXPR)` in the effect; none: the default cost
   std::optional<Expression> duration;  ///< `:duration EXPR`; none: 1
+  /// A communication action (HATP perspective taking, `:informs (?hearer ?about)`): besides its cost it
+  /// changes no fact; it makes the hearer's belief of every fact naming the `about` object agree with the true
+  /// state. It belongs to no method: the planner inserts it before an action of the hearer that needs it.
+  struct Communication {
+    VariableIndex hearer = 0;
+    VariableIndex about = 0;
+  };
+  std::optional<Communication> communication;
   core::SourceLocation location;
 };
 
@@ -166,6 +174,9 @@ struct Method {
   Formula precondition;    ///< `:precondition` and `:constraints` together
   TaskNetwork network;     ///< its variables are the method's variables
   bool auxiliary = false;  ///< added by htn::factor_private_parameters: its one subtask stands in its place
+  /// `:decided-by ?a` (HATP perspective taking): the agent of the task that chooses this method, so that, when
+  /// it has a belief state, the precondition must hold in its beliefs too. An argument of the task.
+  std::optional<VariableIndex> decider;
   core::SourceLocation location;
 };
 
@@ -200,6 +211,20 @@ struct SocialRule {
   core::SourceLocation location;
 };
 
+/// A perception rule (HATP perspective taking, `(:observe NAME ...)`): whenever `condition` holds in the true
+/// state, for a binding of the parameters, the agent `observer` perceives whether `fact` holds, and its belief
+/// of that fact becomes the truth. `variables` holds the parameters, then the variables bound by quantifiers in
+/// `condition`, as Action::variables.
+struct ObservationRule {
+  std::string name;
+  std::vector<Variable> variables;
+  std::uint32_t parameter_count = 0;
+  VariableIndex observer = 0;
+  Atom fact;
+  Formula condition;  ///< Kind::True when the rule has no `:condition`: the fact is always perceived
+  core::SourceLocation location;
+};
+
 struct Domain {
   std::string name;
   std::string file;
@@ -212,6 +237,7 @@ struct Domain {
   std::vector<Method> methods;
   std::vector<Function> functions;  ///< static numeric functions (`total-cost` is not among them)
   std::vector<SocialRule> rules;
+  std::vector<ObservationRule> observations;  ///< in the order written
   /// The type `agent` when declared (HATP): objects of it or of a subtype are agents, each with its stream.
   std::optional<TypeId> agent_type;
   /// Whether the domain declares `:action-costs`: an action without a cost then costs 0, otherwise 1.
@@ -248,6 +274,24 @@ struct GroundAtom {
   friend bool operator==(const GroundAtom&, const GroundAtom&) = default;
 };
 
+/// What an agent believes of one fact at the start, when it differs from the true state (HATP perspective
+/// taking): that it holds, that it does not, or nothing (`(unknown FACT)`).
+struct BeliefLiteral {
+  enum class Value : std::uint8_t { True, False, Unknown };
+  GroundAtom atom;
+  Value value = Value::True;
+  core::SourceLocation location;
+};
+
+/// An agent's initial belief state (`(:beliefs AGENT LITERAL...)`): the true initial state but for its
+/// literals. An agent with a belief state is a believer: the planner plans its actions on its beliefs. An agent
+/// without one (the robot) knows the true state.
+struct BeliefState {
+  ObjectId agent = 0;
+  std::vector<BeliefLiteral> literals;  ///< in the order written
+  core::SourceLocation location;
+};
+
 struct Problem {
   std::string name;
   std::string file;
@@ -258,6 +302,7 @@ struct Problem {
   std::optional<TaskNetwork> initial_network;  ///< absent when the problem has no :htn
   Formula goal;                                ///< Kind::True when there is no :goal
   std::vector<Variable> goal_variables;        ///< variables bound by quantifiers in the goal
+  std::vector<BeliefState> beliefs;            ///< in the order written; at most one per agent
   core::SourceLocation location;
 
   std::optional<ObjectId> find_object(std::string_view wanted) const;
