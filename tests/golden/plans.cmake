@@ -6,6 +6,8 @@ set(SAPHARI_GOLDEN_PLANS
   "airbus-p2-optimal|domains/airbus/domain.hddl|problems/airbus/p2.hddl|--mode optimal"
   "airbus-p3-optimal|domains/airbus/domain.hddl|problems/airbus/p3.hddl|--mode optimal"
   "airbus-p4-optimal|domains/airbus/domain.hddl|problems/airbus/p4.hddl|--mode optimal"
+  "airbus-p1-beliefs-optimal|domains/airbus/domain.hddl|problems/airbus/p1-beliefs.hddl|--mode optimal"
+  "airbus-p1-beliefs-no-beliefs|domains/airbus/domain.hddl|problems/airbus/p1-beliefs.hddl|--mode optimal --no-beliefs"
   "airbus-p3-first|domains/airbus/domain.hddl|problems/airbus/p3.hddl|--mode first"
   "airbus-p3-optimal-json|domains/airbus/domain.hddl|problems/airbus/p3.hddl|--mode optimal --format json"
   "pick-carry-place-red|domains/pick-carry-place/domain.hddl|problems/pick-carry-place/red.hddl|--mode optimal"

@@ -45,7 +45,9 @@ void report_statistics(std::ostream& err, const SearchStatistics& s) {
 core::ExitCode validate_command(const CommandOptions& options, const htn::Domain& domain, const htn::Problem& problem,
                                 std::ostream& err) {
   plan::Plan plan = plan::read_plan_file(options.validate_path);
-  plan::ValidationReport report = plan::validate(domain, problem, plan);
+  plan::ValidationOptions validation;
+  validation.beliefs = options.planner.beliefs;
+  plan::ValidationReport report = plan::validate(domain, problem, plan, validation);
   for (const core::Diagnostic& diagnostic : report.diagnostics) core::report(err, diagnostic);
   if (!report.valid()) {
     if (options.verbosity >= 0) {
@@ -86,9 +88,10 @@ core::ExitCode run_command(const CommandOptions& options, std::ostream& err) {
     if (!options.validate_path.empty()) return validate_command(options, domain, problem, err);
 
     if (options.planner.strategy == SearchStrategy::Lifted && options.planner.beliefs && !problem.beliefs.empty()) {
-      err << fmt::format("hatp-plan: error: --search lifted does not plan with beliefs, and {} gives belief states: "
-                         "choose another search, or plan without them (--no-beliefs)\n",
-                         options.problem_path);
+      err << fmt::format(
+          "hatp-plan: error: --search lifted does not plan with beliefs, and {} gives belief states: "
+          "choose another search, or plan without them (--no-beliefs)\n",
+          options.problem_path);
       return core::ExitCode::BadUsage;
     }
     // Opened before planning, so that an output that cannot be written fails at once, not after the search.

@@ -165,6 +165,7 @@ class BeliefCompiler {
     find_believers();
     for (FactId f = 0; f < fact_count_; ++f) fact_index_.emplace(model_.facts[f], f);
     for (const GroundAtom& atom : problem_.init) init_.insert(atom);
+    add_misbelieved_static_facts();
     track_precondition_facts();
     add_belief_facts();
     ground_perception();
@@ -203,12 +204,6 @@ class BeliefCompiler {
     return domain_.actions[action.lifted].communication.has_value();
   }
 
-  void condition_facts(const GroundCondition& condition, std::vector<FactId>& out) const {
-    out.insert(out.end(), condition.positive.begin(), condition.positive.end());
-    out.insert(out.end(), condition.negative.begin(), condition.negative.end());
-    if (condition.residual != none) formula_facts(condition.residual, out);
-  }
-
   void formula_facts(std::uint32_t index, std::vector<FactId>& out) const {
     std::vector<std::uint32_t> stack{index};
     while (!stack.empty()) {
@@ -219,16 +214,46 @@ class BeliefCompiler {
     }
   }
 
+  // The grounder decided the static atoms away; one that a believer believes wrongly must be read in its
+  // beliefs all the same, so it becomes a fact of the model (which no action changes).
+  void add_misbelieved_static_facts() {
+    for (const BeliefState& state : problem_.beliefs) {
+      for (const BeliefLiteral& literal : state.literals) {
+        if (fact_index_.contains(literal.atom)) continue;
+        bool holds = init_.contains(literal.atom);
+        if (literal.value == (holds ? BeliefLiteral::Value::True : BeliefLiteral::Value::False)) continue;
+        auto id = static_cast<FactId>(model_.facts.size());
+        model_.facts.push_back(literal.atom);
+        fact_index_.emplace(literal.atom, id);
+        if (holds) model_.initial_state.push_back(id);
+      }
+    }
+    fact_count_ = static_cast<FactId>(model_.facts.size());
+    std::sort(model_.initial_state.begin(), model_.initial_state.end());
+  }
+
+  // The lifted precondition of a ground action or method, ground again: a misbelieved static atom is a fact now.
+  Node precondition_of(const Formula& precondition, const std::vector<Variable>& variables,
+                       const std::vector<ObjectId>& arguments) {
+    std::vector<ObjectId> binding = arguments;
+    binding.resize(variables.size(), none);
+    return ground_formula(precondition, binding, variables);
+  }
+
   // A believer's beliefs matter only for the facts its own actions read.
   void track_precondition_facts() {
     precondition_facts_.resize(action_count_);
+    precondition_nodes_.resize(action_count_);
     for (GroundActionId a = 0; a < action_count_; ++a) {
       const GroundAction& action = model_.actions[a];
       if (is_communication(action)) continue;
       std::vector<std::uint32_t> actors = believer_actors(action);
       if (actors.empty()) continue;
+      const Action& lifted = domain_.actions[action.lifted];
+      Node precondition = precondition_of(lifted.precondition, lifted.variables, action.arguments);
+      precondition_nodes_[a] = precondition;
       std::vector<FactId>& facts = precondition_facts_[a];
-      condition_facts(action.precondition, facts);
+      if (precondition.kind == Node::Kind::Formula) formula_facts(precondition.index, facts);
       std::sort(facts.begin(), facts.end());
       facts.erase(std::unique(facts.begin(), facts.end()), facts.end());
       for (std::uint32_t b : actors) tracked_[b].insert(facts.begin(), facts.end());
@@ -238,12 +263,14 @@ class BeliefCompiler {
       if (method.lifted == none || !domain_.methods[method.lifted].decider) continue;
       std::uint32_t b = believer_of_[method.arguments[*domain_.methods[method.lifted].decider]];
       if (b == no_believer) continue;
+      const Method& lifted = domain_.methods[method.lifted];
+      Node precondition = precondition_of(lifted.precondition, lifted.network.variables, method.arguments);
       std::vector<FactId> facts;
-      condition_facts(method.precondition, facts);
+      if (precondition.kind == Node::Kind::Formula) formula_facts(precondition.index, facts);
       std::sort(facts.begin(), facts.end());
       facts.erase(std::unique(facts.begin(), facts.end()), facts.end());
       tracked_[b].insert(facts.begin(), facts.end());
-      decided_.push_back({m, b, std::move(facts)});
+      decided_.push_back({m, b, std::move(facts), precondition});
     }
   }
 
@@ -502,7 +529,7 @@ class BeliefCompiler {
     if (actors.empty()) return;
     // The actors do it only when they believe they can: the precondition, read in each one's beliefs.
     std::vector<Node> believed;
-    for (std::uint32_t b : actors) believed.push_back(believed_condition(original.precondition, b));
+    for (std::uint32_t b : actors) believed.push_back(believed_formula(precondition_nodes_[a], b));
     Node belief_precondition = formulas_.conjunction(believed);
     if (belief_precondition.is_false()) return;  // can never be believed: the action stays out of reach
     GroundCondition belief_part = formulas_.condition(belief_precondition);
@@ -523,9 +550,8 @@ class BeliefCompiler {
 
   // The condition read in b's beliefs: a fact that must hold must be believed, one that must not hold must be
   // believed not to.
-  Node believed_condition(const GroundCondition& condition, std::uint32_t b) {
-    return formulas_.rebuild(formulas_.of_condition(condition),
-                             [&](FactId f, bool positive) { return formulas_.fact(belief(b, f, positive)); });
+  Node believed_formula(Node formula, std::uint32_t b) {
+    return formulas_.rebuild(formula, [&](FactId f, bool positive) { return formulas_.fact(belief(b, f, positive)); });
   }
 
   // ---- communication and the wrappers ----------------------------------------------------------------
@@ -541,6 +567,7 @@ class BeliefCompiler {
     GroundMethodId method = 0;
     std::uint32_t believer = 0;
     std::vector<FactId> facts;  ///< the true facts its precondition reads, sorted
+    Node precondition;          ///< its precondition, ground again (precondition_of)
   };
 
   // The ground communication action of `lifted` with these arguments, made once; none when its
@@ -648,7 +675,7 @@ class BeliefCompiler {
     // A believer's own choice of method: its precondition read in its beliefs, right after the choice.
     for (const Decided& decided : decided_) {
       const GroundMethod method = model_.methods[decided.method];
-      Node believed = believed_condition(method.precondition, decided.believer);
+      Node believed = believed_formula(decided.precondition, decided.believer);
       if (believed.is_true() || believed.is_false()) continue;  // nothing in it an agent could get wrong
       const GroundTask& task = model_.tasks[method.task];
       GroundTaskId check =
@@ -690,7 +717,7 @@ class BeliefCompiler {
   const Problem& problem_;
   Formulas formulas_;
   FunctionTable functions_;
-  const FactId fact_count_;
+  FactId fact_count_;  // the model's true facts, misbelieved static ones included
   const std::size_t action_count_;
   const std::size_t method_count_;
   BeliefStatistics statistics_;
@@ -703,6 +730,7 @@ class BeliefCompiler {
   std::unordered_set<GroundAtom, AtomHash> init_;
   std::unordered_map<TypeId, std::vector<ObjectId>> objects_of_type_;
   std::vector<std::vector<FactId>> precondition_facts_;  // per action of a believer, sorted
+  std::vector<Node> precondition_nodes_;                 // per action of a believer (precondition_of)
   std::vector<Perception> perceptions_;
   std::vector<std::vector<std::uint32_t>> instances_of_fact_;
   std::vector<Wrapped> wrapped_;

@@ -28,6 +28,7 @@ class State {
   void insert(const Key& key) { atoms_.insert(key); }
   void erase(const Key& key) { atoms_.erase(key); }
   std::size_t size() const { return atoms_.size(); }
+  const std::unordered_set<Key, KeyHash>& atoms() const { return atoms_; }
 
  private:
   std::unordered_set<Key, KeyHash> atoms_;

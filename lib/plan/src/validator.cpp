@@ -10,6 +10,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "beliefs.hpp"
 #include "state.hpp"
 
 namespace saphari::plan {
@@ -671,6 +672,8 @@ class Validator {
       const Node& node = nodes_[n];
       if (node.duplicate) continue;
       if (node.users.empty()) {
+        // A communication action (HATP perspective taking) is inserted by the planner, not decomposed.
+        if (node.is_action && node.ok && domain_.actions[domain_.tasks[node.task].action].communication) continue;
         error(n, "not part of the decomposition (neither in root nor a subtask of any task)");
       } else if (node.users.size() > 1) {
         constexpr std::size_t shown = 12;
@@ -738,6 +741,7 @@ class Validator {
       }
     }
     State state(problem_.init);
+    detail::BeliefTracker beliefs(domain_, problem_, types_, state);
     bool known = true;  // false once an action could not be executed
     Binding binding;
     for (std::uint32_t p = 0;; ++p) {
@@ -761,7 +765,16 @@ class Validator {
         known = false;
         continue;
       }
+      if (beliefs.active() && options_.beliefs) {
+        if (std::string why = beliefs.unbelieved(action, binding); !why.empty()) {
+          error(p, fmt::format("its actor does not believe its precondition: {}", why),
+                {{{}, "the plan is not executed further: the actions after it and the goal are not checked"}});
+          known = false;
+          continue;
+        }
+      }
       evaluator_.apply(action, binding, state);
+      if (beliefs.active()) beliefs.after(action, binding, state);
       report_.executed_actions = p + 1;
     }
     if (known) check_goal(state);

@@ -140,6 +140,8 @@ primitive(look(_A,_L)).
 primitive(clean(_A,_S,_L)).
 primitive(glue(_A,_S,_G,_L)).
 primitive(attach(_A,_B,_S,_L)).
+primitive(inform(_R,_H,_I)).
+primitive(point(_R,_H,_I,_L)).
 
 % Goals: the atoms each action adds, without its conditional and universal effects.
 goal(move(A,_From,To),[at(A,To)]).
@@ -151,3 +153,5 @@ goal(look(_A,L),[searched(L)]).
 goal(clean(_A,S,_L),[cleaned(S)]).
 goal(glue(_A,S,_G,_L),[glued(S)]).
 goal(attach(A,B,S,_L),[installed(B,S),'hand-empty'(A)]).
+goal(inform(_R,_H,_I),[]).
+goal(point(_R,_H,_I,_L),[]).

@@ -209,7 +209,7 @@ TEST(HddlReader, ReadsEveryProjectProblemWithItsDomain) {
       ++problems;
     }
   }
-  EXPECT_EQ(problems, 7u);
+  EXPECT_EQ(problems, 8u);
 }
 
 TEST(HddlReader, KeepsNamesExactlyAsDeclared) {
@@ -301,8 +301,8 @@ TEST(HddlReader, ReadsEitherTypesAsUnions) {
 
 TEST(HddlReader, MakesEveryActionAPrimitiveTaskOfTheSameName) {
   Domain domain = project_domain("airbus");
-  EXPECT_EQ(domain.actions.size(), 8u);
-  EXPECT_EQ(domain.tasks.size(), 18u);
+  EXPECT_EQ(domain.actions.size(), 10u);
+  EXPECT_EQ(domain.tasks.size(), 20u);
   for (ActionId a = 0; a < domain.actions.size(); ++a) {
     const Action& act = domain.actions[a];
     const Task& task = domain.tasks[act.task];
@@ -660,7 +660,7 @@ TEST(HddlReader, TakesTheFirstParameterOfAnAgentTypeAsTheActor) {
   EXPECT_EQ(action(domain, "wait").actors, std::vector<VariableIndex>{1});  // the first parameter is a place
   Domain airbus = project_domain("airbus");
   for (const Action& a : airbus.actions) {
-    if (a.name == "handover") continue;  // a joint action
+    if (a.name == "handover" || a.communication) continue;  // joint actions
     EXPECT_EQ(actor_names(a), std::vector<std::string>{"?a"}) << a.name;
   }
 }
