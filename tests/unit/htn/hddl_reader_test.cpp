@@ -209,7 +209,7 @@ TEST(HddlReader, ReadsEveryProjectProblemWithItsDomain) {
       ++problems;
     }
   }
-  EXPECT_EQ(problems, 8u);
+  EXPECT_EQ(problems, 9u);
 }
 
 TEST(HddlReader, KeepsNamesExactlyAsDeclared) {
