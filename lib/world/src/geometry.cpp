@@ -175,6 +175,10 @@ void place_randomly(World& world, std::uint64_t seed) {
     if (!slot.location) continue;
     if (const Location* location = world.find_location(*slot.location)) slot.position = location->position;
   }
+  for (Belief& belief : world.beliefs) {
+    if (!belief.location) continue;
+    if (const Location* location = world.find_location(*belief.location)) belief.position = location->position;
+  }
 }
 
 }  // namespace saphari::world

@@ -113,7 +113,8 @@ class WorldReader {
 
   World read() {
     TableReader top(file_, root_, "the world file",
-                    {"map", "obstacle", "location", "object", "slot", "robot", "human", "script", "observation"});
+                    {"map", "obstacle", "location", "object", "slot", "robot", "human", "beliefs", "belief", "script",
+                     "observation"});
     world_.file = file_;
     read_map();
     for (const toml::table* table : tables("obstacle")) read_obstacle(*table);
@@ -123,6 +124,8 @@ class WorldReader {
     for (const toml::table* table : tables("human")) read_human(*table);
     // After the robot and the humans: a slot's name must differ from theirs too.
     for (const toml::table* table : tables("slot")) read_slot(*table);
+    read_beliefs();
+    for (const toml::table* table : tables("belief")) read_belief(*table);
     for (const toml::table* table : tables("script")) read_script(*table);
     for (const toml::table* table : tables("observation")) read_observation(*table);
     std::stable_sort(world_.script.begin(), world_.script.end(),
@@ -144,6 +147,11 @@ class WorldReader {
                              fmt::format("'{}' must be a table ([{}]), not {}", key, key, core::toml_kind(*node)));
     }
     return *table;
+  }
+
+  const toml::table* optional_table(std::string_view key) {
+    const toml::node* node = root_.get(key);
+    return node != nullptr ? &required_table(key) : nullptr;
   }
 
   std::vector<const toml::table*> tables(std::string_view key) {
@@ -322,21 +330,66 @@ class WorldReader {
     world_.humans.push_back(std::move(human));
   }
 
+  void read_beliefs() {
+    const toml::table* t = optional_table("beliefs");
+    if (t == nullptr) return;
+    TableReader table(file_, *t, "[beliefs]", {"view_range"});
+    world_.perspective_taking = true;
+    world_.view_range = table.optional_number("view_range").value_or(0.0);
+    if (world_.view_range < 0) table.fail("view_range", "the view range must not be negative");
+  }
+
+  // The human a table names by `human`, or the only human when it names none.
+  std::string human_of(const TableReader& table, std::string_view context) const {
+    if (std::optional<std::string> human = table.optional_string("human")) {
+      if (world_.find_human(*human) == nullptr) table.fail("human", fmt::format("unknown human '{}'", *human));
+      return *human;
+    }
+    if (world_.humans.size() == 1) return world_.humans.front().name;
+    throw core::InputError(table.where(), fmt::format("missing key 'human' in {}: the world has {} humans", context,
+                                                      world_.humans.size()));
+  }
+
+  void read_belief(const toml::table& t) {
+    TableReader table(file_, t, "[[belief]]", {"human", "object", "location", "x", "y", "unknown"});
+    world_.perspective_taking = true;
+    Belief belief;
+    belief.source = table.where();
+    belief.human = human_of(table, "[[belief]]");
+    belief.object = table.string("object");
+    if (world_.find_object(belief.object) == nullptr) {
+      table.fail("object", fmt::format("unknown object '{}'", belief.object));
+    }
+    for (const Belief& other : world_.beliefs) {
+      if (other.human == belief.human && other.object == belief.object) {
+        core::Diagnostic diagnostic{
+            table.at("object"),
+            fmt::format("a second belief of human '{}' about object '{}'", belief.human, belief.object),
+            {}};
+        diagnostic.notes.push_back({other.source, "the first is here"});
+        throw core::InputError(std::move(diagnostic));
+      }
+    }
+    const std::string what = fmt::format("the belief of human '{}' about object '{}'", belief.human, belief.object);
+    const std::optional<bool> unknown = table.optional_boolean("unknown");
+    if (unknown == false) table.fail("unknown", fmt::format("{} may only say 'unknown = true'", what));
+    belief.location = table.optional_string("location");
+    const bool coordinates = table.has("x") || table.has("y");
+    const int ways = (unknown ? 1 : 0) + (belief.location ? 1 : 0) + (coordinates ? 1 : 0);
+    if (ways != 1) {
+      throw core::InputError(table.where(),
+                             fmt::format("{} needs exactly one of 'location', 'x' and 'y', or 'unknown = true'", what));
+    }
+    if (!unknown) belief.position = placed(table, belief.location, what);
+    world_.beliefs.push_back(std::move(belief));
+  }
+
   void read_script(const toml::table& t) {
     TableReader table(file_, t, "[[script]]", {"time", "human", "action", "arguments", "when"});
     ScriptEntry entry;
     entry.time = table.number("time");
     if (entry.time < 0) table.fail("time", "a script entry's time must not be negative");
-    std::optional<std::string> human = table.optional_string("human");
-    if (human) {
-      if (world_.find_human(*human) == nullptr) table.fail("human", fmt::format("unknown human '{}'", *human));
-      entry.human = *human;
-    } else if (world_.humans.size() == 1) {
-      entry.human = world_.humans.front().name;
-    } else {
-      throw core::InputError(table.where(), fmt::format("missing key 'human' in [[script]]: the world has {} humans",
-                                                        world_.humans.size()));
-    }
+    entry.human = human_of(table, "[[script]]");
     std::string action = table.string("action");
     std::optional<HumanAction> parsed = parse_human_action(action);
     if (!parsed) {

@@ -17,7 +17,7 @@ namespace {
 // 1.0 a rounding error early or late.
 constexpr double clock_tolerance = 1e-9;
 
-enum class ActionKind { Move, Pick, Place, Give, Receive, Work };
+enum class ActionKind { Move, Pick, Place, Give, Receive, Work, Inform, Point };
 
 struct RobotAction {
   ActionKind kind = ActionKind::Move;
@@ -28,7 +28,7 @@ struct RobotAction {
   // Work only.
   WorkKind work = WorkKind::Clean;
   std::size_t slot = 0;
-  double ends = 0;  ///< the clock when the work is done
+  double ends = 0;  ///< the clock when the work, inform or point is done
 };
 
 struct SlotState {
@@ -49,6 +49,14 @@ struct ObjectState {
   std::size_t human = 0;  ///< the holder's index when a human holds it
   /// The slot it is installed on, for a bracket attached there: it lies at the slot for good.
   std::optional<std::size_t> installed_on;
+};
+
+// What a human believes of one object (perspective taking).
+struct BeliefState {
+  bool known = true;  ///< false: the human does not know where the object is
+  Holder holder = Holder::Nobody;
+  std::size_t human = 0;  ///< the believed holder's index when a human
+  Point position;         ///< where it lies, when believed held by nobody
 };
 
 struct HumanState {
@@ -130,6 +138,24 @@ void check_script(const World& world) {
   }
 }
 
+// The initial beliefs as the reader guarantees them.
+void check_beliefs(const World& world) {
+  for (std::size_t i = 0; i < world.beliefs.size(); ++i) {
+    const Belief& belief = world.beliefs[i];
+    if (world.find_human(belief.human) == nullptr) {
+      throw std::invalid_argument(fmt::format("belief about '{}': unknown human '{}'", belief.object, belief.human));
+    }
+    if (world.find_object(belief.object) == nullptr) {
+      throw std::invalid_argument(fmt::format("belief of '{}': unknown object '{}'", belief.human, belief.object));
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      if (world.beliefs[j].human == belief.human && world.beliefs[j].object == belief.object) {
+        throw std::invalid_argument(fmt::format("two beliefs of '{}' about '{}'", belief.human, belief.object));
+      }
+    }
+  }
+}
+
 }  // namespace
 
 struct Simulation::State {
@@ -153,7 +179,13 @@ struct Simulation::State {
   std::vector<HumanState> humans;    // in the world's order
   std::vector<SlotState> slots;      // in the world's order
   std::optional<ActionId> working;   // the robot's running work
-  std::size_t next_entry = 0;        // the first script entry not yet started
+  std::optional<ActionId> telling;   // the robot's running inform or point
+  // Perspective taking: per human, per object (world order), the belief, and its value and divergence as step()
+  // last reported them (the baseline of the belief events).
+  std::vector<std::vector<BeliefState>> beliefs;
+  std::vector<std::vector<std::string>> reported_values;
+  std::vector<std::vector<bool>> reported_divergences;
+  std::size_t next_entry = 0;  // the first script entry not yet started
   // Per script entry: its human's index, its parsed `when`, how far it is (entries after next_entry may have
   // started while an earlier one of another human waits for its conditions).
   std::vector<std::size_t> entry_humans;
@@ -275,6 +307,146 @@ struct Simulation::State {
     objects[o].position = where;
   }
 
+  // ---- perspective taking ----
+
+  bool perspective() const { return world.perspective_taking; }
+  // An object held by a human who has left is out of the workspace: nobody perceives it.
+  bool in_workspace(std::size_t o) const {
+    return objects[o].holder != Holder::Human || humans[objects[o].human].present;
+  }
+  BeliefState truth(std::size_t o) const { return {true, objects[o].holder, objects[o].human, objects[o].position}; }
+  Point believed_position(const BeliefState& belief) const {
+    switch (belief.holder) {
+      case Holder::Robot: return robot;
+      case Holder::Human: return humans[belief.human].position;
+      case Holder::Nobody: break;
+    }
+    return belief.position;
+  }
+  // Line of sight among the obstacles as the file gives them (`points` does not grow them), within the range.
+  bool sees(std::size_t h, Point p) const {
+    const HumanState& human = humans[h];
+    if (!human.present) return false;
+    if (world.view_range > 0 && distance(human.position, p) > world.view_range) return false;
+    return is_free_segment(points, human.position, p);
+  }
+  bool perceives(std::size_t h, std::size_t o) const {
+    return human_holds(h, o) || (in_workspace(o) && sees(h, object_position(o)));
+  }
+  void perceive() {
+    for (std::size_t h = 0; h < humans.size(); ++h) {
+      if (!humans[h].present) continue;
+      for (std::size_t o = 0; o < objects.size(); ++o) {
+        BeliefState& belief = beliefs[h][o];
+        if (perceives(h, o)) {
+          belief = truth(o);
+        } else if (belief.known && belief.holder == Holder::Nobody && sees(h, belief.position)) {
+          belief.known = false;  // it should be in sight there and is not
+        }
+      }
+    }
+  }
+  std::optional<std::size_t> believed_location(const BeliefState& belief) const {
+    if (!belief.known || belief.holder != Holder::Nobody) return std::nullopt;
+    for (std::size_t l = 0; l < world.locations.size(); ++l) {
+      if (distance(belief.position, world.locations[l].position) <= settings.at_tolerance) return l;
+    }
+    return std::nullopt;
+  }
+  std::string agent_name(Holder holder, std::size_t human) const {
+    return holder == Holder::Robot ? world.robot.name : world.humans[human].name;
+  }
+  std::string belief_value(const BeliefState& belief) const {
+    if (!belief.known) return "unknown";
+    if (belief.holder != Holder::Nobody) return agent_name(belief.holder, belief.human);
+    if (std::optional<std::size_t> l = believed_location(belief)) return world.locations[*l].name;
+    return "elsewhere";
+  }
+  bool diverges(std::size_t h, std::size_t o) const {
+    const BeliefState& belief = beliefs[h][o];
+    const ObjectState& object = objects[o];
+    if (!belief.known) return in_workspace(o);
+    if (belief.holder != object.holder) return true;
+    if (belief.holder == Holder::Human) return belief.human != object.human;
+    if (belief.holder == Holder::Robot) return false;
+    return distance(belief.position, object.position) > settings.at_tolerance;
+  }
+  // The belief events since the last report, for the humans in the workspace.
+  void report_beliefs(std::vector<HumanEvent>& events) {
+    for (std::size_t h = 0; h < humans.size(); ++h) {
+      if (!humans[h].present) continue;
+      for (std::size_t o = 0; o < objects.size(); ++o) {
+        const std::string& name = world.objects[o].name;
+        std::string value = belief_value(beliefs[h][o]);
+        if (value != reported_values[h][o]) {
+          event(events, h, "believes", {name, value});
+          reported_values[h][o] = std::move(value);
+        }
+        const bool differs = diverges(h, o);
+        if (differs != reported_divergences[h][o]) {
+          event(events, h, differs ? "diverges" : "agrees", {name});
+          reported_divergences[h][o] = differs;
+        }
+      }
+    }
+  }
+  void start_beliefs() {
+    beliefs.assign(humans.size(), {});
+    for (std::vector<BeliefState>& of_human : beliefs) {
+      for (std::size_t o = 0; o < objects.size(); ++o) of_human.push_back(truth(o));
+    }
+    for (const Belief& belief : world.beliefs) {
+      BeliefState& state = beliefs[*human_index(belief.human)][*object_index(belief.object)];
+      state = belief.position ? BeliefState{true, Holder::Nobody, 0, *belief.position}
+                              : BeliefState{false, Holder::Nobody, 0, {}};
+    }
+    perceive();
+    reported_values.assign(humans.size(), {});
+    reported_divergences.assign(humans.size(), {});
+    for (std::size_t h = 0; h < humans.size(); ++h) {
+      for (std::size_t o = 0; o < objects.size(); ++o) {
+        reported_values[h].push_back(belief_value(beliefs[h][o]));
+        reported_divergences[h].push_back(diverges(h, o));
+      }
+    }
+  }
+
+  // ---- the robot's inform and point ----
+
+  void finish_telling(ActionId id) {
+    const RobotAction& action = actions[id - 1];
+    if (time < action.ends - clock_tolerance) return;
+    if (telling == id) telling.reset();
+    const std::size_t h = *human_index(action.human);
+    const std::size_t o = *object_index(action.object);
+    if (!humans[h].present) {
+      finish(id, ActionStatus::Failed, fmt::format("{} has left", action.human));
+      return;
+    }
+    if (action.kind == ActionKind::Point && !sees(h, robot)) {
+      finish(id, ActionStatus::Failed, fmt::format("{} cannot see {}", action.human, world.robot.name));
+      return;
+    }
+    if (perspective()) beliefs[h][o] = truth(o);
+    finish(id, ActionStatus::Done);
+  }
+
+  // inform() and point(): one communication at a time, apart from the moves and the work.
+  ActionId tell(ActionKind kind, const std::string& human, const std::string& object) {
+    const std::optional<std::size_t> h = human_index(human);
+    if (!h) throw std::out_of_range(fmt::format("unknown human '{}'", human));
+    if (!object_index(object)) throw std::out_of_range(fmt::format("unknown object '{}'", object));
+    if (telling) finish(*telling, ActionStatus::Failed, "cancelled");
+    telling.reset();
+    const ActionId id = add(kind, object, human);
+    if (!humans[*h].present) return finish(id, ActionStatus::Failed, fmt::format("{} has left", human));
+    const double duration = kind == ActionKind::Inform ? durations.inform : durations.point;
+    actions[id - 1].ends = time + duration;
+    telling = id;
+    if (duration == 0) finish_telling(id);
+    return id;
+  }
+
   // ---- the humans ----
 
   void event(std::vector<HumanEvent>& events, std::size_t h, std::string what, std::vector<std::string> arguments,
@@ -319,8 +491,13 @@ struct Simulation::State {
         const std::size_t o = *object_index(entry.arguments[0]);
         if (!takeable(o)) {
           human.doing.reset();  // the robot or a human has it, or it is installed: nothing to take
-        } else {
+        } else if (!perspective()) {
           walk_to(h, object_position(o), events);
+        } else if (!beliefs[h][o].known) {
+          event(events, h, "blocked", human.arguments);  // it does not know where to look
+          human.doing.reset();
+        } else {
+          walk_to(h, believed_position(beliefs[h][o]), events);
         }
         break;
       }
@@ -403,7 +580,19 @@ struct Simulation::State {
           break;
         }
         if (try_take(h, o, events)) break;
-        if (object_position(o) != human.goal && !walk_to(h, object_position(o), events)) break;
+        Point goal = object_position(o);
+        if (perspective()) {
+          // Perception at the end of the last step has made the belief unknown when the human came where it
+          // believed O was and did not find it there.
+          if (!beliefs[h][o].known) {
+            event(events, h, "blocked", human.arguments);
+            human.doing.reset();
+            human.walk = {};
+            break;
+          }
+          goal = believed_position(beliefs[h][o]);
+        }
+        if (goal != human.goal && !walk_to(h, goal, events)) break;
         walk(h, dt);
         try_take(h, o, events);
         break;
@@ -505,9 +694,12 @@ Simulation::Simulation(World world, std::uint64_t seed, AssessmentSettings setti
                        unsigned motion_iterations)
     : state_(std::make_unique<State>()) {
   check_script(world);
-  if (!(durations.clean >= 0 && durations.glue >= 0 && durations.attach >= 0)) {
-    throw std::invalid_argument(fmt::format("work durations must not be negative (clean {}, glue {}, attach {})",
-                                            durations.clean, durations.glue, durations.attach));
+  check_beliefs(world);
+  if (!(durations.clean >= 0 && durations.glue >= 0 && durations.attach >= 0 && durations.inform >= 0 &&
+        durations.point >= 0)) {
+    throw std::invalid_argument(
+        fmt::format("work durations must not be negative (clean {}, glue {}, attach {}, inform {}, point {})",
+                    durations.clean, durations.glue, durations.attach, durations.inform, durations.point));
   }
   State& s = *state_;
   s.durations = durations;
@@ -536,6 +728,7 @@ Simulation::Simulation(World world, std::uint64_t seed, AssessmentSettings setti
   }
   s.entries.assign(s.world.script.size(), EntryState::Pending);
   s.held_back.assign(s.world.humans.size(), false);
+  if (s.perspective()) s.start_beliefs();
 }
 
 Simulation::~Simulation() = default;
@@ -564,6 +757,11 @@ std::vector<HumanEvent> Simulation::step(double dt) {
     if (action.status != ActionStatus::Running) continue;
     if (action.kind == ActionKind::Give || action.kind == ActionKind::Receive) s.hand_over(id, events);
     if (action.kind == ActionKind::Work) s.finish_work(id);
+    if (action.kind == ActionKind::Inform || action.kind == ActionKind::Point) s.finish_telling(id);
+  }
+  if (s.perspective()) {
+    s.perceive();
+    s.report_beliefs(events);
   }
   return events;
 }
@@ -724,10 +922,19 @@ ActionId Simulation::work(WorkKind kind, const std::string& slot, const std::opt
   return id;
 }
 
+ActionId Simulation::inform(const std::string& human, const std::string& object) {
+  return state_->tell(ActionKind::Inform, human, object);
+}
+
+ActionId Simulation::point(const std::string& human, const std::string& object) {
+  return state_->tell(ActionKind::Point, human, object);
+}
+
 void Simulation::cancel(ActionId action) {
   State& s = *state_;
   if (s.action(action).status != ActionStatus::Running) return;
   if (s.working == action) s.working.reset();
+  if (s.telling == action) s.telling.reset();
   if (s.move == action) {
     s.stop_moving();
   } else {
@@ -783,6 +990,14 @@ std::vector<Fact> Simulation::assess() const {
     for (const Location& location : world.locations) {
       truth(name, "at", {location.name}, human.present && at(human.position, location));
     }
+    if (!s.perspective() || !human.present) continue;
+    for (std::size_t o = 0; o < world.objects.size(); ++o) {
+      const std::string& object = world.objects[o].name;
+      if (std::optional<std::size_t> l = s.believed_location(s.beliefs[h][o])) {
+        truth(name, "knows", {fmt::format("{}.at({})", object, world.locations[*l].name)}, true);
+      }
+      truth(name, "diverges", {object}, s.diverges(h, o));
+    }
   }
 
   for (const Location& location : world.locations) {
@@ -835,5 +1050,44 @@ Point Simulation::human_position(const std::string& human) const {
 }
 
 const World& Simulation::world() const { return state_->world; }
+
+bool Simulation::perspective_taking() const { return state_->perspective(); }
+
+std::optional<ObjectBelief> Simulation::belief(const std::string& human, const std::string& object) const {
+  const State& s = *state_;
+  const std::optional<std::size_t> h = s.human_index(human);
+  if (!h) throw std::out_of_range(fmt::format("unknown human '{}'", human));
+  const std::optional<std::size_t> o = s.object_index(object);
+  if (!o) throw std::out_of_range(fmt::format("unknown object '{}'", object));
+  if (!s.perspective()) return std::nullopt;
+  const BeliefState& belief = s.beliefs[*h][*o];
+  ObjectBelief result;
+  result.known = belief.known;
+  if (belief.known) {
+    result.position = s.believed_position(belief);
+    if (belief.holder != Holder::Nobody) result.holder = s.agent_name(belief.holder, belief.human);
+  }
+  result.value = s.belief_value(belief);
+  return result;
+}
+
+bool Simulation::can_see(const std::string& human, Point p) const {
+  const std::optional<std::size_t> h = state_->human_index(human);
+  if (!h) throw std::out_of_range(fmt::format("unknown human '{}'", human));
+  return state_->sees(*h, p);
+}
+
+std::vector<Divergence> Simulation::divergences() const {
+  const State& s = *state_;
+  std::vector<Divergence> result;
+  if (!s.perspective()) return result;
+  for (std::size_t h = 0; h < s.humans.size(); ++h) {
+    if (!s.humans[h].present) continue;
+    for (std::size_t o = 0; o < s.objects.size(); ++o) {
+      if (s.diverges(h, o)) result.push_back({s.world.humans[h].name, s.world.objects[o].name});
+    }
+  }
+  return result;
+}
 
 }  // namespace saphari::world

@@ -33,19 +33,20 @@ const Named* find_named(const std::vector<Named>& items, std::string_view name) 
 }
 
 // The words of Simulation::assess() that are not names of the world's things.
-constexpr std::array<std::string_view, 9> fact_words{"at",   "moving",  "present", "near",     "dist",
-                                                     "hand", "cleaned", "pasted",  "installed"};
+constexpr std::array<std::string_view, 11> fact_words{"at",      "moving", "present",   "near",  "dist",    "hand",
+                                                      "cleaned", "pasted", "installed", "knows", "diverges"};
 
 bool is_space(char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; }
 
 // Reads the condition syntax of world.hpp by hand: the grammar is four characters and names, no regex needed.
 class ConditionScanner {
  public:
-  explicit ConditionScanner(std::string_view text) : text_(text) {}
+  // `negatable`: a leading '-' negates; else it is part of the first name (an argument's fact).
+  explicit ConditionScanner(std::string_view text, bool negatable = true) : text_(text), negatable_(negatable) {}
 
   Condition read() {
     Condition condition;
-    if (!at_end() && text_[pos_] == '-') {
+    if (negatable_ && !at_end() && text_[pos_] == '-') {
       condition.negated = true;
       ++pos_;
     }
@@ -58,21 +59,35 @@ class ConditionScanner {
     } else {
       condition.property = std::move(first);
     }
-    if (!at_end() && text_[pos_] == '(') {
-      ++pos_;
-      while (true) {
-        condition.arguments.push_back(name());
-        if (at_end()) fail("missing ')'");
-        const char c = text_[pos_++];
-        if (c == ')') break;
-        if (c != ',') unexpected(c);
-      }
-    }
+    if (!at_end() && text_[pos_] == '(') condition.arguments = arguments(true);
     if (!at_end()) unexpected(text_[pos_]);
     return condition;
   }
 
  private:
+  // The parenthesised arguments, the '(' just read. With `facts`, an argument may be a fact `[subject.]property`
+  // with arguments that are names (one level deep: a fact about a fact, `knows(glue-bottle.at(table))`), kept as
+  // the text it spans.
+  std::vector<std::string> arguments(bool facts) {
+    ++pos_;
+    std::vector<std::string> result;
+    while (true) {
+      const std::size_t start = pos_;
+      name();
+      if (facts && !at_end() && text_[pos_] == '.') {
+        ++pos_;
+        name();
+      }
+      if (facts && !at_end() && text_[pos_] == '(') arguments(false);  // one level only
+      result.emplace_back(text_.substr(start, pos_ - start));
+      if (at_end()) fail("missing ')'");
+      const char c = text_[pos_++];
+      if (c == ')') break;
+      if (c != ',') unexpected(c);
+    }
+    return result;
+  }
+
   bool at_end() const { return pos_ == text_.size(); }
   static bool ends_name(char c) { return c == '.' || c == '(' || c == ')' || c == ',' || is_space(c); }
 
@@ -94,6 +109,7 @@ class ConditionScanner {
   }
 
   std::string_view text_;
+  bool negatable_ = true;
   std::size_t pos_ = 0;
 };
 
@@ -118,7 +134,19 @@ std::optional<std::string> unknown_name(const World& world, const Condition& con
   if (!condition.subject.empty() && !known(condition.subject)) return condition.subject;
   if (!known(condition.property)) return condition.property;
   for (const std::string& argument : condition.arguments) {
-    if (!known(argument)) return argument;
+    if (argument.find_first_of(".(") == std::string::npos) {
+      if (!known(argument)) return argument;
+      continue;
+    }
+    // A fact as an argument has its names checked the same way; its '-' is a name's, not a negation. Read from
+    // parse_condition() it is well formed; a Condition built by hand may hold anything, then the whole is unknown.
+    Condition fact;
+    try {
+      fact = ConditionScanner(argument, false).read();
+    } catch (const std::invalid_argument&) {
+      return argument;
+    }
+    if (std::optional<std::string> name = unknown_name(world, fact)) return name;
   }
   return std::nullopt;
 }

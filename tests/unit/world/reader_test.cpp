@@ -479,7 +479,8 @@ TEST(Condition, SaysWhatIsMalformed) {
   EXPECT_EQ(condition_error("a.b.c"), "malformed condition 'a.b.c': unexpected '.'");
   EXPECT_EQ(condition_error("at(x,)"), "malformed condition 'at(x,)': a name is missing before ')'");
   EXPECT_EQ(condition_error("at(x))"), "malformed condition 'at(x))': unexpected ')'");
-  EXPECT_EQ(condition_error("at(x.y)"), "malformed condition 'at(x.y)': unexpected '.'");
+  EXPECT_EQ(condition_error("at(x.y(z.w))"), "malformed condition 'at(x.y(z.w))': unexpected '.'");  // one level
+  EXPECT_EQ(condition_error("at(x.y(z(w)))"), "malformed condition 'at(x.y(z(w)))': unexpected '('");
   EXPECT_EQ(condition_error("at(x)y"), "malformed condition 'at(x)y': unexpected 'y'");
   EXPECT_EQ(condition_error(" x"), "malformed condition ' x': unexpected white space");
 }
@@ -491,6 +492,38 @@ TEST(Condition, NamesTheFirstNameThatIsNeitherAThingNorAFactWord) {
   EXPECT_EQ(unknown_name(world, parse_condition("slot2.installed")), std::nullopt);
   EXPECT_EQ(unknown_name(world, parse_condition("robot.at(shelf)")), "shelf");  // an obstacle is no thing
   EXPECT_EQ(unknown_name(world, parse_condition("roboter.at(x)")), "roboter");
+}
+
+TEST(Condition, ReadsAFactAsAnArgumentOneLevelDeepAsOneString) {
+  EXPECT_EQ(parse_condition("human1.knows(glue-bottle.at(table))"),
+            (Condition{false, "human1", "knows", {"glue-bottle.at(table)"}}));
+  EXPECT_EQ(parse_condition("-human1.diverges(glue-bottle)"), (Condition{true, "human1", "diverges", {"glue-bottle"}}));
+  EXPECT_EQ(parse_condition("p(a.b,c,dist(x,y),-d.e)"), (Condition{false, "", "p", {"a.b", "c", "dist(x,y)", "-d.e"}}));
+  EXPECT_EQ(to_string(parse_condition("-human1.knows(glue-bottle.at(table))")), "-human1.knows(glue-bottle.at(table))");
+  EXPECT_EQ(condition_error("h.knows(o.at(l)"), "malformed condition 'h.knows(o.at(l)': missing ')'");
+  EXPECT_EQ(condition_error("h.knows(o.)"), "malformed condition 'h.knows(o.)': a name is missing before ')'");
+}
+
+TEST(Condition, KnowsTheBeliefWordsAndChecksTheNamesOfAnArgumentsFact) {
+  const World world = read_world(with_slots("action = \"idle\"\n"), "good.world.toml");
+  EXPECT_EQ(unknown_name(world, parse_condition("human.knows(red-cube.at(table))")), std::nullopt);
+  EXPECT_EQ(unknown_name(world, parse_condition("-human.diverges(red-cube)")), std::nullopt);
+  EXPECT_EQ(unknown_name(world, parse_condition("human.knows(red-cube.at(tabel))")), "tabel");
+  EXPECT_EQ(unknown_name(world, parse_condition("human.knows(red-cub.at(table))")), "red-cub");
+  EXPECT_EQ(unknown_name(world, parse_condition("human.knows(red-cube.lies(table))")), "lies");
+  EXPECT_EQ(unknown_name(world, parse_condition("human.knows(-red-cube.at(table))")), "-red-cube")
+      << "a '-' inside an argument is part of the name";
+  EXPECT_EQ(unknown_name(world, Condition{false, "human", "knows", {"red-cube.("}}), "red-cube.(")
+      << "a malformed argument built by hand is unknown as a whole";
+}
+
+TEST(WorldReader, ReadsABeliefConditionAndReportsAnUnknownNameInItsFact) {
+  const World world = read_world(
+      with_script("action = \"take\"\narguments = [\"red-cube\"]\nwhen = [\"human.knows(red-cube.at(table))\"]\n"),
+      "good.world.toml");
+  EXPECT_EQ(world.script[0].when, (std::vector<std::string>{"human.knows(red-cube.at(table))"}));
+  EXPECT_EQ(diagnostic_of(with_script("action = \"idle\"\nwhen = [\"human.knows(red-cube.at(shelf))\"]\n")),
+            "bad.world.toml:42:9: error: unknown name 'shelf' in condition 'human.knows(red-cube.at(shelf))'");
 }
 
 TEST(WorldReader, ReadsARandomLocationAndAHumansSpeed) {
@@ -538,6 +571,116 @@ TEST(WorldReader, ReadsASlotThatStartsCleanedAndGlued) {
   std::string glued_only = diagnostic_of(with_script("action = \"idle\"\n") +
                                          "\n[[slot]]\nname = \"slot1\"\nlocation = \"table\"\nglued = true\n");
   EXPECT_NE(glued_only.find("error: slot 'slot1' is glued but not cleaned"), std::string::npos) << glued_only;
+}
+
+// minimal with the object red-cube at the table and the human `human`, then `beliefs` from line 33 on.
+std::string with_beliefs(const std::string& beliefs) {
+  return minimal +
+         "\n[[object]]\nname = \"red-cube\"\ncolour = \"red\"\nlocation = \"table\"\n"
+         "\n[[human]]\nname = \"human\"\nx = 8\ny = 6\n\n" +
+         beliefs;
+}
+
+TEST(WorldReader, AWorldWithoutBeliefTablesHasNoPerspectiveTaking) {
+  const World world = read_world(with_beliefs(""), "good.world.toml");
+  EXPECT_FALSE(world.perspective_taking);
+  EXPECT_EQ(world.view_range, 0.0);
+  EXPECT_TRUE(world.beliefs.empty());
+  EXPECT_FALSE(read_world_file(std::string(SAPHARI_SOURCE_DIR) + "/" + sample).perspective_taking);
+}
+
+TEST(WorldReader, ReadsTheViewRangeOfTheBeliefsTable) {
+  const World world = read_world(with_beliefs("[beliefs]\nview_range = 4.5\n"), "good.world.toml");
+  EXPECT_TRUE(world.perspective_taking);
+  EXPECT_EQ(world.view_range, 4.5);
+  const World unlimited = read_world(with_beliefs("[beliefs]\n"), "good.world.toml");
+  EXPECT_TRUE(unlimited.perspective_taking);
+  EXPECT_EQ(unlimited.view_range, 0.0);
+}
+
+TEST(WorldReader, ReadsInitialBeliefsAtALocationAPointOrUnknownAndTurnsPerspectiveTakingOn) {
+  const World world = read_world(with_beliefs("[[belief]]\nhuman = \"human\"\nobject = \"red-cube\"\nx = 4\ny = 5\n"
+                                              "\n[[human]]\nname = \"ann\"\nx = 7\ny = 6\n"
+                                              "\n[[belief]]\nhuman = \"ann\"\nobject = \"red-cube\"\nunknown = true\n"),
+                                 "good.world.toml");
+  EXPECT_TRUE(world.perspective_taking);
+  EXPECT_EQ(world.view_range, 0.0);
+  ASSERT_EQ(world.beliefs.size(), 2u);
+  EXPECT_EQ(world.beliefs[0].human, "human");
+  EXPECT_EQ(world.beliefs[0].object, "red-cube");
+  EXPECT_EQ(world.beliefs[0].position, (Point{4, 5}));
+  EXPECT_FALSE(world.beliefs[0].location.has_value());
+  EXPECT_EQ(world.beliefs[0].source.line, 33u);
+  EXPECT_EQ(world.beliefs[1].human, "ann");
+  EXPECT_FALSE(world.beliefs[1].position.has_value()) << "unknown";
+  const World at_table =
+      read_world(with_beliefs("[[belief]]\nobject = \"red-cube\"\nlocation = \"table\"\n"), "good.world.toml");
+  ASSERT_EQ(at_table.beliefs.size(), 1u);
+  EXPECT_EQ(at_table.beliefs[0].human, "human") << "the only human";
+  EXPECT_EQ(at_table.beliefs[0].location, "table");
+  EXPECT_EQ(at_table.beliefs[0].position, (Point{1, 6.5}));
+}
+
+TEST(WorldReader, ReportsANegativeViewRangeAtTheValue) {
+  EXPECT_EQ(diagnostic_of(with_beliefs("[beliefs]\nview_range = -1\n")),
+            "bad.world.toml:34:14: error: the view range must not be negative");
+  EXPECT_EQ(diagnostic_of(with_beliefs("[beliefs]\nrange = 3\n")),
+            "bad.world.toml:34:1: error: unknown key 'range' in [beliefs]");
+}
+
+TEST(WorldReader, ReportsABeliefAboutAnUnknownHumanOrObjectAtTheValue) {
+  EXPECT_EQ(diagnostic_of(with_beliefs("[[belief]]\nhuman = \"bob\"\nobject = \"red-cube\"\nunknown = true\n")),
+            "bad.world.toml:34:9: error: unknown human 'bob'");
+  EXPECT_EQ(diagnostic_of(with_beliefs("[[belief]]\nobject = \"blue-cube\"\nunknown = true\n")),
+            "bad.world.toml:34:10: error: unknown object 'blue-cube'");
+}
+
+TEST(WorldReader, ReportsABeliefWithoutItsHumanWhenThereAreSeveral) {
+  EXPECT_EQ(diagnostic_of(with_beliefs("[[human]]\nname = \"ann\"\nx = 7\ny = 6\n"
+                                       "\n[[belief]]\nobject = \"red-cube\"\nunknown = true\n")),
+            "bad.world.toml:38:1: error: missing key 'human' in [[belief]]: the world has 2 humans");
+}
+
+TEST(WorldReader, ReportsABeliefAtAnUnknownLocationAtTheValue) {
+  EXPECT_EQ(diagnostic_of(with_beliefs("[[belief]]\nobject = \"red-cube\"\nlocation = \"shelf\"\n")),
+            "bad.world.toml:35:12: error: unknown location 'shelf'");
+}
+
+TEST(WorldReader, ReportsASecondBeliefOfAHumanAboutAnObjectWithTheFirst) {
+  EXPECT_EQ(diagnostic_of(with_beliefs("[[belief]]\nobject = \"red-cube\"\nunknown = true\n"
+                                       "\n[[belief]]\nobject = \"red-cube\"\nlocation = \"table\"\n")),
+            "bad.world.toml:38:10: error: a second belief of human 'human' about object 'red-cube'\n"
+            "bad.world.toml:33:1: note: the first is here");
+}
+
+TEST(WorldReader, ReportsABeliefAtAPointOutsideTheMapOrInsideAnObstacle) {
+  EXPECT_EQ(diagnostic_of(with_beliefs("[[belief]]\nobject = \"red-cube\"\nx = 11\ny = 5\n")),
+            "bad.world.toml:35:5: error: the belief of human 'human' about object 'red-cube' at (11, 5) lies outside "
+            "the 10 x 8 map");
+  EXPECT_EQ(diagnostic_of(with_beliefs("[[belief]]\nobject = \"red-cube\"\nx = 2.5\ny = 2\n")),
+            "bad.world.toml:35:5: error: the belief of human 'human' about object 'red-cube' at (2.5, 2) lies inside "
+            "obstacle 'shelf'");
+  EXPECT_EQ(diagnostic_of(with_beliefs("[[belief]]\nobject = \"red-cube\"\nx = 4\n")),
+            "bad.world.toml:33:1: error: missing key 'y' in [[belief]]");
+}
+
+TEST(WorldReader, ReportsABeliefWithBothOrNoneOfItsForms) {
+  const std::string message =
+      "bad.world.toml:33:1: error: the belief of human 'human' about object 'red-cube' needs exactly one of "
+      "'location', 'x' and 'y', or 'unknown = true'";
+  EXPECT_EQ(diagnostic_of(with_beliefs("[[belief]]\nobject = \"red-cube\"\n")), message);
+  EXPECT_EQ(diagnostic_of(with_beliefs("[[belief]]\nobject = \"red-cube\"\nlocation = \"table\"\nx = 4\ny = 5\n")),
+            message);
+  EXPECT_EQ(diagnostic_of(with_beliefs("[[belief]]\nobject = \"red-cube\"\nlocation = \"table\"\nunknown = true\n")),
+            message);
+}
+
+TEST(WorldReader, ReportsUnknownFalseAtTheValue) {
+  EXPECT_EQ(diagnostic_of(with_beliefs("[[belief]]\nobject = \"red-cube\"\nunknown = false\n")),
+            "bad.world.toml:35:11: error: the belief of human 'human' about object 'red-cube' may only say 'unknown = "
+            "true'");
+  EXPECT_EQ(diagnostic_of(with_beliefs("[[belief]]\nobject = \"red-cube\"\nunknown = 1\n")),
+            "bad.world.toml:35:11: error: 'unknown' must be a boolean, not an integer");
 }
 
 }  // namespace

@@ -51,9 +51,9 @@ double placement_separation(const World& world);
 /// robot's start and from every random position drawn before; a draw that is too close is drawn again. Each
 /// draws from its own stream of core::RandomStreams(seed), named `world.placement.NAME`, and they are drawn in
 /// the order of their names (a location before an object of the same name), so a position depends on the seed
-/// and the names only, never on the order of the file. Then every object that starts at a location, and every slot
-/// at a location, takes the location's position. Throws core::InputError at the location or object when 100000 draws
-/// find no free point.
+/// and the names only, never on the order of the file. Then every object that starts at a location, every slot
+/// at a location and every initial belief naming a location (World::beliefs) takes the location's position. Throws
+/// core::InputError at the location or object when 100000 draws find no free point.
 void place_randomly(World& world, std::uint64_t seed);
 
 }  // namespace saphari::world

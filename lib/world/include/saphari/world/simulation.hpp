@@ -3,8 +3,8 @@
 /// virtual clock advanced by the executive (lib/wm), and situation assessment turning it into facts.
 ///
 /// The executive owns the clock: it calls step(dt) once per cycle, starts robot actions (move_to, pick, place,
-/// give, receive, work) when it dispatches a behaviour, polls their status, and reads assess() to update its
-/// working-memory variables. Nothing here is random but the motion planner, which draws on the seed's stream
+/// give, receive, work, inform, point) when it dispatches a behaviour, polls their status, and reads assess() to update
+/// its working-memory variables. Nothing here is random but the motion planner, which draws on the seed's stream
 /// `world.motion` (one plan_path call per move, its seed derived from the seed and the move's number), so the
 /// same world, seed and calls give the same states.
 ///
@@ -13,9 +13,10 @@
 ///     while (sim.status(go) == world::ActionStatus::Running) sim.step(0.01);
 ///     for (const world::Fact& fact : sim.assess()) wmv.set(name_of(fact), fact.value);
 ///
-/// Deliberately left out: collisions between the agents (they pass through each other), what each agent can see
-/// (every fact is the world's truth, there are no per-agent beliefs), and durations of pick, place and hand-overs
-/// (each takes effect at once, a hand-over in the step that finds both sides ready).
+/// Deliberately left out: collisions between the agents (they pass through each other), beliefs of the robot (its
+/// facts are the world's truth within its sensing range), beliefs about anything but where the objects are (the
+/// humans know where the agents are and how the slots stand), and durations of pick, place and hand-overs (each
+/// takes effect at once, a hand-over in the step that finds both sides ready).
 ///
 /// The robot. A move plans one path with plan_path() from where the robot is and drives it at the robot's speed,
 /// speed x dt per step; the n-th move_to call plans with seed splitmix64(S ^ splitmix64(n)), S being
@@ -43,7 +44,10 @@
 /// - `idle`: stands still.
 /// - `move L`: walks to location L; `arrived` [L] there.
 /// - `take O`: walks towards O and takes it once within `reach` (`took` [O]); nothing when the robot or a
-///   human holds O, at the start or on the way.
+///   human holds O, at the start or on the way. With perspective taking (below) the human walks towards where it
+///   believes O is (re-read every step), and the take is dropped (`blocked` [O]) when it does not know where O
+///   is, at the start or on the way (having come where O was and not found it there); it still takes O once O
+///   is truly within reach.
 /// - `give O`: offers a held O (nothing when it does not hold O); a robot `receive` completes it (`gave` [O]).
 /// - `receive O`: stands ready for O; a robot `give` of O completes it (`received` [O]), the human holds O.
 /// - `place O L`: walks to L holding O (nothing when it does not hold O), `arrived` [L], puts O there (`placed`
@@ -55,6 +59,31 @@
 ///   the human needs no item to glue but must hold the bracket B to attach it. `blocked` at the start, and at the
 ///   end instead of `worked`, when the slot does not allow the work or the human does not hold B.
 /// When no walk leads to the goal the action is dropped (`blocked`, with the action's arguments).
+///
+/// Perspective taking (World::perspective_taking: the world file has `[beliefs]` or `[[belief]]`). Each human
+/// believes, of each object, either where it lies, or who holds it (the robot, a human or itself; the object is
+/// then where that agent is), or nothing (it does not know where the object is). The beliefs start as the truth,
+/// replaced by World::beliefs, then perceived; perception runs at construction and at the end of every step, for
+/// each human in the workspace, humans then objects in world order. A human perceives an object it holds, and an
+/// object it can see (can_see(): within World::view_range of it, 0 meaning any distance, and the straight segment
+/// between them crossing no obstacle's interior, the boxes as the file gives them; touching a side or a corner
+/// does not block); an object held by an agent is where the agent is, one held by a human who has left is out of
+/// the workspace and nobody perceives it. Perceiving sets the belief to the truth. A human who does not perceive
+/// an object it believes lies at a point it can see finds it is not there: the belief becomes unknown (a belief
+/// that an agent holds the object changes only when the object is perceived). The robot changes beliefs by
+/// inform() and point(). Beliefs stop changing when their human leaves. Without perspective taking the humans
+/// are omniscient: no beliefs, no belief events, no belief facts; inform() and point() complete as they would
+/// but change nothing.
+///
+/// A belief's symbolic value W is the first location (file order) within at_tolerance of the believed position
+/// of an object believed lying, the holder's name for one believed held, `elsewhere` for a position at no
+/// location, or `unknown`. A belief diverges from the truth when it is unknown while the object is in the
+/// workspace, when it names another holder than the true one (nobody included), or when both say the object lies
+/// and the positions are farther apart than at_tolerance. step() reports the changes of the beliefs of the
+/// humans in the workspace, against the state the previous step (or the construction) left: `believes` [O, W]
+/// when W changes, then `diverges` [O] or `agrees` [O] when the belief starts or stops diverging, humans then
+/// objects in world order, at the end of the step (after the robot's actions, so an inform or a point that
+/// completes in a step is reported in it, one that completes at once in the next).
 
 #include <cstdint>
 #include <memory>
@@ -95,6 +124,9 @@ struct WorkDurations {
   double clean = 3;
   double glue = 3;
   double attach = 4;
+  /// How long the robot's inform() and point() take, in seconds (>= 0).
+  double inform = 2;
+  double point = 1;
 };
 
 /// The works on a slot, in the order a slot needs them.
@@ -104,6 +136,26 @@ enum class WorkKind { Clean, Glue, Attach };
 std::string_view to_string(WorkKind kind);
 
 enum class ActionStatus { Running, Done, Failed };
+
+/// What a human believes of an object (Simulation::belief()).
+struct ObjectBelief {
+  /// The human knows where the object is; false: it does not (position and holder are then meaningless).
+  bool known = false;
+  /// Where it believes the object is: where it lies, or where the believed holder is now.
+  Point position;
+  /// The agent it believes holds the object (the robot's or a human's name); empty: the object lies.
+  std::string holder;
+  /// The symbolic value W: a location's name, the holder's name, `elsewhere` or `unknown` (the class comment).
+  std::string value;
+  friend bool operator==(const ObjectBelief&, const ObjectBelief&) = default;
+};
+
+/// A human whose belief about an object differs from the truth.
+struct Divergence {
+  std::string human;
+  std::string object;
+  friend bool operator==(const Divergence&, const Divergence&) = default;
+};
 
 using ActionId = std::uint64_t;
 
@@ -116,7 +168,8 @@ struct HumanEvent {
   /// The script action started (`idle`, `move`, `take`, `give`, `receive`, `place`, `leave`, `clean`, `glue`,
   /// `attach`, with the entry's arguments), or what came of it: `arrived` [L], `took` [O], `placed` [O, L], `gave`
   /// [O] (to the robot), `received` [O] (from the robot), `left`, `worked` (the work's arguments: [S] or [B, S]),
-  /// `blocked` (the action's arguments).
+  /// `blocked` (the action's arguments). With perspective taking, what the human came to believe (the class
+  /// comment): `believes` [O, W], `diverges` [O], `agrees` [O].
   std::string what;
   std::vector<std::string> arguments;
 };
@@ -127,7 +180,9 @@ class Simulation {
   /// RRTConnect call (motion.hpp). Throws std::invalid_argument for a script that the reader would refuse
   /// (unknown names, wrong arguments, malformed conditions) or that is not sorted by time.
   Simulation(World world, std::uint64_t seed, AssessmentSettings settings = {}, unsigned motion_iterations = 20000);
-  /// The same with the durations of the work on slots; throws std::invalid_argument for a negative duration.
+  /// The same with the durations of the work on slots and of inform and point; throws std::invalid_argument for a
+  /// negative duration. Both throw std::invalid_argument for initial beliefs (World::beliefs) about an unknown
+  /// human or object, or two of one human about one object.
   Simulation(World world, std::uint64_t seed, AssessmentSettings settings, WorkDurations durations,
              unsigned motion_iterations = 20000);
 
@@ -138,8 +193,9 @@ class Simulation {
   double time() const;
   /// Advances the clock by dt > 0 (std::invalid_argument otherwise), in this order: the humans start the script
   /// entries that fall due by the new time and whose conditions hold (see the class comment), the robot moves along its
-  /// path at its speed, the humans walk and act (and work), pending hand-overs and the robot's work complete (in the
-  /// order of their ids). Returns what the humans did, in that order.
+  /// path at its speed, the humans walk and act (and work), pending hand-overs, the robot's work and its
+  /// communication complete (in the order of their ids), the humans perceive. Returns what the humans did and
+  /// came to believe, in that order.
   std::vector<HumanEvent> step(double dt);
 
   /// Starts driving to `target`; a move in progress is cancelled (Failed, "cancelled"). Done at once when the
@@ -163,6 +219,15 @@ class Simulation {
   /// then Done with its effect, or Failed when the checks no longer hold then (see the class comment). A work in
   /// progress is cancelled first.
   ActionId work(WorkKind kind, const std::string& slot, const std::optional<std::string>& item);
+  /// Tells `human` where `object` is: Running for WorkDurations::inform seconds (Done at once for 0), then Done and
+  /// the human's belief about the object is the truth at that moment; Failed at once, or at the end, when the
+  /// human has left ("human1 has left"). Neither moves the robot nor cancels a move or a work; an inform or point
+  /// in progress is cancelled first. Throws std::out_of_range for an unknown human or object.
+  ActionId inform(const std::string& human, const std::string& object);
+  /// Points at `object` for `human`: Running for WorkDurations::point seconds, then Done and the human's belief
+  /// about the object is the truth when the human can see the robot's position then (can_see()); else Failed
+  /// ("human1 cannot see robot1"). Failed at once when the human has left. Cancels like inform(), throws like it.
+  ActionId point(const std::string& human, const std::string& object);
   /// Stops an action in progress: it becomes Failed, "cancelled" (a move stops where the robot is); no effect
   /// on a finished one. Unknown names in an action make it Failed with the reason; an unknown ActionId throws
   /// std::out_of_range here and in status() and failure().
@@ -184,6 +249,10 @@ class Simulation {
   /// `at` is within at_tolerance, `near` the robot's centre within near_distance; distances are straight-line
   /// metres between centres. A human who has left, and an object it holds, cannot be seen: their truths are 0
   /// (but `O.H`: the object left with H) and their `dist` facts are left out. The same state gives the same facts.
+  /// With perspective taking (the class comment), each human H in the workspace has after its `H.at(L)` facts, for
+  /// each object O: `H.knows(O.at(L))` (1) when H believes O lies at location L (the belief's value W is L; no
+  /// fact otherwise), then `H.diverges(O)` (1 when H's belief diverges from the truth, else 0). The argument of
+  /// `knows` is the one string `O.at(L)`.
   std::vector<Fact> assess() const;
 
   Point robot_position() const;
@@ -199,6 +268,20 @@ class Simulation {
   /// Where a human is (where it was when it left, once it has left).
   Point human_position(const std::string& human) const;
   const World& world() const;
+
+  /// True when the world has perspective taking (World::perspective_taking).
+  bool perspective_taking() const;
+  /// What `human` believes of `object` now; nullopt without perspective taking. Throws std::out_of_range for an
+  /// unknown name.
+  std::optional<ObjectBelief> belief(const std::string& human, const std::string& object) const;
+  /// True when `human` is in the workspace and sees p: within World::view_range (0: any distance) and no
+  /// obstacle's interior on the segment between them. Geometry only: it holds with or without perspective taking.
+  /// Throws std::out_of_range for an unknown human.
+  bool can_see(const std::string& human, Point p) const;
+  /// The beliefs of the humans in the workspace that diverge from the truth now, humans then objects in world
+  /// order (after construction: the initial divergences, which step() does not report); empty without perspective
+  /// taking.
+  std::vector<Divergence> divergences() const;
 
  private:
   struct State;

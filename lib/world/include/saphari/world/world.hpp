@@ -61,6 +61,14 @@
 ///     arguments = ["table"]       # strings, as the action needs (below); optional when it needs none
 ///     when = ["human1.near"]      # optional: facts that must hold for the entry to start (below)
 ///
+///     [beliefs]                   # optional: the humans have beliefs (perspective taking, below)
+///     view_range = 5.0            # m, >= 0; optional, default 0: a human sees at any distance
+///
+///     [[belief]]                  # any number: a human's belief about an object at the start, where it differs
+///     human = "human"             # optional when there is exactly one human
+///     object = "glue-bottle"      # one belief per human and object
+///     location = "table"          # exactly one of: location = NAME | x = .., y = .. | unknown = true
+///
 ///     [[observation]]             # dialogue observations, in any order (kept sorted by time, stably)
 ///     time = 1.0                  # s, >= 0
 ///     channel = "speech"          # what perceived it: "speech", "point", "reply", ...
@@ -80,15 +88,25 @@
 /// The script's reactions. Each string of `when` is a fact as Simulation::assess() gives it, spelled as lib/wm
 /// names it: `subject.property`, `subject.property(arg1,arg2)`, or `property(arg1,arg2)` for an empty subject
 /// ("glue-bottle.human1", "slot1.pasted", "robot1.at(work1)", "dist(robot1,human1)"), optionally negated by a
-/// leading `-` ("-robot1.moving"). A name is a non-empty run of characters other than `.`, `(`, `)`, `,` and white
-/// space; there is no white space anywhere. Every name must be an object, location, slot, human, the robot or a word
-/// of assess() (`at`, `moving`, `present`, `near`, `dist`, `hand`, `cleaned`, `pasted`, `installed`); a malformed
+/// leading `-` ("-robot1.moving"). An argument is a name or, one level deep, a fact spelled the same way without
+/// negation whose own arguments are names ("human1.knows(glue-bottle.at(table))"). A name is a non-empty run of
+/// characters other than `.`, `(`, `)`, `,` and white space; there is no white space anywhere. Every name, those of
+/// an argument's fact too, must be an object, location, slot, human, the robot or a word of assess() (`at`,
+/// `moving`, `present`, `near`, `dist`, `hand`, `cleaned`, `pasted`, `installed`, `knows`, `diverges`); a malformed
 /// string or an unknown name is reported at the string. An entry starts at the first step at which its time has
 /// come and every condition holds in the facts (a fact holds when its value is not 0; a fact that assess() does
 /// not give is false, its negation true). The entries of one human keep their order: a later entry of that human
 /// never starts before an earlier one has started, so an entry waiting for its conditions holds back that human's
 /// later entries (which then start, in order, in the step it starts, when their time has come: an entry without
 /// `when` still replaces what the human does). The humans do not wait for each other.
+///
+/// Perspective taking. A world with a `[beliefs]` table or at least one `[[belief]]` table gives each human a
+/// belief about each object (where it lies, or who holds it, or that the human does not know): it starts as the
+/// truth, a `[[belief]]` entry replaces it (the object lies at the location or the point, or `unknown = true`: the
+/// human does not know where it is), and then what the human perceives applies (simulation.hpp: line of sight
+/// among the obstacles within `view_range`, and what the robot tells or shows). A world with neither has
+/// omniscient humans, as if the feature did not exist. A belief's point must be free as every other position,
+/// and `unknown` can only be true.
 ///
 /// Every position given by the file (locations, fixed objects, slots, the robot, the humans) must lie in the map
 /// and outside every obstacle; a location named by an object or a slot must exist. A slot at a random location
@@ -222,16 +240,18 @@ struct Condition {
   friend bool operator==(const Condition&, const Condition&) = default;
 };
 
-/// Reads a condition spelled `[-][subject.]property[(arg1,arg2,...)]` (see the file's schema above). Throws
+/// Reads a condition spelled `[-][subject.]property[(arg1,arg2,...)]` (see the file's schema above); an argument
+/// that is a fact (`glue-bottle.at(table)`) is kept as one string, spelled as written. Throws
 /// std::invalid_argument for bad syntax, its message "malformed condition 'TEXT': REASON".
 Condition parse_condition(std::string_view text);
 
 /// The condition spelled as parse_condition() reads it.
 std::string to_string(const Condition& condition);
 
-/// The first name of `condition` (subject, property, then arguments) that is neither an object, location, slot or
-/// human of `world`, nor its robot, nor a word of assess() (`at`, `moving`, `present`, `near`, `dist`, `hand`,
-/// `cleaned`, `pasted`, `installed`); nullopt when every name is known.
+/// The first name of `condition` (subject, property, then arguments, an argument's fact read the same way) that is
+/// neither an object, location, slot or human of `world`, nor its robot, nor a word of assess() (`at`, `moving`,
+/// `present`, `near`, `dist`, `hand`, `cleaned`, `pasted`, `installed`, `knows`, `diverges`); nullopt when every
+/// name is known.
 std::optional<std::string> unknown_name(const World& world, const Condition& condition);
 
 /// An interpreted dialogue observation (a speech intent, a gesture, a reply) with the recogniser's confidence.
@@ -242,6 +262,20 @@ struct Observation {
   std::string value;              ///< what it perceived: "bring-glue", "bracket1", "yes", ...
   double confidence = 1.0;        ///< in [0, 1]
   core::SourceLocation location;  ///< the [[observation]] table's header in the world file, for diagnostics
+};
+
+/// A human's belief about one object at the start of the run, where it differs from the truth (a `[[belief]]`
+/// table); perception may replace it at once (simulation.hpp).
+struct Belief {
+  std::string human;
+  std::string object;
+  /// Where the human believes the object lies (nobody holding it); none: it does not know where the object is.
+  std::optional<Point> position;
+  /// The location the belief names (`location = NAME`), if any: a random location gives the position once
+  /// place_randomly() has run.
+  std::optional<std::string> location;
+  /// Where the belief's table starts in the file (for diagnostics about it).
+  core::SourceLocation source;
 };
 
 struct World {
@@ -256,6 +290,11 @@ struct World {
   std::vector<Human> humans;
   std::vector<ScriptEntry> script;        ///< sorted by time, stably
   std::vector<Observation> observations;  ///< sorted by time, stably
+  /// The humans have beliefs (a `[beliefs]` or `[[belief]]` table); false: they know the truth.
+  bool perspective_taking = false;
+  /// How far a human sees, in metres; 0: at any distance (line of sight still applies).
+  double view_range = 0.0;
+  std::vector<Belief> beliefs;  ///< in file order, at most one per human and object
 
   const Location* find_location(std::string_view name) const;
   const Object* find_object(std::string_view name) const;
