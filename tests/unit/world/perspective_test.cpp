@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "saphari/world/geometry.hpp"
 #include "saphari/world/simulation.hpp"
 #include "saphari/world/world.hpp"
 #include "test_paths.hpp"
@@ -158,6 +159,27 @@ TEST(PerspectiveTaking, InitialBeliefsApplyUnlessTheHumanSeesOtherwise) {
 
   Simulation elsewhere(beliefs_world("\n[[belief]]\nobject = \"glue-bottle\"\nx = 8\ny = 7\n"), 1);
   EXPECT_EQ(*elsewhere.belief("human1", "glue-bottle"), (ObjectBelief{true, {8, 7}, "", "elsewhere"}));
+}
+
+TEST(PerspectiveTaking, ABeliefAtARandomLocationLiesWhereTheLocationIsPlaced) {
+  World world = beliefs_world(
+      "\n[[location]]\nname = \"spot\"\nrandom = true\n"
+      "\n[[belief]]\nobject = \"glue-bottle\"\nlocation = \"spot\"\n");
+  place_randomly(world, 3);
+  ASSERT_EQ(world.beliefs.size(), 1u);
+  EXPECT_EQ(world.beliefs[0].position, world.find_location("spot")->position);
+}
+
+TEST(PerspectiveTaking, RefusesInitialBeliefsAboutUnknownNamesOrTwoOfAHumanAboutAnObject) {
+  auto with_belief = [](const std::string& human, const std::string& object, int times) {
+    World world = beliefs_world();
+    for (int i = 0; i < times; ++i) world.beliefs.push_back({human, object, std::nullopt, std::nullopt, {}});
+    return world;
+  };
+  EXPECT_THROW(Simulation(with_belief("human2", "glue-bottle", 1), 1), std::invalid_argument);
+  EXPECT_THROW(Simulation(with_belief("human1", "blue-cube", 1), 1), std::invalid_argument);
+  EXPECT_THROW(Simulation(with_belief("human1", "glue-bottle", 2), 1), std::invalid_argument);
+  EXPECT_NO_THROW(Simulation(with_belief("human1", "glue-bottle", 1), 1));
 }
 
 TEST(PerspectiveTaking, AHumanWhoSeesWhereItBelievesAnObjectLiesAndNotTheObjectNoLongerKnowsWhereItIs) {

@@ -1,7 +1,7 @@
 #pragma once
 /// The scripted 2D world of wm-run: a rectangular map with rectangular obstacles, named locations, coloured objects,
-/// slots to work on (clean, glue, attach a bracket), one robot and the humans, the humans' timed script and the
-/// dialogue observations.
+/// slots to work on (clean, glue, attach a bracket), one robot and the humans, the humans' timed script, the
+/// dialogue observations and, with perspective taking, the humans' initial beliefs about where the objects are.
 ///
 /// A World is read from a `*.world.toml` file; positions drawn at random (`random = true`, for locations and
 /// objects) are filled in later from a seed by place_randomly() (geometry.hpp), which also moves an object that
