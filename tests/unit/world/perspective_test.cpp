@@ -286,6 +286,29 @@ TEST(PerspectiveTaking, AHumanWhoSeesTheRobotPickTheGlueBelievesTheRobotHoldsIt)
   EXPECT_TRUE(sim.divergences().empty());
 }
 
+TEST(PerspectiveTaking, AnObjectThatLeftWithAHumanIsBelievedWithItAndNoLongerPerceived) {
+  Simulation sim(beliefs_world("\n[[human]]\nname = \"human2\"\nx = 2.5\ny = 1.5\n"
+                               "\n[[script]]\ntime = 0.1\nhuman = \"human2\"\naction = \"take\"\narguments = "
+                               "[\"red-cube\"]\n"
+                               "\n[[script]]\ntime = 0.5\nhuman = \"human2\"\naction = \"leave\"\n"),
+                 1);
+  std::vector<HumanEvent> events;
+  for (int i = 0; i < 10; ++i) collect(events, sim.step(tick));
+  std::vector<std::pair<std::string, Happening>> who_did;
+  for (const HumanEvent& event : events) who_did.push_back({event.human, {event.what, event.arguments}});
+  EXPECT_EQ(who_did, (std::vector<std::pair<std::string, Happening>>{
+                         {"human2", {"take", {"red-cube"}}},
+                         {"human2", {"took", {"red-cube"}}},
+                         {"human1", {"believes", {"red-cube", "human2"}}},
+                         {"human2", {"believes", {"red-cube", "human2"}}},
+                         {"human2", {"leave", {}}},
+                         {"human2", {"left", {}}},
+                     }));
+  EXPECT_EQ(sim.belief("human1", "red-cube")->holder, "human2");
+  EXPECT_FALSE(sim.can_see("human2", {2.5, 1})) << "who has left sees nothing";
+  EXPECT_TRUE(sim.divergences().empty()) << "it is believed where it is, out of the workspace";
+}
+
 TEST(PerspectiveTaking, TheTakeOfAnObjectWhoseWhereaboutsTheHumanDoesNotKnowIsBlockedAtOnce) {
   Simulation sim(beliefs_world("\n[[belief]]\nobject = \"glue-bottle\"\nunknown = true\n"
                                "\n[[script]]\ntime = 0.5\naction = \"take\"\narguments = [\"glue-bottle\"]\n"),
