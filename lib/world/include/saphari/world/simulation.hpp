@@ -45,9 +45,10 @@
 /// - `move L`: walks to location L; `arrived` [L] there.
 /// - `take O`: walks towards O and takes it once within `reach` (`took` [O]); nothing when the robot or a
 ///   human holds O, at the start or on the way. With perspective taking (below) the human walks towards where it
-///   believes O is (re-read every step), and the take is dropped (`blocked` [O]) when it does not know where O
-///   is, at the start or on the way (having come where O was and not found it there); it still takes O once O
-///   is truly within reach.
+///   believes O is (re-read every step; towards the agent it believes holds O, whom it follows until it perceives
+///   O elsewhere), and the take is dropped (`blocked` [O]) when it does not know where O is, at the start or on
+///   the way (having come in sight of where O was and not found it there); it takes O once O is truly within
+///   reach, and does nothing when O is truly held, as without beliefs.
 /// - `give O`: offers a held O (nothing when it does not hold O); a robot `receive` completes it (`gave` [O]).
 /// - `receive O`: stands ready for O; a robot `give` of O completes it (`received` [O]), the human holds O.
 /// - `place O L`: walks to L holding O (nothing when it does not hold O), `arrived` [L], puts O there (`placed`
