@@ -442,14 +442,13 @@ class BeliefCompiler {
     Node after(FactId f) {
       auto [found, is_new] = cache_.try_emplace(f);
       if (!is_new) return found->second;
-      Node value;
-      std::vector<Node> adds, dels;
+      if (std::binary_search(action_.add.begin(), action_.add.end(), f)) return found->second = Node::constant(true);
+      std::vector<Node> adds, dels;  // formula nodes built only for a fact the action may change conditionally
       for (const ConditionalEffect& effect : action_.conditional) {
         if (effect.fact == f) (effect.add ? adds : dels).push_back(formulas_.of_condition(effect.condition));
       }
-      if (std::binary_search(action_.add.begin(), action_.add.end(), f)) {
-        value = Node::constant(true);
-      } else if (std::binary_search(action_.del.begin(), action_.del.end(), f)) {
+      Node value;
+      if (std::binary_search(action_.del.begin(), action_.del.end(), f)) {
         value = formulas_.disjunction(adds);
       } else if (adds.empty() && dels.empty()) {
         value = formulas_.fact(f);
@@ -458,8 +457,7 @@ class BeliefCompiler {
             {formulas_.disjunction(adds),
              formulas_.conjunction({formulas_.fact(f), formulas_.negate(formulas_.disjunction(dels))})});
       }
-      cache_[f] = value;
-      return value;
+      return found->second = value;
     }
 
    private:
