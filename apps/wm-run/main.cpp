@@ -44,6 +44,9 @@ int main(int argc, char** argv) {
   std::string events = "all";
   app.add_option("--events", events, "all events, or decisions only (no activation, contention, wmv)")
       ->check(CLI::IsMember({"all", "decisions"}));
+  bool no_beliefs = false;
+  app.add_flag("--no-beliefs", no_beliefs,
+               "no perspective taking: the humans' beliefs stay out of the WM and replans (--set beliefs=0)");
   app.add_flag("--metrics", options.metrics, "print the decision metrics table (stderr when the trace is stdout)");
   app.add_flag("--list-behaviours", options.list_behaviours, "print the behaviours and exit");
   bool quiet = false;
@@ -65,6 +68,7 @@ int main(int argc, char** argv) {
       options.trial_count = b - a;
     }
     for (const std::string& s : settings) options.settings.push_back(wm::parse_setting(s));
+    if (no_beliefs) options.settings.emplace_back("beliefs", 0.0);
   } catch (const std::invalid_argument& error) {
     return bad_usage(error.what());
   }

@@ -103,6 +103,8 @@ primitive(look(_,_)).
 primitive(clean(_,_,_)).
 primitive(glue(_,_,_,_)).
 primitive(attach(_,_,_,_)).
+primitive(inform(_,_,_)).
+primitive(point(_,_,_,_)).
 
 % What each action achieves, which is how the supervisor observes another agent's action.
 goal(move(A,_From,L),[A.at(L)]).
@@ -116,6 +118,11 @@ goal(clean(_A,S,_L),[S.cleaned]).
 goal(glue(_A,S,_G,_L),[S.pasted]).
 goal(attach(_A,B,S,_L),[S.installed, B.installed]).
 goal(bring(Obj,To),[Obj.To]).
+% Communication, which planning with beliefs inserts: done when the human's belief of the object is the truth
+% (with perspective taking situation assessment writes H.diverges(O); without it the robot assumes the human
+% knows, and the goal holds at once).
+goal(inform(_R,H,O),[-H.diverges(O)]).
+goal(point(_R,H,O,_L),[-H.diverges(O)]).
 
 % The planner's state, for plan-level repair: when wm-run replans it tells the LTM every true working-memory
 % variable (wmv/1), the problem's objects with their types (object/2) and its initial atoms (init/1), and asks
@@ -130,3 +137,16 @@ holds(searched(L)) :- object(L,location), wmv(L.searched).
 holds(cleaned(S)) :- object(S,slot), wmv(S.cleaned).
 holds(glued(S)) :- object(S,slot), wmv(S.pasted).
 holds(installed(B,S)) :- object(B,bracket), object(S,slot), init(at(S,L)), wmv(B.installed), wmv(L.B).
+
+% The humans' beliefs, for plan-level repair with perspective taking (believes/2 gives the problem's :beliefs):
+% situation assessment writes H.knows(I.at(L)) when human H believes item I lies at L and H.diverges(I) when
+% that belief is not the truth. A human who believes the item lies elsewhere does not believe it is where it
+% is; one who believes nothing of where it lies does not know.
+believes(H,at(I,L)) :-
+    object(H,human), object(I,item), wmv(H.diverges(I)), object(L,location), wmv(H.knows(I.at(L))).
+believes(H,not(at(I,L))) :-
+    object(H,human), object(I,item), wmv(H.diverges(I)), holds(at(I,L)),
+    object(L2,location), wmv(H.knows(I.at(L2))).
+believes(H,unknown(at(I,L))) :-
+    object(H,human), object(I,item), wmv(H.diverges(I)), holds(at(I,L)),
+    \+ (object(L2,location), wmv(H.knows(I.at(L2)))).

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <map>
 #include <queue>
+#include <set>
 
 #include "arguments.hpp"
 #include "candidate_heap.hpp"
@@ -28,13 +29,44 @@ using behaviour::BehaviourKind;
 using behaviour::BehaviourSpec;
 using behaviour::find_behaviour;
 
+namespace {
+
+ltm::Term fact_term(const std::string& subject, const std::string& property, std::vector<ltm::Term> arguments) {
+  ltm::Term predicate = ltm::Term::compound(property, std::move(arguments));
+  if (subject.empty()) return predicate;
+  return ltm::Term::compound(".", {ltm::Term::atom(subject), std::move(predicate)});
+}
+
+// An argument of a fact is a name, or a fact about names (`glue-bottle.at(table)`, the argument of
+// `human1.knows`): the world's names hold none of '.', '(', ')' and ','.
+ltm::Term argument_term(const std::string& text) {
+  const std::size_t open = text.find('(');
+  const std::size_t dot = text.find('.');
+  if (open == std::string::npos && dot == std::string::npos) return ltm::Term::atom(text);
+  const std::string head = text.substr(0, open);
+  const std::size_t split = head.find('.');
+  std::string subject = split == std::string::npos ? "" : head.substr(0, split);
+  std::string property = split == std::string::npos ? head : head.substr(split + 1);
+  std::vector<ltm::Term> arguments;
+  if (open != std::string::npos && text.back() == ')') {
+    const std::string inside = text.substr(open + 1, text.size() - open - 2);
+    for (std::size_t from = 0; from <= inside.size();) {
+      std::size_t comma = inside.find(',', from);
+      if (comma == std::string::npos) comma = inside.size();
+      arguments.push_back(ltm::Term::atom(inside.substr(from, comma - from)));
+      from = comma + 1;
+    }
+  }
+  return fact_term(subject, property, std::move(arguments));
+}
+
+}  // namespace
+
 std::string variable_name(const std::string& subject, const std::string& property,
                           const std::vector<std::string>& arguments) {
   std::vector<ltm::Term> args;
-  for (const std::string& a : arguments) args.push_back(ltm::Term::atom(a));
-  ltm::Term predicate = ltm::Term::compound(property, std::move(args));
-  if (subject.empty()) return predicate.to_text();
-  return ltm::Term::compound(".", {ltm::Term::atom(subject), std::move(predicate)}).to_text();
+  for (const std::string& a : arguments) args.push_back(argument_term(a));
+  return fact_term(subject, property, std::move(args)).to_text();
 }
 
 namespace {
@@ -108,6 +140,7 @@ struct PlanStep {
   std::uint32_t node = none;
   bool done = false;
   bool robot = true;                // in the robot's stream (a plan without streams is all the robot's)
+  bool others_move = false;         // another agent's walk to a location (see its_turn)
   std::vector<std::size_t> before;  // the step just before it in each of its agents' streams
 };
 
@@ -142,7 +175,8 @@ class Executive {
         world_(placed_world(scenario.world, spec.seed)),
         sim_(world_, spec.seed,
              {parameters.at_tolerance, parameters.near_distance, parameters.reach, parameters.sensing_range},
-             {parameters.clean_time, parameters.glue_time, parameters.attach_time},
+             {parameters.clean_time, parameters.glue_time, parameters.attach_time, parameters.inform_time,
+              parameters.point_time},
              static_cast<unsigned>(parameters.motion_iterations)),
         oracle_(world_, parameters.at_tolerance),
         wander_(core::RandomStreams(spec.seed).stream("wm.wander")) {}
@@ -241,6 +275,8 @@ class Executive {
     for (std::size_t i = 0; i < facts.size(); ++i) {
       auto& [cached, id] = fact_ids_[i];
       const world::Fact& f = facts[i];
+      // Without perspective taking the executive assumes the humans know what it knows.
+      if (p_.beliefs == 0 && (f.property == "knows" || f.property == "diverges")) continue;
       if (cached.property != f.property || cached.subject != f.subject || cached.arguments != f.arguments) {
         cached = f;
         id = wmv_.intern(variable_name(f.subject, f.property, f.arguments));
@@ -304,7 +340,9 @@ class Executive {
     for (const plan::Action& a : plan.actions) {
       state.step_of_action[a.id] = state.steps.size();
       bool robot = a.actors.empty() || std::find(a.actors.begin(), a.actors.end(), world_.robot.name) != a.actors.end();
-      state.steps.push_back({&a, none, false, robot, {}});
+      const BehaviourSpec* spec = find_behaviour(a.name, a.arguments.size());
+      const bool others_move = !robot && spec != nullptr && spec->kind == BehaviourKind::Go;
+      state.steps.push_back({&a, none, false, robot, others_move, {}});
     }
     for (const plan::Decomposition& d : plan.decompositions) state.decomposition_of[d.id] = &d;
     if (plan.streams.empty()) {
@@ -327,6 +365,15 @@ class Executive {
                             fmt::format("plan {} ({} steps)", plans_[p].input->name, plans_[p].steps.size())});
     for (plan::StepId id : plan.root) {
       plan_roots_[p].push_back(allocate_plan_task(root_, id, static_cast<int>(p), 1, Releaser()));
+    }
+    // The actions no task refines into are the communication that planning with beliefs inserts (HATP's inform
+    // and point): plan steps of their own under the root, ordered by their agents' streams like the others.
+    std::set<plan::StepId> refined(plan.root.begin(), plan.root.end());
+    for (const plan::Decomposition& d : plan.decompositions) refined.insert(d.subtasks.begin(), d.subtasks.end());
+    for (const plan::Action& a : plan.actions) {
+      if (refined.count(a.id) == 0) {
+        plan_roots_[p].push_back(allocate_plan_task(root_, a.id, static_cast<int>(p), 1, Releaser()));
+      }
     }
   }
 
@@ -448,27 +495,75 @@ class Executive {
       if (!changed[a.predicate]) state.push_back(a);
     }
     for (const ltm::Term& h : held) {
-      const ltm::Term& atom = h.args[0];
-      std::optional<htn::PredicateId> predicate = domain.find_predicate(atom.name);
-      htn::GroundAtom ground;
-      bool ok = predicate.has_value() && (atom.kind == ltm::Term::Kind::Atom || atom.kind == ltm::Term::Kind::Compound);
-      if (ok) {
-        ground.predicate = *predicate;
-        for (const ltm::Term& arg : atom.args) {
-          std::optional<htn::ObjectId> o = problem.find_object(atom_text(arg));
-          if (!o) ok = false;
-          if (o) ground.arguments.push_back(*o);
-        }
-        ok = ok && ground.arguments.size() == domain.predicates[*predicate].parameter_types.size();
-      }
-      if (!ok) {
-        throw core::InputError(
-            {}, fmt::format("holds/1 of the LTM gave {}, which is no atom of domain {} and problem {}", atom.to_text(),
-                            domain.name, problem.name));
-      }
+      htn::GroundAtom ground = ground_atom(h.args[0], "holds/1");
       if (std::find(state.begin(), state.end(), ground) == state.end()) state.push_back(ground);
     }
     return state;
+  }
+
+  // A term of the LTM as an atom of the domain and problem; `source` names the LTM predicate that gave it.
+  htn::GroundAtom ground_atom(const ltm::Term& atom, std::string_view source) const {
+    const htn::Domain& domain = *scenario_.domain;
+    const htn::Problem& problem = *scenario_.problem;
+    std::optional<htn::PredicateId> predicate = domain.find_predicate(atom.name);
+    htn::GroundAtom ground;
+    bool ok = predicate.has_value() && (atom.kind == ltm::Term::Kind::Atom || atom.kind == ltm::Term::Kind::Compound);
+    if (ok) {
+      ground.predicate = *predicate;
+      for (const ltm::Term& arg : atom.args) {
+        std::optional<htn::ObjectId> o = problem.find_object(atom_text(arg));
+        if (!o) ok = false;
+        if (o) ground.arguments.push_back(*o);
+      }
+      ok = ok && ground.arguments.size() == domain.predicates[*predicate].parameter_types.size();
+    }
+    if (!ok) {
+      throw core::InputError({}, fmt::format("{} of the LTM gave {}, which is no atom of domain {} and problem {}",
+                                             source, atom.to_text(), domain.name, problem.name));
+    }
+    return ground;
+  }
+
+  // The humans' beliefs now, as the problem's belief states: the LTM's believes(Agent, Literal) over what
+  // current_state() told it, a literal being an atom, not(Atom) or unknown(Atom). An LTM without believes/2
+  // says nothing of beliefs: the replan then takes every agent to know the truth.
+  std::vector<htn::BeliefState> current_beliefs() {
+    const htn::Problem& problem = *scenario_.problem;
+    Clock::time_point started = Clock::now();
+    ltm::Term defined = ltm::Term::compound(
+        "current_predicate", {ltm::Term::compound("/", {ltm::Term::atom("believes"), ltm::Term::integer_term(2)})});
+    std::vector<ltm::Term> said;
+    if (!scenario_.ltm->find_all(defined).empty()) {
+      said = scenario_.ltm->find_all(
+          ltm::Term::compound("believes", {ltm::Term::variable("A"), ltm::Term::variable("L")}));
+    }
+    result_.prolog_seconds += seconds_since(started);
+    std::vector<htn::BeliefState> beliefs;
+    for (const ltm::Term& b : said) {
+      const std::string agent = atom_text(b.args[0]);
+      std::optional<htn::ObjectId> who = problem.find_object(agent);
+      const htn::Domain& domain = *scenario_.domain;
+      if (!who || !domain.agent_type || !htn::has_type(domain, problem, *who, *domain.agent_type)) {
+        throw core::InputError({}, fmt::format("believes/2 of the LTM gave {}, whose first argument is no agent of "
+                                               "problem {}",
+                                               b.to_text(), problem.name));
+      }
+      const ltm::Term& literal = b.args[1];
+      htn::BeliefLiteral l;
+      const bool wrapped = literal.kind == ltm::Term::Kind::Compound && literal.args.size() == 1 &&
+                           (literal.name == "not" || literal.name == "unknown");
+      l.value = !wrapped                ? htn::BeliefLiteral::Value::True
+                : literal.name == "not" ? htn::BeliefLiteral::Value::False
+                                        : htn::BeliefLiteral::Value::Unknown;
+      l.atom = ground_atom(wrapped ? literal.args[0] : literal, "believes/2");
+      auto state = std::find_if(beliefs.begin(), beliefs.end(), [&](const auto& s) { return s.agent == *who; });
+      if (state == beliefs.end()) state = beliefs.insert(beliefs.end(), htn::BeliefState{*who, {}, {}});
+      // The first literal about an atom wins: a rule set that says two things of one fact says the first.
+      bool said_already = std::any_of(state->literals.begin(), state->literals.end(),
+                                      [&](const htn::BeliefLiteral& k) { return k.atom == l.atom; });
+      if (!said_already) state->literals.push_back(std::move(l));
+    }
+    return beliefs;
   }
 
   // Replaces the plans by a new one from the current state. Returns false when the trial ends instead: no
@@ -490,7 +585,9 @@ class Executive {
     ++replans_;
     htn::Problem problem = *scenario_.problem;
     problem.init = current_state();
+    problem.beliefs = p_.beliefs != 0 ? current_beliefs() : std::vector<htn::BeliefState>{};
     hatp::PlannerOptions options;
+    options.beliefs = p_.beliefs != 0;
     options.max_nodes = static_cast<std::uint64_t>(p_.replan_nodes);
     options.timeout_seconds = p_.replan_timeout;
     options.seed = spec_.seed;
@@ -645,6 +742,7 @@ class Executive {
       if (nodes_[n].step < 0 && !nodes_[n].armed && nodes_[n].releaser.holds(wmv_)) nodes_[n].armed = true;
       if ((nodes_[n].step >= 0 || nodes_[n].armed) && its_turn(nodes_[n]) && nodes_[n].goal->holds(wmv_)) {
         last_progress_ = now_;
+        if (nodes_[n].step >= 0) implied_moves(n);
         emit(trace::Supervision{now_, "observed",
                                 fmt::format("{} node {}{}", nodes_[n].text, nodes_[n].id,
                                             nodes_[n].step >= 0 ? " " + plan_step_of(n) : "")});
@@ -671,7 +769,10 @@ class Executive {
   void expand(std::uint32_t n) {
     Node& node = nodes_[n];
     node.expanded = true;
-    if (node.goal && node.goal->holds(wmv_)) {
+    // A task the plan refines into steps is not done by its goal holding now: the plan, made from now, undoes
+    // it first (puts the bracket it holds down to fetch the glue, then takes the bracket again).
+    const bool planned_steps = node.decomposition != nullptr && !node.decomposition->subtasks.empty();
+    if (node.goal && !planned_steps && node.goal->holds(wmv_)) {
       accomplish(n);
       return;
     }
@@ -820,13 +921,49 @@ class Executive {
 
   // A plan step whose effect holds counts as done only when its agents' earlier steps are: the robot standing at
   // the table at the start has not yet made the plan's later move back to the table.
+  // Another agent's walk is a means the executive cannot see to the metre: a human walks towards what it
+  // takes or works on, not onto the location the plan names. So a human's move the plan has before a step does
+  // not hold that step back; it is done when the step is (implied_moves).
   bool its_turn(const Node& node) const {
     if (node.step < 0) return true;
-    const PlanState& state = plans_[node.plan];
-    for (std::size_t k : state.steps[node.step].before) {
-      if (!state.steps[k].done) return false;
+    return earlier_done(plans_[node.plan], static_cast<std::size_t>(node.step));
+  }
+
+  bool earlier_done(const PlanState& state, std::size_t step) const {
+    for (std::size_t k : state.steps[step].before) {
+      if (state.steps[k].done) continue;
+      if (!state.steps[k].others_move || !earlier_done(state, k)) return false;
     }
     return true;
+  }
+
+  // Accomplishes the other agents' moves not yet observed that the plan has before `step`, which is observed:
+  // the agent walked its own way.
+  void implied_moves(std::uint32_t n) {
+    PlanState& state = plans_[nodes_[n].plan];
+    std::vector<std::size_t> pending{static_cast<std::size_t>(nodes_[n].step)};
+    std::vector<std::size_t> moves;
+    while (!pending.empty()) {
+      std::size_t s = pending.back();
+      pending.pop_back();
+      for (std::size_t k : state.steps[s].before) {
+        if (state.steps[k].done || !state.steps[k].others_move) continue;
+        if (std::find(moves.begin(), moves.end(), k) == moves.end()) moves.push_back(k);
+        pending.push_back(k);
+      }
+    }
+    std::sort(moves.begin(), moves.end());
+    for (std::size_t k : moves) {
+      std::uint32_t m = state.steps[k].node;
+      if (m == none || !nodes_[m].alive) {
+        state.steps[k].done = true;
+        continue;
+      }
+      emit(trace::Supervision{
+          now_, "observed",
+          fmt::format("{} node {} {}, implied by {}", nodes_[m].text, nodes_[m].id, plan_step_of(m), nodes_[n].text)});
+      accomplish(m);
+    }
   }
 
   // A behaviour that is no plan step but belongs to a plan's task (place beside the hand-over, search beside
@@ -1082,6 +1219,7 @@ class Executive {
     switch (inst.args.kind) {
       case BehaviourKind::Give:
       case BehaviourKind::Receive:
+      case BehaviourKind::Inform:
         if (!inst.args.human.empty()) target = sim_.human_position(inst.args.human);
         break;
       case BehaviourKind::GotoXY:
@@ -1233,6 +1371,8 @@ class Executive {
       case BehaviourKind::Place:
       case BehaviourKind::Give:
       case BehaviourKind::Receive:
+      case BehaviourKind::Inform:
+      case BehaviourKind::Point:
         if (!within_reach(a)) {
           run.approaching = true;
           run.action = sim_.move_to(reach_target(a));
@@ -1256,13 +1396,15 @@ class Executive {
       case BehaviourKind::Clean:
       case BehaviourKind::Glue:
       case BehaviourKind::Attach: return world_.find_slot(a.slot)->position;
+      case BehaviourKind::Point: return a.location.empty() ? sim_.robot_position() : sim_.location_position(a.location);
       default: return sim_.human_position(a.human);
     }
   }
 
-  // Receiving waits where the robot is (the giver comes); the others drive within reach first.
+  // Receiving waits where the robot is (the giver comes), informing is speech; the others drive within reach
+  // first (pointing: to its location, from which the human sees the robot).
   bool within_reach(const Resolved& a) const {
-    if (a.kind == BehaviourKind::Receive) return true;
+    if (a.kind == BehaviourKind::Receive || a.kind == BehaviourKind::Inform) return true;
     return world::distance(sim_.robot_position(), reach_target(a)) <= p_.reach;
   }
 
@@ -1283,6 +1425,8 @@ class Executive {
       case BehaviourKind::Clean: run.action = sim_.work(world::WorkKind::Clean, a.slot, std::nullopt); break;
       case BehaviourKind::Glue: run.action = sim_.work(world::WorkKind::Glue, a.slot, a.object); break;
       case BehaviourKind::Attach: run.action = sim_.work(world::WorkKind::Attach, a.slot, a.object); break;
+      case BehaviourKind::Inform: run.action = sim_.inform(a.human, a.object); break;
+      case BehaviourKind::Point: run.action = sim_.point(a.human, a.object); break;
       default: break;
     }
   }

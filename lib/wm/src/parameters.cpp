@@ -29,10 +29,14 @@ const std::vector<ParameterInfo>& parameter_table() {
       {"near_distance", &Parameters::near_distance, "distance within which a thing is near the robot (m)", 0},
       {"reach", &Parameters::reach, "distance within which the robot picks, places and hands over (m)", 0},
       {"sensing_range", &Parameters::sensing_range, "the robot sees objects within this distance (m; 0: all)", 0},
+      {"beliefs", &Parameters::beliefs,
+       "1: the humans' beliefs are in the WM and replans plan with them (0: --no-beliefs)", 0},
       {"manipulation_time", &Parameters::manipulation_time, "s that pick and place take", 0},
       {"clean_time", &Parameters::clean_time, "s that cleaning a slot takes", 0},
       {"glue_time", &Parameters::glue_time, "s that gluing a slot takes", 0},
       {"attach_time", &Parameters::attach_time, "s that attaching a bracket takes", 0},
+      {"inform_time", &Parameters::inform_time, "s that informing a human takes", 0},
+      {"point_time", &Parameters::point_time, "s that pointing at an object for a human takes", 0},
       {"motion_iterations", &Parameters::motion_iterations, "RRTConnect iterations per move", 1},
       {"time_limit", &Parameters::time_limit, "virtual s before a trial ends time-limit", 1e-6},
       {"stuck_time", &Parameters::stuck_time, "virtual s with nothing to do before a trial ends stuck", 1e-6},
@@ -75,6 +79,7 @@ void check_parameters(const Parameters& p) {
   if (!(p.stimulus_min < p.stimulus_max)) throw std::invalid_argument("stimulus_min must be below stimulus_max");
   if (!(p.plan_order <= 1)) throw std::invalid_argument("plan_order must be at most 1");
   if (p.plan_sequence != 0 && p.plan_sequence != 1) throw std::invalid_argument("plan_sequence must be 0 or 1");
+  if (p.beliefs != 0 && p.beliefs != 1) throw std::invalid_argument("beliefs must be 0 or 1");
   if (!(p.lambda_min <= 1)) throw std::invalid_argument("lambda_min must be at most 1");
   if (!(p.period_min <= p.period_max)) throw std::invalid_argument("period_min must not exceed period_max");
 }

@@ -33,6 +33,8 @@ enum class BehaviourKind {
   Wait,      ///< let time pass
   Handover,  ///< a joint action: give when the robot is the giver, receive when it is the receiver
   Look,      ///< drive to a location and look around it: writes LOCATION.searched
+  Inform,    ///< tell a human where an object is: the human's belief of it becomes the truth
+  Point,     ///< point at an object for a human who can see the robot: the same, by gesture
 };
 
 /// What an argument names.

@@ -36,11 +36,16 @@ struct Parameters {
   double near_distance = 0.6;
   double reach = 0.6;
   double sensing_range = 0;  ///< the robot sees objects within it (m); 0: everything
+  /// Perspective taking, 1 (on) or 0 (`wm-run --no-beliefs`): the humans' beliefs that situation assessment
+  /// keeps (`H.knows(O.at(L))`, `H.diverges(O)`) are working-memory variables, and a replan plans with them.
+  double beliefs = 1;
   // Behaviours.
   double manipulation_time = 1.0;    ///< s that pick and place take
   double clean_time = 3.0;           ///< s that cleaning a slot takes (the robot's or a human's)
   double glue_time = 3.0;            ///< s that gluing a slot takes
   double attach_time = 4.0;          ///< s that attaching a bracket takes
+  double inform_time = 2.0;          ///< s that telling a human where an object is takes (inform)
+  double point_time = 1.0;           ///< s that pointing at an object for a human takes (point)
   double motion_iterations = 20000;  ///< RRTConnect's bound per move
   // Runs.
   double time_limit = 600;  ///< s of virtual time before a trial ends "time-limit"
