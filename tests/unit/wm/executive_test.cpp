@@ -7,6 +7,8 @@
 
 #include "saphari/behaviour/table.hpp"
 #include "saphari/core/diagnostic.hpp"
+#include "saphari/ltm/memory.hpp"
+#include "saphari/ltm/term.hpp"
 #include "saphari/trace/writer.hpp"
 #include "saphari/wm/parameters.hpp"
 #include "test_paths.hpp"
@@ -406,6 +408,142 @@ TEST(Supervision, GivesUpAfterTheReplansAllowedWhenTheHumanKeepsTheBracket) {
   for (const trace::Supervision& s : r.all<trace::Supervision>()) repairs += s.kind == "plan-repair" ? 1 : 0;
   EXPECT_EQ(repairs, 3u + 1u) << "three replans, then the one that says the limit is reached";
   EXPECT_LT(result.time, 4 * airbus_parameters().stuck_time + 40) << "bounded: no hang";
+}
+
+// problems/airbus/p1-beliefs.world.toml: the glue bottle is on the shelf, the human believes it is on the table.
+ScenarioFiles airbus_p1_beliefs(const std::string& plan) {
+  return {{test::source_path("domains/airbus/ltm.pl")},
+          {test::source_path("tests/golden/plans/" + plan + ".plan")},
+          test::source_path("problems/airbus/p1-beliefs.world.toml"),
+          {},
+          test::source_path("domains/airbus/domain.hddl"),
+          test::source_path("problems/airbus/p1-beliefs.hddl")};
+}
+
+double first_time(const std::vector<trace::WorldEvent>& events, const std::string& what,
+                  const std::vector<std::string>& arguments) {
+  for (const trace::WorldEvent& e : events) {
+    if (e.agent == "human1" && e.what == what && e.arguments == arguments) return e.t;
+  }
+  return -1;
+}
+
+std::size_t repairs_of(const Recorder& r) {
+  std::size_t repairs = 0;
+  for (const trace::Supervision& s : r.all<trace::Supervision>()) repairs += s.kind == "plan-repair" ? 1 : 0;
+  return repairs;
+}
+
+TEST(PerspectiveTaking, TheRobotInformsTheHumanWhoThenFetchesTheGlueFromWhereItIs) {
+  Recorder r;
+  TrialResult result = run_airbus(airbus_p1_beliefs("airbus-p1-beliefs-optimal"), r);
+  EXPECT_EQ(result.outcome, "achieved");
+  std::vector<trace::Dispatch> dispatches = r.all<trace::Dispatch>();
+  ASSERT_FALSE(dispatches.empty());
+  EXPECT_EQ(dispatches[0].behaviour, "inform(robot1,human1,'glue-bottle')") << "the plan's communication step";
+  EXPECT_EQ(dispatches[0].plan_step, "airbus-p1-beliefs-optimal:2");
+  std::vector<trace::WorldEvent> world = r.all<trace::WorldEvent>();
+  double told = first_time(world, "believes", {"glue-bottle", "shelf"});
+  double took = first_time(world, "took", {"glue-bottle"});
+  EXPECT_GT(told, 0);
+  EXPECT_GT(took, told) << "the human goes for the bottle where it now knows it is";
+  EXPECT_LT(first_time(world, "blocked", {"glue-bottle"}), 0) << "never looks in vain";
+  EXPECT_EQ(repairs_of(r), 0u);
+  // The human's beliefs are working-memory variables, the fact about a fact in the LTM's syntax.
+  std::vector<std::pair<std::string, double>> beliefs;
+  for (const trace::WmvChange& w : r.all<trace::WmvChange>()) {
+    if (w.name.rfind("human1.", 0) == 0 && w.name.find("'glue-bottle'") != std::string::npos) {
+      beliefs.emplace_back(w.name, w.value);
+    }
+  }
+  std::vector<std::pair<std::string, double>> expected_start{{"human1.knows('glue-bottle'.at(table))", 1},
+                                                             {"human1.diverges('glue-bottle')", 1}};
+  ASSERT_GE(beliefs.size(), 2u);
+  EXPECT_EQ(std::vector(beliefs.begin(), beliefs.begin() + 2), expected_start);
+  EXPECT_NE(
+      std::find(beliefs.begin(), beliefs.end(), std::pair<std::string, double>("human1.diverges('glue-bottle')", 0)),
+      beliefs.end())
+      << "told, the human's belief agrees";
+}
+
+TEST(PerspectiveTaking, UntoldTheHumanLooksWhereTheGlueWasAndTheExecutiveRecoversByReplanning) {
+  Parameters no_beliefs = airbus_parameters();
+  no_beliefs.beliefs = 0;
+  Scenario untold = load_scenario(airbus_p1_beliefs("airbus-p1-beliefs-no-beliefs"));
+  Recorder r;
+  TrialResult result = run_trial(untold, no_beliefs, {0, 1}, &r);
+  Recorder told_events;
+  TrialResult told = run_airbus(airbus_p1_beliefs("airbus-p1-beliefs-optimal"), told_events);
+  EXPECT_EQ(result.outcome, "achieved");
+  std::vector<trace::WorldEvent> world = r.all<trace::WorldEvent>();
+  EXPECT_GT(first_time(world, "believes", {"glue-bottle", "unknown"}), 0) << "it saw the table empty";
+  EXPECT_GT(first_time(world, "blocked", {"glue-bottle"}), 0) << "the take looked on the table";
+  EXPECT_LT(first_time(world, "took", {"glue-bottle"}), 0);
+  EXPECT_EQ(repairs_of(r), 1u);
+  bool robot_glued = false;
+  for (const trace::Dispatch& d : r.all<trace::Dispatch>()) {
+    EXPECT_EQ(d.behaviour.rfind("inform", 0), std::string::npos) << "nobody tells the human";
+    robot_glued = robot_glued || d.behaviour == "glue(robot1,slot1,'glue-bottle',work1)";
+  }
+  EXPECT_TRUE(robot_glued) << "the repaired plan has the robot fetch the bottle and glue";
+  for (const trace::WmvChange& w : r.all<trace::WmvChange>()) {
+    EXPECT_EQ(w.name.find(".knows("), std::string::npos) << "no beliefs in the WM with --no-beliefs: " << w.name;
+    EXPECT_EQ(w.name.find(".diverges("), std::string::npos) << w.name;
+  }
+  EXPECT_GT(result.time, told.time + no_beliefs.stuck_time) << "recovering cost the stall and the robot's errands";
+}
+
+TEST(PerspectiveTaking, PointingDrivesToWhereTheHumanSeesTheRobotAndTellsItWhereTheObjectIs) {
+  ScenarioFiles files{{test::source_path("domains/airbus/ltm.pl")},
+                      {},
+                      test::source_path("problems/airbus/p1-beliefs.world.toml"),
+                      {"point(robot1,human1,'glue-bottle',work1)"}};
+  Recorder r;
+  TrialResult result = run_airbus(files, r);
+  EXPECT_EQ(result.outcome, "achieved");
+  std::vector<trace::Completion> completions = r.all<trace::Completion>();
+  ASSERT_EQ(completions.size(), 1u);
+  EXPECT_EQ(completions[0].outcome, "done");
+  EXPECT_NEAR(result.path, 3 - airbus_parameters().reach, 0.05) << "it drove within reach of the work place first";
+  double shown = first_time(r.all<trace::WorldEvent>(), "believes", {"glue-bottle", "shelf"});
+  EXPECT_NEAR(shown, completions[0].t, 0.02);
+}
+
+TEST(PerspectiveTaking, TheAirbusLtmTellsTheReplannerWhatTheHumanBelieves) {
+  ltm::Memory memory;
+  memory.load_file(test::source_path("domains/airbus/ltm.pl"));
+  auto facts = [](std::initializer_list<const char*> texts) {
+    std::vector<ltm::Term> terms;
+    for (const char* t : texts) terms.push_back(ltm::parse_term(t, "test"));
+    return terms;
+  };
+  memory.set_facts("object", 2,
+                   facts({"object(human1,human)", "object(human1,agent)", "object('glue-bottle',item)",
+                          "object(table,location)", "object(shelf,location)"}));
+  memory.set_facts("init", 1, {});
+  ltm::Term query = ltm::parse_term("believes(H,L)", "test");
+  // Believes the bottle lies on the table; it is on the shelf.
+  memory.set_facts("wmv", 1,
+                   facts({"wmv(shelf.'glue-bottle')", "wmv(human1.knows('glue-bottle'.at(table)))",
+                          "wmv(human1.diverges('glue-bottle'))"}));
+  EXPECT_EQ(memory.find_all(query),
+            facts({"believes(human1,at('glue-bottle',table))", "believes(human1,not(at('glue-bottle',shelf)))"}));
+  // Looked on the table in vain: it does not know.
+  memory.set_facts("wmv", 1, facts({"wmv(shelf.'glue-bottle')", "wmv(human1.diverges('glue-bottle'))"}));
+  EXPECT_EQ(memory.find_all(query), facts({"believes(human1,unknown(at('glue-bottle',shelf)))"}));
+  // Told: its belief is the truth, which the problem's state says already.
+  memory.set_facts("wmv", 1, facts({"wmv(shelf.'glue-bottle')", "wmv(human1.knows('glue-bottle'.at(shelf)))"}));
+  EXPECT_TRUE(memory.find_all(query).empty());
+}
+
+TEST(PerspectiveTaking, ARobotWithBeliefsRepairsAnUntoldPlanAsWell) {
+  // The plan made without beliefs, run with perspective taking: the replan plans with what the LTM's believes/2
+  // says the human believes (it does not know where the bottle is).
+  Recorder r;
+  TrialResult result = run_airbus(airbus_p1_beliefs("airbus-p1-beliefs-no-beliefs"), r);
+  EXPECT_EQ(result.outcome, "achieved");
+  EXPECT_EQ(repairs_of(r), 1u);
+  EXPECT_GT(first_time(r.all<trace::WorldEvent>(), "blocked", {"glue-bottle"}), 0);
 }
 
 TEST(LoadScenario, RefusesAPlanActionThatIsNoBehaviourNorPrimitive) {
