@@ -1,6 +1,7 @@
 #include "saphari/trace/summary.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <stdexcept>
@@ -100,6 +101,7 @@ void SummaryBuilder::add(const Event& event, const std::string& file) {
     running_.clear();
     substituting_.clear();
     steps_done_.clear();
+    locations_.clear();
     return;
   }
   if (!open_) throw std::invalid_argument("summary: an event outside a trial");
@@ -128,6 +130,27 @@ void SummaryBuilder::add(const Event& event, const std::string& file) {
     } else {
       trial.failures.push_back(SummaryItem{completion->t, completion->behaviour, completion->detail});
     }
+  } else if (const auto* placement = std::get_if<Placement>(&event)) {
+    if (placement->kind == "location") locations_.insert(placement->name);
+  } else if (const auto* world = std::get_if<WorldEvent>(&event)) {
+    const std::vector<std::string>& args = world->arguments;
+    std::string detail;
+    if (world->what == "believes" && args.size() == 2) {
+      if (args[1] == "unknown") {
+        detail = fmt::format("does not know where {} is", args[0]);
+      } else if (args[1] == "elsewhere") {
+        detail = fmt::format("believes {} elsewhere", args[0]);
+      } else if (locations_.count(args[1]) != 0) {
+        detail = fmt::format("believes {} at {}", args[0], args[1]);
+      } else {
+        detail = fmt::format("believes {} holds {}", args[1], args[0]);
+      }
+    } else if ((world->what == "diverges" || world->what == "agrees") && args.size() == 1) {
+      detail = fmt::format("{} on {}", world->what, args[0]);
+    } else if (world->what == "blocked") {
+      detail = fmt::format("blocked: {}", fmt::join(args, " "));
+    }
+    if (!detail.empty()) trial.humans.push_back(SummaryItem{world->t, world->agent, std::move(detail)});
   } else if (const auto* move = std::get_if<DialogueMove>(&event)) {
     trial.dialogue.push_back(*move);
   } else if (const auto* supervision = std::get_if<Supervision>(&event)) {
@@ -350,6 +373,12 @@ void write_trial(std::ostream& out, const TrialSummary& trial, const SummaryOpti
     items.clear();
     for (const SummaryItem& i : trial.observed) items.push_back(fmt::format("{} {}", seconds(i.t), i.what));
     write_list(out, fmt::format("observed ({} watched)", trial.monitored), items, options);
+  }
+  // Only a trial whose humans have beliefs or were blocked has the line.
+  if (!trial.humans.empty()) {
+    items.clear();
+    for (const SummaryItem& i : trial.humans) items.push_back(fmt::format("{} {} {}", seconds(i.t), i.what, i.detail));
+    write_list(out, "humans", items, options);
   }
 }
 

@@ -68,6 +68,7 @@ Json trial_json(const TrialSummary& trial) {
           {"timeline", timeline},
           {"monitored", trial.monitored},
           {"observed", items(trial.observed)},
+          {"humans", items(trial.humans)},
           {"other", other}};
 }
 

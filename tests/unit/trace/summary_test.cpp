@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -45,6 +46,20 @@ TEST(Summary, CountsEachPlanStepOnceByWhoDidIt) {
   EXPECT_EQ(p.done_at, 10.1);
   EXPECT_EQ(s.trials[1].plans[0].left(), 4u);
   EXPECT_FALSE(s.trials[1].plans[0].done_at.has_value());
+}
+
+TEST(Summary, SaysWhatTheHumansCameToBelieveAndWhatTheyCouldNotDo) {
+  Summary s = summarize(read_trace_file(test::source_path("traces/airbus/p1-beliefs-untold.trace")));
+  ASSERT_EQ(s.trials.size(), 1u);
+  std::vector<std::string> said;
+  for (const SummaryItem& i : s.trials[0].humans) said.push_back(i.what + " " + i.detail);
+  auto has = [&](const std::string& text) { return std::find(said.begin(), said.end(), text) != said.end(); };
+  EXPECT_TRUE(has("human1 does not know where glue-bottle is"));
+  EXPECT_TRUE(has("human1 blocked: glue-bottle"));
+  EXPECT_TRUE(has("human1 believes robot1 holds glue-bottle")) << "it sees the robot bring the bottle";
+  EXPECT_TRUE(has("human1 believes glue-bottle at work1"));
+  EXPECT_NE(text_of(s).find("  humans: "), std::string::npos);
+  EXPECT_EQ(text_of(hand_written()).find("humans:"), std::string::npos) << "a trace without them has no line";
 }
 
 TEST(Summary, SplitsASubstitutionIntoItsActionsAndNotesWhenTheStepWasDone) {

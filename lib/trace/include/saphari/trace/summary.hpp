@@ -91,6 +91,11 @@ struct TrialSummary {
   std::vector<TimelineEntry> timeline{};                    ///< every dispatch, in order
   std::uint64_t monitored = 0;                              ///< other agents' actions watched ("monitor" events)
   std::vector<SummaryItem> observed{};                      ///< what: the action, detail: its plan step or empty
+  /// What the humans came to believe and the actions they could not do, from the world's events `believes`,
+  /// `diverges`, `agrees` and `blocked`: what: the human, detail: "believes glue-bottle at shelf" (or "believes
+  /// robot1 holds glue-bottle", "believes glue-bottle elsewhere", "does not know where glue-bottle is"),
+  /// "diverges on glue-bottle", "agrees on glue-bottle", "blocked: glue-bottle".
+  std::vector<SummaryItem> humans{};
   std::map<std::string, std::vector<SummaryItem>> other{};  ///< unknown supervision kinds: what = detail
 
   bool operator==(const TrialSummary&) const = default;
@@ -120,6 +125,7 @@ class SummaryBuilder {
   std::map<std::uint64_t, std::size_t> running_;     // node -> its dispatch in open_->timeline
   std::map<std::string, std::size_t> substituting_;  // plan step -> its substitution
   std::set<std::string> steps_done_;                 // plan steps counted (each step counts once)
+  std::set<std::string> locations_;                  // the trial's locations (its placements)
 };
 
 /// The summary of one trace in memory.
