@@ -133,17 +133,26 @@ std::string BeliefTracker::first_wrong(std::size_t b, const Formula& formula, co
   }
 }
 
+std::size_t BeliefTracker::believer(htn::ObjectId agent) const {
+  auto found = std::find(believers_.begin(), believers_.end(), agent);
+  return found == believers_.end() ? no_believer : static_cast<std::size_t>(found - believers_.begin());
+}
+
+std::string BeliefTracker::unbelieved(std::size_t b, const Formula& formula, const Variables& variables,
+                                      Binding& binding) const {
+  if (believes(b, formula, variables, binding, true)) return {};
+  std::string why = first_wrong(b, formula, variables, binding, true);
+  return fmt::format("{} {}", problem_.objects[believers_[b]].name,
+                     why.empty() ? std::string("does not believe it holds") : why);
+}
+
 std::string BeliefTracker::unbelieved(const htn::Action& action, Binding& binding) const {
   if (action.communication) return {};
   std::vector<htn::ObjectId> arguments(binding.begin(), binding.begin() + action.parameter_count);
   for (htn::ObjectId agent : htn::action_actors(action, arguments)) {
-    auto found = std::find(believers_.begin(), believers_.end(), agent);
-    if (found == believers_.end()) continue;
-    auto b = static_cast<std::size_t>(found - believers_.begin());
-    if (believes(b, action.precondition, action.variables, binding, true)) continue;
-    std::string why = first_wrong(b, action.precondition, action.variables, binding, true);
-    return fmt::format("{} {}", problem_.objects[agent].name,
-                       why.empty() ? std::string("does not believe it holds") : why);
+    std::size_t b = believer(agent);
+    if (b == no_believer) continue;
+    if (std::string why = unbelieved(b, action.precondition, action.variables, binding); !why.empty()) return why;
   }
   return {};
 }

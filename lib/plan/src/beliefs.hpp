@@ -28,6 +28,17 @@ class BeliefTracker {
   /// Communication actions need no belief.
   std::string unbelieved(const htn::Action& action, Binding& binding) const;
 
+  static constexpr std::size_t no_believer = static_cast<std::size_t>(-1);
+  /// The index of `agent` among the believers, no_believer when it has no belief state.
+  std::size_t believer(htn::ObjectId agent) const;
+  /// Whether believer b believes `formula`, its free variables bound by `binding` (left as it was).
+  bool believes(std::size_t b, const htn::Formula& formula, const Variables& variables, Binding& binding) const {
+    return believes(b, formula, variables, binding, true);
+  }
+  /// For a formula believer b does not believe: why not, as unbelieved() says it.
+  std::string unbelieved(std::size_t b, const htn::Formula& formula, const Variables& variables,
+                         Binding& binding) const;
+
   /// After the action, in the state `now` it left: what its actors saw of the atoms its effects name, what the
   /// perception rules show, and what a communication action told.
   void after(const htn::Action& action, Binding& binding, const State& now);
