@@ -140,18 +140,27 @@ struct Bounds {
 struct Mode {
   bool precondition = true;  // check the precondition (needs a state)
   bool ordering = true;      // check the ordering constraints against the children's positions
+  bool beliefs = false;      // check the precondition in the decider's beliefs too (needs a Decider)
+};
+
+// The believer that decides a method (`:decided-by`), with the beliefs in the state the search is given.
+struct Decider {
+  const detail::BeliefTracker* beliefs = nullptr;  // null: no decider with a belief state, or beliefs unchecked
+  std::size_t believer = detail::BeliefTracker::no_believer;
 };
 
 // The search for a binding of a schema's variables and a one-to-one assignment of the plan's children to the
 // schema's subtasks: iterative backtracking (no recursion over anything the plan controls), pruning with each
-// precondition conjunct as soon as its parameters are bound.
+// precondition conjunct as soon as its parameters are bound. With Mode::beliefs a conjunct must also be
+// believed by the decider, so that a parameter only the precondition binds may take a value the truth and the
+// decider's beliefs both allow, as the planner's ground method does.
 class Search {
  public:
   enum class Result { Found, NotFound, GaveUp };
 
   Search(const htn::Domain& domain, const std::vector<Node>& nodes, const TypeTable& types, const Evaluator& evaluator,
          const Schema& schema, const std::vector<htn::ObjectId>* task_arguments, const std::vector<NodeIndex>& children,
-         Bounds bounds, const State* state, Mode mode, std::uint64_t budget)
+         Bounds bounds, const State* state, Decider decider, Mode mode, std::uint64_t budget)
       : domain_(domain),
         nodes_(nodes),
         types_(types),
@@ -161,9 +170,11 @@ class Search {
         children_(children),
         bounds_(bounds),
         state_(state),
+        decider_(decider),
         mode_(mode),
         budget_(budget) {
     if (state_ == nullptr) mode_.precondition = false;
+    if (!mode_.precondition || decider_.beliefs == nullptr) mode_.beliefs = false;
   }
 
   Result run() {
@@ -271,6 +282,8 @@ class Search {
   const std::string& failed_free_parameters() const { return failed_free_; }
   /// For each child (by its index in the children list) with no action below it: the position it takes.
   const std::vector<std::uint32_t>& placement() const { return placement_; }
+  /// After Found: the values of the schema's parameters (its quantified variables unbound).
+  const Binding& binding() const { return binding_; }
   /// After Found: for each of the schema's subtasks, the index in the children list of the child it got.
   std::vector<std::size_t> assignment() const {
     std::vector<std::size_t> result(assigned_.size(), npos);
@@ -306,7 +319,11 @@ class Search {
   }
 
   bool holds(std::uint32_t c) {
-    if (evaluator_.holds(*schema_.conjuncts[c], *schema_.variables, binding_, *state_)) return true;
+    if (evaluator_.holds(*schema_.conjuncts[c], *schema_.variables, binding_, *state_)) {
+      // A conjunct true but not believed is not a failure of the precondition: Validator::match tells them apart.
+      return !mode_.beliefs ||
+             decider_.beliefs->believes(decider_.believer, *schema_.conjuncts[c], *schema_.variables, binding_);
+    }
     if (failed_condition_.empty() || depth_ > failure_depth_) {
       failure_depth_ = depth_;
       // With a parameter that only the precondition binds, one conjunct for one value says little: the
@@ -429,6 +446,7 @@ class Search {
   const std::vector<NodeIndex>& children_;
   Bounds bounds_;
   const State* state_;
+  Decider decider_;
   Mode mode_;
   std::uint64_t budget_;
   std::uint64_t steps_ = 0;
@@ -744,9 +762,12 @@ class Validator {
     detail::BeliefTracker beliefs(domain_, problem_, types_, state);
     bool known = true;  // false once an action could not be executed
     Binding binding;
+    const detail::BeliefTracker* checked_beliefs = beliefs.active() && options_.beliefs ? &beliefs : nullptr;
     for (std::uint32_t p = 0;; ++p) {
       if (htn && p == 0) match_root(state);
-      for (std::size_t q = 0; q < pending_[p].size(); ++q) match_task(pending_[p][q], p, known ? &state : nullptr);
+      for (std::size_t q = 0; q < pending_[p].size(); ++q) {
+        match_task(pending_[p][q], p, known ? &state : nullptr, known ? checked_beliefs : nullptr);
+      }
       if (p == n) break;
       if (!known) continue;
       const Node& node = nodes_[p];
@@ -780,7 +801,7 @@ class Validator {
     if (known) check_goal(state);
     // Tasks without actions whose position no parent could give, and tasks outside the decomposition.
     for (NodeIndex t : discovery_) {
-      if (!nodes_[t].checked) match_task(t, nowhere, nullptr);
+      if (!nodes_[t].checked) match_task(t, nowhere, nullptr, nullptr);
     }
   }
 
@@ -793,49 +814,67 @@ class Validator {
           {{problem_.goal.location, "the goal is defined here"}});
   }
 
-  enum class Verdict { Ok, Precondition, Ordering, Structure, Count, Arguments, GaveUp };
+  enum class Verdict { Ok, Unbelieved, Precondition, Ordering, Structure, Count, Arguments, GaveUp };
 
   struct Outcome {
     Verdict verdict = Verdict::Ok;
     std::vector<std::uint32_t> placement;  // empty unless the children's positions are known
-    std::string condition;                 // Precondition: the part that failed
-    std::string free_parameters;           // Precondition: the parameters it failed for every value of
+    std::string condition;                 // Precondition: the part that failed; Unbelieved: why it is not believed
+    std::string free_parameters;           // Precondition, Unbelieved: the parameters it failed for every value of
     std::string unmatched;                 // Structure: a subtask no child matches, shown
     std::size_t unmatched_index = npos;
     std::vector<std::size_t> assignment;  // Ordering: a match of the subtasks that ignores the order
   };
 
-  // Tries with everything, then without the precondition, then without the ordering, so that a failure
-  // is reported for the first thing that breaks it.
+  // Tries with everything, then without the decider's beliefs, then without the precondition, then without
+  // the ordering, so that a failure is reported for the first thing that breaks it.
   Outcome match(const Schema& schema, const std::vector<htn::ObjectId>* task_arguments,
-                const std::vector<NodeIndex>& children, Bounds bounds, const State* state) {
+                const std::vector<NodeIndex>& children, Bounds bounds, const State* state, Decider decider = {}) {
     Outcome outcome;
     auto search = [&](Mode mode) {
-      return Search(domain_, nodes_, types_, evaluator_, schema, task_arguments, children, bounds, state, mode,
+      return Search(domain_, nodes_, types_, evaluator_, schema, task_arguments, children, bounds, state, decider, mode,
                     options_.max_binding_steps);
     };
     auto verdict = [&](Verdict v) {
       outcome.verdict = v;
       return outcome;
     };
-    Search full = search({true, true});
+    bool beliefs = decider.beliefs != nullptr && state != nullptr;
+    Search full = search({true, true, beliefs});
     Search::Result result = full.run();
     if (result == Search::Result::Found) {
       outcome.placement = full.placement();
       return verdict(Verdict::Ok);
     }
     if (result == Search::Result::GaveUp) return verdict(Verdict::GaveUp);
+    // The precondition's failures are those of a search on the truth alone: the beliefs prune other branches.
+    std::optional<Search> truth;
+    if (beliefs) {
+      truth.emplace(search({true, true}));
+      result = truth->run();
+      if (result == Search::Result::GaveUp) return verdict(Verdict::GaveUp);
+      if (result == Search::Result::Found) {
+        // Why not, for the binding the truth allows.
+        outcome.placement = truth->placement();
+        Binding binding = truth->binding();
+        outcome.condition =
+            decider.beliefs->unbelieved(decider.believer, *schema.precondition, *schema.variables, binding);
+        outcome.free_parameters = unfixed_parameters(schema);
+        return verdict(Verdict::Unbelieved);
+      }
+    }
+    const Search& precondition = truth ? *truth : full;
     // Without a state the first search did not check the precondition: it already is the structural one.
     std::optional<Search> structural;
-    const Search* basis = &full;
+    const Search* basis = &precondition;
     if (state != nullptr) {
       structural.emplace(search({false, true}));
       result = structural->run();
       if (result == Search::Result::GaveUp) return verdict(Verdict::GaveUp);
       if (result == Search::Result::Found) {
         outcome.placement = structural->placement();
-        outcome.condition = full.failed_condition();
-        outcome.free_parameters = full.failed_free_parameters();
+        outcome.condition = precondition.failed_condition();
+        outcome.free_parameters = precondition.failed_free_parameters();
         return verdict(Verdict::Precondition);
       }
       basis = &*structural;
@@ -906,6 +945,33 @@ class Validator {
     return {};
   }
 
+  // The parameters that only the precondition binds, e.g. "?x ?y".
+  static std::string unfixed_parameters(const Schema& schema) {
+    std::vector<char> seen(schema.parameter_count, 0);
+    for (const auto& parameters : schema.conjunct_parameters) {
+      for (htn::VariableIndex v : parameters) {
+        if (!schema.fixed[v]) seen[v] = 1;
+      }
+    }
+    std::string names;
+    for (htn::VariableIndex v = 0; v < schema.parameter_count; ++v) {
+      if (seen[v]) names += (names.empty() ? "" : " ") + (*schema.variables)[v].name;
+    }
+    return names;
+  }
+
+  // The believer that decides `method` for the task `node`, when beliefs are checked.
+  static Decider decider_of(const Node& node, const htn::Method& method, const detail::BeliefTracker* beliefs) {
+    if (beliefs == nullptr || !method.decider) return {};
+    for (std::size_t i = 0; i < method.task_arguments.size() && i < node.arguments.size(); ++i) {
+      const htn::Term& t = method.task_arguments[i];
+      if (!t.is_variable() || t.index != *method.decider) continue;
+      std::size_t b = beliefs->believer(node.arguments[i]);
+      return b == detail::BeliefTracker::no_believer ? Decider{} : Decider{beliefs, b};
+    }
+    return {};
+  }
+
   static std::string for_any(const std::string& parameters) {
     return parameters.empty() ? std::string() : " for any " + parameters;
   }
@@ -939,7 +1005,8 @@ class Validator {
     }
   }
 
-  void match_task(NodeIndex t, std::uint32_t position, const State* state) {
+  // `state` and `beliefs` (null: not checked) are those just before the position.
+  void match_task(NodeIndex t, std::uint32_t position, const State* state, const detail::BeliefTracker* beliefs) {
     Node& node = nodes_[t];
     if (node.checked) return;
     node.checked = true;
@@ -950,11 +1017,16 @@ class Validator {
     const htn::Method& method = domain_.methods[node.method];
     Bounds bounds = node.empty() ? Bounds{position, position} : Bounds{node.first, node.last + 1};
     if (position == nowhere) state = nullptr;
-    Outcome outcome = match(method_schema(node.method), &node.arguments, node.children, bounds, state);
+    Outcome outcome = match(method_schema(node.method), &node.arguments, node.children, bounds, state,
+                            decider_of(node, method, beliefs));
     const std::string subtasks =
         node.children.empty() ? std::string("without subtasks") : "into " + ids("subtask", node.children);
     switch (outcome.verdict) {
       case Verdict::Ok: break;
+      case Verdict::Unbelieved:
+        error(t, fmt::format("its decider does not believe the precondition of method {}{}: {}", method.name,
+                             for_any(outcome.free_parameters), outcome.condition));
+        break;
       case Verdict::Precondition:
         error(t, outcome.condition.empty()
                      ? fmt::format("the precondition of method {} holds for no binding of its variables", method.name)
@@ -1005,7 +1077,8 @@ class Validator {
     auto n = static_cast<std::uint32_t>(plan_.actions.size());
     Outcome outcome = match(*root_schema_, nullptr, root_children_, Bounds{0, n}, &state);
     switch (outcome.verdict) {
-      case Verdict::Ok: break;
+      case Verdict::Ok:
+      case Verdict::Unbelieved: break;  // root has no decider
       case Verdict::Precondition:
         root_error(outcome.condition.empty()
                        ? std::string("the constraints of the initial task network hold for no binding")

@@ -20,8 +20,10 @@
 ///  - the goal holds in the final state;
 ///  - when the problem gives belief states (`:beliefs`) and ValidationOptions::beliefs is set: every believer
 ///    among an action's actors believes the action's precondition, its beliefs following the perception
-///    rules, its own actions and the communication actions (beliefs.hpp); communication actions may stand
-///    outside the decomposition, where the planner inserts them.
+///    rules, its own actions and the communication actions (beliefs.hpp); a believer that decides a method
+///    (`:decided-by`) believes the method's precondition in the state where its truth is checked, for a binding
+///    that makes it true too (a parameter only the precondition binds may take any value both true and
+///    believed); communication actions may stand outside the decomposition, where the planner inserts them.
 ///
 /// Execution stops at the first action that cannot be executed; later preconditions and the goal are then
 /// not checked, and the decomposition is still checked without them. Diagnostics name the plan's ids and
@@ -35,8 +37,7 @@
 ///     for (const core::Diagnostic& d : report.diagnostics) core::report(std::cerr, d);
 ///     return report.valid() ? 0 : 1;
 ///
-/// Not checked: costs, durations and agents (the HATP extensions), and a believer's beliefs of the
-/// precondition of a method it decides (`:decided-by`); plans of partially ordered methods are
+/// Not checked: costs, durations and agents (the HATP extensions); plans of partially ordered methods are
 /// judged by the positions of the actions below each subtask, not by interleavings with other tasks.
 
 #include <cstddef>
@@ -55,8 +56,8 @@ struct ValidationOptions {
   /// Candidate bindings tried per task before the validator gives up on it (an error, the plan is refused).
   std::uint64_t max_binding_steps = 1'000'000;
   /// Check the agents' beliefs (HATP perspective taking) when the problem gives belief states: every action of
-  /// a believer must be believed possible by it. False: judge the plan on the true state alone (a plan made
-  /// with `hatp-plan --no-beliefs`).
+  /// a believer, and every method it decides, must be believed possible by it. False: judge the plan on the
+  /// true state alone (a plan made with `hatp-plan --no-beliefs`).
   bool beliefs = true;
 };
 
