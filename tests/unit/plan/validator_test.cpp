@@ -510,6 +510,106 @@ TEST(Validator, ListsAtMostTheConfiguredNumberOfErrors) {
                                       "note: 4 more errors not listed"}));
 }
 
+// ---- beliefs (HATP perspective taking): methods decided by a believer --------------------------------------
+
+// The cup is on the shelf; the human believes it is on the table, and sees what lies where it walks to. Where to
+// fetch it from, and where to buy one, are the fetching and buying agent's own choices.
+const char* errands_domain = R"(
+(define (domain errands)
+  (:requirements :typing :hierarchy :negative-preconditions :method-preconditions)
+  (:types robot human - agent item place)
+  (:predicates (at ?x - item ?p - place) (in ?a - agent ?p - place) (holding ?a - agent ?x - item)
+               (sells ?p - place ?x - item))
+  (:task fetch :parameters (?a - agent ?x - item))
+  (:task buy :parameters (?a - agent ?x - item))
+  (:method fetch-from :parameters (?a - agent ?x - item ?p - place) :task (fetch ?a ?x) :decided-by ?a
+    :precondition (at ?x ?p) :ordered-subtasks (and (walk ?a ?p) (take ?a ?x ?p)))
+  (:method buy-somewhere :parameters (?a - agent ?x - item ?p - place) :task (buy ?a ?x) :decided-by ?a
+    :precondition (sells ?p ?x) :ordered-subtasks (pay ?a ?x))
+  (:action walk :parameters (?a - agent ?p - place) :effect (in ?a ?p))
+  (:action take :parameters (?a - agent ?x - item ?p - place) :precondition (and (in ?a ?p) (at ?x ?p))
+    :effect (and (not (at ?x ?p)) (holding ?a ?x)))
+  (:action pay :parameters (?a - agent ?x - item) :effect (holding ?a ?x))
+  (:action tell :parameters (?r - robot ?h - human ?x - item) :actors (?r ?h) :informs (?h ?x))
+  (:observe sees-items :parameters (?o - agent ?x - item ?p - place) :fact (at ?x ?p) :condition (in ?o ?p)))
+)";
+
+std::string errands_problem(const std::string& task, const std::string& beliefs) {
+  const char* problem = R"(
+    (define (problem cup) (:domain errands)
+      (:objects robot1 - robot human1 - human cup - item table shelf - place)
+      (:htn :parameters () :subtasks (and (t0 (TASK))))
+      (:init (at cup shelf) (sells table cup) (sells shelf cup))
+      (:beliefs human1 BELIEFS)))";
+  return replaced(replaced(problem, "TASK", task), "BELIEFS", beliefs);
+}
+
+const char* cup_on_the_table = "(at cup table) (not (at cup shelf))";
+
+TEST(ValidatorBeliefs, RefusesAMethodItsDeciderDoesNotBelieveThoughItsActionsAreBelievedWhenDone) {
+  Task errands(errands_domain, errands_problem("fetch human1 cup", cup_on_the_table));
+  std::string untold =
+      "==>\n0 walk human1 shelf\n1 take human1 cup shelf\nroot 2\n2 fetch human1 cup -> fetch-from 0 1\n<==\n";
+  EXPECT_EQ(printed(errands.check(untold)),
+            std::vector<std::string>{"p.plan:5:1: error: task 2 (fetch human1 cup): its decider does not believe the "
+                                     "precondition of method fetch-from: human1 believes not (at cup shelf)"});
+  // The human sees the cup once on the shelf: the check of its actions alone accepts the plan.
+  Task undecided(replaced(errands_domain, ":decided-by ?a", ""), errands_problem("fetch human1 cup", cup_on_the_table));
+  EXPECT_TRUE(undecided.check(untold).valid()) << testing::PrintToString(printed(undecided.check(untold)));
+  ValidationOptions truth_only;
+  truth_only.beliefs = false;
+  EXPECT_TRUE(errands.check(untold, truth_only).valid());
+}
+
+TEST(ValidatorBeliefs, ChecksADecidedMethodInTheBeliefsJustBeforeItsFirstAction) {
+  Task errands(errands_domain, errands_problem("fetch human1 cup", cup_on_the_table));
+  ValidationReport told = errands.check(
+      "==>\n0 tell robot1 human1 cup\n1 walk human1 shelf\n2 take human1 cup shelf\nroot 3\n"
+      "3 fetch human1 cup -> fetch-from 1 2\n<==\n");
+  EXPECT_TRUE(told.valid()) << testing::PrintToString(printed(told));
+  // Told on the way, the human chose the shelf before it knew.
+  EXPECT_EQ(messages(errands.check("==>\n0 walk human1 shelf\n1 tell robot1 human1 cup\n2 take human1 cup shelf\n"
+                                   "root 3\n3 fetch human1 cup -> fetch-from 0 2\n<==\n")),
+            std::vector<std::string>{"task 3 (fetch human1 cup): its decider does not believe the precondition of "
+                                     "method fetch-from: human1 believes not (at cup shelf)"});
+}
+
+TEST(ValidatorBeliefs, ChecksNoBeliefsOfADeciderWithoutABeliefState) {
+  Task errands(errands_domain, errands_problem("fetch robot1 cup", cup_on_the_table));
+  ValidationReport report = errands.check(
+      "==>\n0 walk robot1 shelf\n1 take robot1 cup shelf\nroot 2\n2 fetch robot1 cup -> fetch-from 0 1\n<==\n");
+  EXPECT_TRUE(report.valid()) << testing::PrintToString(printed(report));
+}
+
+TEST(ValidatorBeliefs, AcceptsADecidedMethodForAnyValueOfAPreconditionParameterThatIsTrueAndBelieved) {
+  // Both places sell cups; the human believes only the shelf does. The plan does not say where it buys.
+  std::string plan = "==>\n0 pay human1 cup\nroot 1\n1 buy human1 cup -> buy-somewhere 0\n<==\n";
+  Task shelf(errands_domain, errands_problem("buy human1 cup", "(not (sells table cup))"));
+  EXPECT_TRUE(shelf.check(plan).valid()) << testing::PrintToString(printed(shelf.check(plan)));
+  Task nowhere(errands_domain,
+               errands_problem("buy human1 cup", "(not (sells table cup)) (unknown (sells shelf cup))"));
+  EXPECT_EQ(messages(nowhere.check(plan)),
+            std::vector<std::string>{"task 1 (buy human1 cup): its decider does not believe the precondition of "
+                                     "method buy-somewhere for any ?p: human1 believes not (sells table cup)"});
+}
+
+TEST(ValidatorBeliefs, RefusesTheAirbusPlanMadeWithoutBeliefsWhereTheHumanChoosesTheShelfUntold) {
+  htn::Domain domain = htn::read_domain_file(test::source_path("domains/airbus/domain.hddl"));
+  htn::Problem problem = htn::read_problem_file(test::source_path("problems/airbus/p1-beliefs.hddl"), domain);
+  Plan believed = read_plan_file(test::source_path("tests/golden/plans/airbus-p1-beliefs-optimal.plan"));
+  ValidationReport report = validate(domain, problem, believed);
+  EXPECT_TRUE(report.valid()) << testing::PrintToString(printed(report));
+  Plan untold = read_plan_file(test::source_path("tests/golden/plans/airbus-p1-beliefs-no-beliefs.plan"));
+  // Walking to the shelf shows the human the bottle before it takes it: only the choice of the shelf is wrong.
+  EXPECT_EQ(messages(validate(domain, problem, untold)),
+            std::vector<std::string>{"task 13 (fetch human1 glue-bottle): its decider does not believe the "
+                                     "precondition of method fetch-take: human1 believes not (at glue-bottle "
+                                     "shelf)"});
+  ValidationOptions truth_only;
+  truth_only.beliefs = false;
+  EXPECT_TRUE(validate(domain, problem, untold, truth_only).valid());
+}
+
 // ---- the IPC feature tests and their reference plans ----------------------------------------------------
 
 struct Benchmark {
