@@ -85,12 +85,12 @@ struct TrialSummary {
   std::vector<PlanSummary> plans{};      ///< in the order their goals (or first steps) came
   std::vector<DialogueMove> dialogue{};  ///< the dialogue manager's moves, in order
   std::vector<Substitution> substitutions{};
-  std::vector<SummaryItem> interruptions{};                 ///< what: the behaviour, detail: why
-  std::vector<SummaryItem> failures{};                      ///< what: the behaviour, detail: why
-  std::vector<SummaryItem> repairs{};                       ///< what: the event's detail, detail: "plan" or "action"
-  std::vector<TimelineEntry> timeline{};                    ///< every dispatch, in order
-  std::uint64_t monitored = 0;                              ///< other agents' actions watched ("monitor" events)
-  std::vector<SummaryItem> observed{};                      ///< what: the action, detail: its plan step or empty
+  std::vector<SummaryItem> interruptions{};  ///< what: the behaviour, detail: why
+  std::vector<SummaryItem> failures{};       ///< what: the behaviour, detail: why
+  std::vector<SummaryItem> repairs{};        ///< what: the event's detail, detail: "plan" or "action"
+  std::vector<TimelineEntry> timeline{};     ///< every dispatch, in order
+  std::uint64_t monitored = 0;               ///< other agents' actions watched ("monitor" events)
+  std::vector<SummaryItem> observed{};       ///< what: the action, detail: its plan step or empty
   /// What the humans came to believe and the actions they could not do, from the world's events `believes`,
   /// `diverges`, `agrees` and `blocked`: what: the human, detail: "believes glue-bottle at shelf" (or "believes
   /// robot1 holds glue-bottle", "believes glue-bottle elsewhere", "does not know where glue-bottle is"),
