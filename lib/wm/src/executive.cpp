@@ -501,6 +501,25 @@ class Executive {
     return state;
   }
 
+  // What a replan took the agents to believe where it differs from the truth, for the trace:
+  // "; with the beliefs human1 does not know (at glue-bottle shelf)"; empty when it planned on the truth.
+  std::string believed_text(const htn::Problem& problem) const {
+    std::string text;
+    for (const htn::BeliefState& state : problem.beliefs) {
+      for (const htn::BeliefLiteral& literal : state.literals) {
+        std::string atom = "(" + scenario_.domain->predicates[literal.atom.predicate].name;
+        for (htn::ObjectId o : literal.atom.arguments) atom += " " + problem.objects[o].name;
+        atom += ")";
+        const char* how = literal.value == htn::BeliefLiteral::Value::True    ? "believes"
+                          : literal.value == htn::BeliefLiteral::Value::False ? "believes not"
+                                                                              : "does not know";
+        text += fmt::format("{} {} {} {}", text.empty() ? "; with the beliefs" : ",", problem.objects[state.agent].name,
+                            how, atom);
+      }
+    }
+    return text;
+  }
+
   // A term of the LTM as an atom of the domain and problem; `source` names the LTM predicate that gave it.
   htn::GroundAtom ground_atom(const ltm::Term& atom, std::string_view source) const {
     const htn::Domain& domain = *scenario_.domain;
@@ -615,9 +634,10 @@ class Executive {
       for (std::uint32_t n : plan_roots_[p]) remove(n, "replaced");
       plans_[p].retired = true;
     }
-    emit(trace::Supervision{now_, "plan-repair",
-                            fmt::format("{}: replan {} of at most {}: {} steps instead of the {} left", why, replans_,
-                                        static_cast<int>(p_.max_replans), input->plan.actions.size(), old_steps)});
+    emit(trace::Supervision{
+        now_, "plan-repair",
+        fmt::format("{}: replan {} of at most {}: {} steps instead of the {} left{}", why, replans_,
+                    static_cast<int>(p_.max_replans), input->plan.actions.size(), old_steps, believed_text(problem))});
     replanned_.push_back(std::move(input));
     add_plan(*replanned_.back());
     allocate_plan(plans_.size() - 1);

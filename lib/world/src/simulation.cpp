@@ -990,13 +990,18 @@ std::vector<Fact> Simulation::assess() const {
     for (const Location& location : world.locations) {
       truth(name, "at", {location.name}, human.present && at(human.position, location));
     }
-    if (!s.perspective() || !human.present) continue;
+    if (!s.perspective()) continue;
+    // Every location gets its fact, 0 or 1, as O.at(L) does: a belief that moves on or is lost must turn the
+    // old fact false, not leave it unsaid (a reader keeps the last value it was told). A human who has left is
+    // not seen: its facts are 0.
     for (std::size_t o = 0; o < world.objects.size(); ++o) {
       const std::string& object = world.objects[o].name;
-      if (std::optional<std::size_t> l = s.believed_location(s.beliefs[h][o])) {
-        truth(name, "knows", {fmt::format("{}.at({})", object, world.locations[*l].name)}, true);
+      const std::optional<std::size_t> believed =
+          human.present ? s.believed_location(s.beliefs[h][o]) : std::optional<std::size_t>();
+      for (std::size_t l = 0; l < world.locations.size(); ++l) {
+        truth(name, "knows", {fmt::format("{}.at({})", object, world.locations[l].name)}, believed == l);
       }
-      truth(name, "diverges", {object}, s.diverges(h, o));
+      truth(name, "diverges", {object}, human.present && s.diverges(h, o));
     }
   }
 

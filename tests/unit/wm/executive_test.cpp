@@ -456,14 +456,16 @@ TEST(PerspectiveTaking, TheRobotInformsTheHumanWhoThenFetchesTheGlueFromWhereItI
       beliefs.emplace_back(w.name, w.value);
     }
   }
-  std::vector<std::pair<std::string, double>> expected_start{{"human1.knows('glue-bottle'.at(table))", 1},
-                                                             {"human1.diverges('glue-bottle')", 1}};
-  ASSERT_GE(beliefs.size(), 2u);
-  EXPECT_EQ(std::vector(beliefs.begin(), beliefs.begin() + 2), expected_start);
-  EXPECT_NE(
-      std::find(beliefs.begin(), beliefs.end(), std::pair<std::string, double>("human1.diverges('glue-bottle')", 0)),
-      beliefs.end())
-      << "told, the human's belief agrees";
+  // At the start it believes the bottle is on the table (every location has its variable), and it diverges;
+  // told, it believes the shelf, the table's variable turns false, and it agrees.
+  using Change = std::pair<std::string, double>;
+  const std::vector<Change> expected{
+      {"human1.knows('glue-bottle'.at(table))", 1}, {"human1.knows('glue-bottle'.at(work1))", 0},
+      {"human1.knows('glue-bottle'.at(shelf))", 0}, {"human1.diverges('glue-bottle')", 1},
+      {"human1.knows('glue-bottle'.at(table))", 0}, {"human1.knows('glue-bottle'.at(shelf))", 1},
+      {"human1.diverges('glue-bottle')", 0}};
+  ASSERT_GE(beliefs.size(), expected.size());
+  EXPECT_EQ(std::vector(beliefs.begin(), beliefs.begin() + static_cast<std::ptrdiff_t>(expected.size())), expected);
 }
 
 TEST(PerspectiveTaking, UntoldTheHumanLooksWhereTheGlueWasAndTheExecutiveRecoversByReplanning) {
@@ -480,6 +482,9 @@ TEST(PerspectiveTaking, UntoldTheHumanLooksWhereTheGlueWasAndTheExecutiveRecover
   EXPECT_GT(first_time(world, "blocked", {"glue-bottle"}), 0) << "the take looked on the table";
   EXPECT_LT(first_time(world, "took", {"glue-bottle"}), 0);
   EXPECT_EQ(repairs_of(r), 1u);
+  for (const trace::Supervision& s : r.all<trace::Supervision>()) {
+    EXPECT_EQ(s.detail.find("with the beliefs"), std::string::npos) << "a replan without beliefs: " << s.detail;
+  }
   bool robot_glued = false;
   for (const trace::Dispatch& d : r.all<trace::Dispatch>()) {
     EXPECT_EQ(d.behaviour.rfind("inform", 0), std::string::npos) << "nobody tells the human";
@@ -544,6 +549,11 @@ TEST(PerspectiveTaking, ARobotWithBeliefsRepairsAnUntoldPlanAsWell) {
   EXPECT_EQ(result.outcome, "achieved");
   EXPECT_EQ(repairs_of(r), 1u);
   EXPECT_GT(first_time(r.all<trace::WorldEvent>(), "blocked", {"glue-bottle"}), 0);
+  std::string repair;
+  for (const trace::Supervision& s : r.all<trace::Supervision>()) {
+    if (s.kind == "plan-repair") repair = s.detail;
+  }
+  EXPECT_NE(repair.find("; with the beliefs human1 does not know (at glue-bottle shelf)"), std::string::npos) << repair;
 }
 
 TEST(LoadScenario, RefusesAPlanActionThatIsNoBehaviourNorPrimitive) {

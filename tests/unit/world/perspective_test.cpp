@@ -192,18 +192,24 @@ TEST(PerspectiveTaking, AssessGivesWhatEachHumanKnowsAndWhetherItDiverges) {
   Simulation sim(beliefs_world("\n[[belief]]\nobject = \"glue-bottle\"\nlocation = \"shelf\"\n"), 1);
   const std::vector<Fact> facts = sim.assess();
   EXPECT_EQ(fact_value(facts, "human1", "knows", {"glue-bottle.at(shelf)"}), 1.0);
-  EXPECT_EQ(fact_value(facts, "human1", "knows", {"glue-bottle.at(table)"}), std::nullopt);
+  EXPECT_EQ(fact_value(facts, "human1", "knows", {"glue-bottle.at(table)"}), 0.0);
   EXPECT_EQ(fact_value(facts, "human1", "knows", {"red-cube.at(bench)"}), 1.0);
   EXPECT_EQ(fact_value(facts, "human1", "diverges", {"glue-bottle"}), 1.0);
   EXPECT_EQ(fact_value(facts, "human1", "diverges", {"red-cube"}), 0.0);
-  // After the human's H.at(L) facts, objects in world order.
+  // After the human's H.at(L) facts, objects in world order, each with every location in file order.
   std::size_t first = 0;
   while (first < facts.size() && facts[first].property != "knows") ++first;
-  ASSERT_GE(facts.size(), first + 4);
+  ASSERT_GE(facts.size(), first + 10);
   EXPECT_EQ(facts[first - 1], (Fact{"human1", "at", {"bench"}, 0}));
-  EXPECT_EQ(facts[first + 1], (Fact{"human1", "diverges", {"glue-bottle"}, 1}));
-  EXPECT_EQ(facts[first + 2], (Fact{"human1", "knows", {"red-cube.at(bench)"}, 1}));
-  EXPECT_EQ(facts[first + 3], (Fact{"human1", "diverges", {"red-cube"}, 0}));
+  const std::vector<Fact> expected{
+      {"human1", "knows", {"glue-bottle.at(table)"}, 0}, {"human1", "knows", {"glue-bottle.at(shelf)"}, 1},
+      {"human1", "knows", {"glue-bottle.at(work)"}, 0},  {"human1", "knows", {"glue-bottle.at(bench)"}, 0},
+      {"human1", "diverges", {"glue-bottle"}, 1},        {"human1", "knows", {"red-cube.at(table)"}, 0},
+      {"human1", "knows", {"red-cube.at(shelf)"}, 0},    {"human1", "knows", {"red-cube.at(work)"}, 0},
+      {"human1", "knows", {"red-cube.at(bench)"}, 1},    {"human1", "diverges", {"red-cube"}, 0}};
+  EXPECT_EQ(std::vector<Fact>(facts.begin() + static_cast<std::ptrdiff_t>(first),
+                              facts.begin() + static_cast<std::ptrdiff_t>(first + 10)),
+            expected);
 }
 
 TEST(PerspectiveTaking, AWorldWithoutBeliefTablesGivesTheSameFactsAndEventsWithoutBeliefs) {
@@ -249,7 +255,8 @@ TEST(PerspectiveTaking, AHumanWhoDidNotSeeTheGlueMoveLooksForItOnTheTableAndIsBl
   EXPECT_NEAR(stopped.y, 3.5, 0.1 + 1e-9);
   EXPECT_TRUE(run_until(sim, [] { return false; }).empty()) << "the take was dropped";
   EXPECT_EQ(sim.human_position("human1"), stopped);
-  EXPECT_EQ(fact_value(sim.assess(), "human1", "knows", {"glue-bottle.at(table)"}), std::nullopt);
+  EXPECT_EQ(fact_value(sim.assess(), "human1", "knows", {"glue-bottle.at(table)"}), 0.0)
+      << "the old belief's fact turns false";
   EXPECT_EQ(fact_value(sim.assess(), "human1", "diverges", {"glue-bottle"}), 1.0);
 }
 
@@ -376,7 +383,8 @@ TEST(PerspectiveTaking, InformFailsForAHumanWhoHasLeft) {
   EXPECT_EQ(sim.status(again), ActionStatus::Failed);
   EXPECT_EQ(sim.failure(again), "human1 has left");
   EXPECT_TRUE(sim.divergences().empty()) << "who has left has no say";
-  EXPECT_EQ(fact_value(sim.assess(), "human1", "diverges", {"glue-bottle"}), std::nullopt);
+  EXPECT_EQ(fact_value(sim.assess(), "human1", "diverges", {"glue-bottle"}), 0.0) << "not seen: false";
+  EXPECT_EQ(fact_value(sim.assess(), "human1", "knows", {"glue-bottle.at(table)"}), 0.0);
 }
 
 TEST(PerspectiveTaking, WithoutPerspectiveTakingInformAndPointCompleteButChangeNothing) {

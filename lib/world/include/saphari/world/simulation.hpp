@@ -250,10 +250,10 @@ class Simulation {
   /// `at` is within at_tolerance, `near` the robot's centre within near_distance; distances are straight-line
   /// metres between centres. A human who has left, and an object it holds, cannot be seen: their truths are 0
   /// (but `O.H`: the object left with H) and their `dist` facts are left out. The same state gives the same facts.
-  /// With perspective taking (the class comment), each human H in the workspace has after its `H.at(L)` facts, for
-  /// each object O: `H.knows(O.at(L))` (1) when H believes O lies at location L (the belief's value W is L; no
-  /// fact otherwise), then `H.diverges(O)` (1 when H's belief diverges from the truth, else 0). The argument of
-  /// `knows` is the one string `O.at(L)`.
+  /// With perspective taking (the class comment), each human H has after its `H.at(L)` facts, for each object O:
+  /// `H.knows(O.at(L))` for each location L (1 when H believes O lies at L, the belief's value W being L; else 0),
+  /// then `H.diverges(O)` (1 when H's belief diverges from the truth, else 0); all 0 for a human who has left. The
+  /// argument of `knows` is the one string `O.at(L)`.
   std::vector<Fact> assess() const;
 
   Point robot_position() const;
