@@ -272,6 +272,7 @@ class Executive {
     std::vector<world::Fact> facts = sim_.assess();
     result_.world_seconds += seconds_since(start);
     if (fact_ids_.size() < facts.size()) fact_ids_.resize(facts.size());
+    bool reshaped = facts.size() != assessed_count_;
     for (std::size_t i = 0; i < facts.size(); ++i) {
       auto& [cached, id] = fact_ids_[i];
       const world::Fact& f = facts[i];
@@ -280,10 +281,28 @@ class Executive {
       if (cached.property != f.property || cached.subject != f.subject || cached.arguments != f.arguments) {
         cached = f;
         id = wmv_.intern(variable_name(f.subject, f.property, f.arguments));
+        reshaped = true;
       }
       bool changed = wmv_.set(id, f.value);
       if (changed && details_ && f.property != "dist") emit(trace::WmvChange{now_, wmv_.name(id), f.value});
     }
+    if (reshaped) forget_unassessed(facts);
+  }
+
+  // A fact situation assessment no longer gives (the distance to an object out of sight) is no longer known:
+  // its variable becomes unknown, not stuck at its last value. Only when the facts' list changed shape.
+  void forget_unassessed(const std::vector<world::Fact>& facts) {
+    std::vector<VariableId> now;
+    for (std::size_t i = 0; i < facts.size(); ++i) {
+      if (p_.beliefs == 0 && (facts[i].property == "knows" || facts[i].property == "diverges")) continue;
+      now.push_back(fact_ids_[i].second);
+    }
+    std::sort(now.begin(), now.end());
+    for (VariableId id : assessed_) {
+      if (!std::binary_search(now.begin(), now.end(), id)) wmv_.erase(id);
+    }
+    assessed_ = std::move(now);
+    assessed_count_ = facts.size();
   }
 
   void write_variable(const std::string& name, double value) {
@@ -1642,6 +1661,8 @@ class Executive {
 
   Variables wmv_;
   std::vector<std::pair<world::Fact, VariableId>> fact_ids_;
+  std::vector<VariableId> assessed_;  // the variables the last assessment gave, sorted
+  std::size_t assessed_count_ = 0;
   std::vector<Node> nodes_;
   std::uint64_t next_id_ = 1;
   std::uint32_t root_ = none;

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <map>
 
 #include "saphari/behaviour/table.hpp"
@@ -512,6 +514,26 @@ TEST(PerspectiveTaking, PointingDrivesToWhereTheHumanSeesTheRobotAndTellsItWhere
   EXPECT_NEAR(result.path, 3 - airbus_parameters().reach, 0.05) << "it drove within reach of the work place first";
   double shown = first_time(r.all<trace::WorldEvent>(), "believes", {"glue-bottle", "shelf"});
   EXPECT_NEAR(shown, completions[0].t, 0.02);
+}
+
+TEST(Executive, AVariableSituationAssessmentNoLongerGivesBecomesUnknown) {
+  // The robot sees 2 m around it: once at the work place, 3 m from the table, it no longer sees the bracket
+  // left there, and the distance to it must not keep its last value.
+  const std::filesystem::path ltm = std::filesystem::temp_directory_path() / "saphari-unassessed-test.pl";
+  {
+    std::ofstream out(ltm);
+    out << ":- op(500, xfy, '.').\n"
+           "schema(check, [[go(work1), 1, [\"TRUE\"]],\n"
+           "               [wait(1), 1, [robot1.at(work1), dist(robot1, bracket1) < 100]]]).\n";
+  }
+  ScenarioFiles files{{ltm.string()}, {}, test::source_path("problems/airbus/p1-beliefs.world.toml"), {"check"}};
+  Parameters p = airbus_parameters();
+  p.stuck_time = 5;
+  Recorder r;
+  TrialResult result = run_trial(load_scenario(files), p, {0, 1}, &r);
+  std::filesystem::remove(ltm);
+  EXPECT_EQ(result.outcome, "stuck");
+  for (const trace::Dispatch& d : r.all<trace::Dispatch>()) EXPECT_NE(d.behaviour, "wait(1)");
 }
 
 TEST(PerspectiveTaking, TheAirbusLtmTellsTheReplannerWhatTheHumanBelieves) {

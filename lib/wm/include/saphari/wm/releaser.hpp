@@ -36,6 +36,8 @@ class Variables {
   /// Returns true when the value changed (an unknown variable becoming known counts).
   bool set(VariableId id, double value);
   void erase(const std::string& name);
+  /// Makes the variable unknown again.
+  void erase(VariableId id) { known_[id] = 0; }
   std::optional<double> get(const std::string& name) const;
   std::optional<double> get(VariableId id) const {
     return known_[id] ? std::optional<double>(values_[id]) : std::nullopt;
