@@ -139,6 +139,18 @@ class LtmWriter {
       clause << "goal(";
       action_term(clause, action);
       clause << ",[";
+      if (action.communication) {
+        // Informing has no effect on the world: it is done when the hearer's belief of the object agrees with
+        // the truth, which wm-run's situation assessment writes as HEARER.diverges(OBJECT).
+        clause << "-";
+        clause.variable(action.communication->hearer);
+        clause << ".diverges(";
+        clause.variable(action.communication->about);
+        clause << ")]).\n";
+        clause.name_variables();
+        out_ << clause.render();
+        continue;
+      }
       bool first = true;
       for (const htn::Effect& effect : action.effects) {
         if (effect.negative) continue;
@@ -374,6 +386,7 @@ void write_ltm(std::ostream& out, const htn::Domain& domain, const LtmOptions& o
          "%   schema(Task, [[SubTask, Emphasis, Releaser], ...]) :- Body.   one per method\n"
          "%   primitive(Action).                                             one per action\n"
          "%   goal(Action, [Atom, ...]).                                     the atoms the action adds\n"
+         "%   goal(Inform, [-Hearer.diverges(Object)]).                      a communication action's\n"
          "\n"
          ":- op(500, xfy, '.').\n"
          ":- op(600, fx, '-').\n"

@@ -9,6 +9,7 @@
 %   schema(Task, [[SubTask, Emphasis, Releaser], ...]) :- Body.   one per method
 %   primitive(Action).                                             one per action
 %   goal(Action, [Atom, ...]).                                     the atoms the action adds
+%   goal(Inform, [-Hearer.diverges(Object)]).                      a communication action's
 
 :- op(500, xfy, '.').
 :- op(600, fx, '-').
@@ -153,5 +154,5 @@ goal(look(_A,L),[searched(L)]).
 goal(clean(_A,S,_L),[cleaned(S)]).
 goal(glue(_A,S,_G,_L),[glued(S)]).
 goal(attach(A,B,S,_L),[installed(B,S),'hand-empty'(A)]).
-goal(inform(_R,_H,_I),[]).
-goal(point(_R,_H,_I,_L),[]).
+goal(inform(_R,H,I),[-H.diverges(I)]).
+goal(point(_R,H,I,_L),[-H.diverges(I)]).
