@@ -303,7 +303,11 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
     grounded_small = grounded == Grounded::Yes;
     if (grounded == Grounded::TooLarge && !portfolio_with_lifted) {
       statistics.grounding_abandoned = true;
-      result.explanation = "the ground model is too large for this search; try --search portfolio or lifted";
+      // With beliefs only ground searches plan: the way out is planning without them.
+      result.explanation = with_beliefs
+                               ? "the ground model with beliefs is too large for the ground searches; "
+                                 "try --no-beliefs (then --search portfolio or lifted)"
+                               : "the ground model is too large for this search; try --search portfolio or lifted";
       return finish(PlanningStatus::LimitReached);
     }
   }
