@@ -524,6 +524,8 @@ class BeliefCompiler {
       std::sort(list->begin(), list->end());
       list->erase(std::unique(list->begin(), list->end()), list->end());
     }
+    // A communication action a method of the domain uses tells as the inserted ones do.
+    if (is_communication(original)) tell(action);
     if (actors.empty()) return;
     // The actors do it only when they believe they can: the precondition, read in each one's beliefs.
     std::vector<Node> believed;
@@ -568,6 +570,25 @@ class BeliefCompiler {
     Node precondition;          ///< its precondition, ground again (precondition_of)
   };
 
+  // What a communication action does: the hearer's belief of every fact it tracks that names the object
+  // becomes the truth. Nothing when the hearer has no belief state.
+  void tell(GroundAction& action) {
+    const Action& schema = domain_.actions[action.lifted];
+    std::uint32_t b = believer_of_[action.arguments[schema.communication->hearer]];
+    if (b == no_believer) return;
+    ObjectId about = action.arguments[schema.communication->about];
+    std::vector<FactId> facts(tracked_[b].begin(), tracked_[b].end());
+    std::sort(facts.begin(), facts.end());
+    for (FactId f : facts) {
+      const std::vector<ObjectId>& named = model_.facts[f].arguments;
+      if (std::find(named.begin(), named.end(), about) == named.end()) continue;
+      action.conditional.push_back({GroundCondition{{f}, {}, none}, belief(b, f, false), false});
+      action.conditional.push_back({GroundCondition{{f}, {}, none}, belief(b, f, true), true});
+      action.conditional.push_back({GroundCondition{{}, {f}, none}, belief(b, f, true), false});
+      action.conditional.push_back({GroundCondition{{}, {f}, none}, belief(b, f, false), true});
+    }
+  }
+
   // The ground communication action of `lifted` with these arguments, made once; none when its
   // precondition can never hold.
   GroundActionId communication_action(ActionId lifted, const std::vector<ObjectId>& arguments) {
@@ -583,18 +604,7 @@ class BeliefCompiler {
     action.lifted = lifted;
     action.arguments = arguments;
     action.precondition = formulas_.condition(precondition);
-    std::uint32_t b = believer_of_[arguments[schema.communication->hearer]];
-    ObjectId about = arguments[schema.communication->about];
-    std::vector<FactId> facts(tracked_[b].begin(), tracked_[b].end());
-    std::sort(facts.begin(), facts.end());
-    for (FactId f : facts) {
-      const std::vector<ObjectId>& named = model_.facts[f].arguments;
-      if (std::find(named.begin(), named.end(), about) == named.end()) continue;
-      action.conditional.push_back({GroundCondition{{f}, {}, none}, belief(b, f, false), false});
-      action.conditional.push_back({GroundCondition{{f}, {}, none}, belief(b, f, true), true});
-      action.conditional.push_back({GroundCondition{{}, {f}, none}, belief(b, f, true), false});
-      action.conditional.push_back({GroundCondition{{}, {f}, none}, belief(b, f, false), true});
-    }
+    tell(action);
     auto id = static_cast<GroundActionId>(model_.actions.size());
     auto task = static_cast<GroundTaskId>(model_.tasks.size());
     action.task = task;

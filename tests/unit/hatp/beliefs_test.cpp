@@ -194,5 +194,22 @@ TEST(PlanningWithBeliefs, InsertsTheOneCommunicationThatMakesTheHumansActionBeli
   EXPECT_EQ(steps(*plan(domain, problem, without).plan), (std::vector<std::string>{"operate human1 press1"}));
 }
 
+TEST(PlanningWithBeliefs, ACommunicationTheDomainsMethodMakesTellsTheHearerAsAnInsertedOneDoes) {
+  // The method tells the human itself before it operates: no second communication is inserted.
+  std::string domain_text = workshop_domain;
+  const std::string subtasks = ":ordered-subtasks (operate ?a ?m))";
+  domain_text.replace(domain_text.find(subtasks), subtasks.size(),
+                      ":ordered-subtasks (and (tell robot1 ?a ?m) (operate ?a ?m)))");
+  domain_text.replace(domain_text.find("(:types"), 0, "(:constants robot1 - robot)\n  ");
+  std::string problem_text = workshop_problem;
+  problem_text.replace(problem_text.find("robot1 - robot "), std::string("robot1 - robot ").size(), "");
+  htn::Domain domain = htn::read_domain(domain_text, "workshop.hddl");
+  htn::Problem problem = htn::read_problem(problem_text, "press.hddl", domain);
+  PlanningResult result = plan(domain, problem, {});
+  ASSERT_EQ(result.status, PlanningStatus::Solved) << result.explanation;
+  EXPECT_EQ(steps(*result.plan), (std::vector<std::string>{"tell robot1 human1 press1", "operate human1 press1"}));
+  EXPECT_TRUE(plan::validate(domain, problem, *result.plan).valid());
+}
+
 }  // namespace
 }  // namespace saphari::hatp
