@@ -314,6 +314,9 @@ struct Simulation::State {
   bool in_workspace(std::size_t o) const {
     return objects[o].holder != Holder::Human || humans[objects[o].human].present;
   }
+  bool holder_in_workspace(const BeliefState& belief) const {
+    return belief.holder != Holder::Human || humans[belief.human].present;
+  }
   BeliefState truth(std::size_t o) const { return {true, objects[o].holder, objects[o].human, objects[o].position}; }
   Point believed_position(const BeliefState& belief) const {
     switch (belief.holder) {
@@ -342,6 +345,9 @@ struct Simulation::State {
           belief = truth(o);
         } else if (belief.known && belief.holder == Holder::Nobody && sees(h, belief.position)) {
           belief.known = false;  // it should be in sight there and is not
+        } else if (belief.known && belief.holder != Holder::Nobody && holder_in_workspace(belief) &&
+                   sees(h, believed_position(belief))) {
+          belief.known = false;  // the agent it believes holds the object is in sight without it
         }
       }
     }

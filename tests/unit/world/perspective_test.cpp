@@ -293,6 +293,22 @@ TEST(PerspectiveTaking, AHumanWhoSeesTheRobotPickTheGlueBelievesTheRobotHoldsIt)
   EXPECT_TRUE(sim.divergences().empty());
 }
 
+TEST(PerspectiveTaking, AHumanWhoSeesTheAgentItBelievesHoldsAnObjectWithoutItNoLongerKnowsWhereItIs) {
+  World world = beliefs_world();
+  world.humans[0].position = {1, 4.5};
+  Simulation sim(world, 1);
+  sim.pick("glue-bottle");
+  sim.step(tick);
+  run_while_running(sim, sim.move_to(sim.location_position("shelf")));
+  EXPECT_EQ(sim.status(sim.place("glue-bottle", std::nullopt)), ActionStatus::Done);
+  std::vector<HumanEvent> events = sim.step(tick);
+  EXPECT_EQ(happenings(events), (std::vector<Happening>{{"diverges", {"glue-bottle"}}}));
+  EXPECT_EQ(value_of(sim, "glue-bottle"), "robot1") << "behind the wall, the robot put it down out of sight";
+  events = run_while_running(sim, sim.move_to(sim.location_position("table")));
+  EXPECT_EQ(value_of(sim, "glue-bottle"), "unknown") << "the robot came back in sight empty-handed";
+  EXPECT_EQ(happenings(events), (std::vector<Happening>{{"believes", {"glue-bottle", "unknown"}}}));
+}
+
 TEST(PerspectiveTaking, AnObjectThatLeftWithAHumanIsBelievedWithItAndNoLongerPerceived) {
   Simulation sim(beliefs_world("\n[[human]]\nname = \"human2\"\nx = 2.5\ny = 1.5\n"
                                "\n[[script]]\ntime = 0.1\nhuman = \"human2\"\naction = \"take\"\narguments = "

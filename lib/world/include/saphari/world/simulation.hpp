@@ -70,11 +70,11 @@
 /// between them crossing no obstacle's interior, the boxes as the file gives them; touching a side or a corner
 /// does not block); an object held by an agent is where the agent is, one held by a human who has left is out of
 /// the workspace and nobody perceives it. Perceiving sets the belief to the truth. A human who does not perceive
-/// an object it believes lies at a point it can see finds it is not there: the belief becomes unknown (a belief
-/// that an agent holds the object changes only when the object is perceived). The robot changes beliefs by
-/// inform() and point(). Beliefs stop changing when their human leaves. Without perspective taking the humans
-/// are omniscient: no beliefs, no belief events, no belief facts; inform() and point() complete as they would
-/// but change nothing.
+/// an object it believes lies at a point it can see finds it is not there: the belief becomes unknown; so does
+/// a belief that an agent holds the object when the human sees that agent (in the workspace) without it. The robot
+/// changes beliefs by inform() and point(). Beliefs stop changing when their human leaves. Without perspective taking
+/// the humans are omniscient: no beliefs, no belief events, no belief facts; inform() and point() complete as they
+/// would but change nothing.
 ///
 /// A belief's symbolic value W is the first location (file order) within at_tolerance of the believed position
 /// of an object believed lying, the holder's name for one believed held, `elsewhere` for a position at no
