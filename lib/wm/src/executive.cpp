@@ -276,8 +276,7 @@ class Executive {
     for (std::size_t i = 0; i < facts.size(); ++i) {
       auto& [cached, id] = fact_ids_[i];
       const world::Fact& f = facts[i];
-      // Without perspective taking the executive assumes the humans know what it knows.
-      if (p_.beliefs == 0 && (f.property == "knows" || f.property == "diverges")) continue;
+      if (!assessed(f)) continue;
       if (cached.property != f.property || cached.subject != f.subject || cached.arguments != f.arguments) {
         cached = f;
         id = wmv_.intern(variable_name(f.subject, f.property, f.arguments));
@@ -289,13 +288,17 @@ class Executive {
     if (reshaped) forget_unassessed(facts);
   }
 
+  // Without perspective taking the executive assumes the humans know what it knows: their beliefs stay out.
+  bool assessed(const world::Fact& f) const {
+    return p_.beliefs != 0 || (f.property != "knows" && f.property != "diverges");
+  }
+
   // A fact situation assessment no longer gives (the distance to an object out of sight) is no longer known:
   // its variable becomes unknown, not stuck at its last value. Only when the facts' list changed shape.
   void forget_unassessed(const std::vector<world::Fact>& facts) {
     std::vector<VariableId> now;
     for (std::size_t i = 0; i < facts.size(); ++i) {
-      if (p_.beliefs == 0 && (facts[i].property == "knows" || facts[i].property == "diverges")) continue;
-      now.push_back(fact_ids_[i].second);
+      if (assessed(facts[i])) now.push_back(fact_ids_[i].second);
     }
     std::sort(now.begin(), now.end());
     for (VariableId id : assessed_) {
