@@ -160,6 +160,8 @@ void check_beliefs(const World& world) {
 
 struct Simulation::State {
   mutable std::size_t facts_last_time = 0;  // assess()'s reservation
+  // The argument `O.at(L)` of the knows facts, object-major, made once: assess() gives them every cycle.
+  std::vector<std::string> object_at_location;
   World world;
   World walkers;  // the world as the humans walk it: the obstacles grown by human_clearance only
   World points;   // the same with the obstacles not grown, for walks that end on an obstacle's side
@@ -397,6 +399,11 @@ struct Simulation::State {
     }
   }
   void start_beliefs() {
+    for (const Object& object : world.objects) {
+      for (const Location& location : world.locations) {
+        object_at_location.push_back(fmt::format("{}.at({})", object.name, location.name));
+      }
+    }
     beliefs.assign(humans.size(), {});
     for (std::vector<BeliefState>& of_human : beliefs) {
       for (std::size_t o = 0; o < objects.size(); ++o) of_human.push_back(truth(o));
@@ -1005,7 +1012,7 @@ std::vector<Fact> Simulation::assess() const {
       const std::optional<std::size_t> believed =
           human.present ? s.believed_location(s.beliefs[h][o]) : std::optional<std::size_t>();
       for (std::size_t l = 0; l < world.locations.size(); ++l) {
-        truth(name, "knows", {fmt::format("{}.at({})", object, world.locations[l].name)}, believed == l);
+        truth(name, "knows", {s.object_at_location[o * world.locations.size() + l]}, believed == l);
       }
       truth(name, "diverges", {object}, human.present && s.diverges(h, o));
     }
