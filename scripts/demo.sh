@@ -7,6 +7,8 @@
 # carry tasks, wm-run executes both plans at once under attention over 10 random layouts, and trace-replay
 # prints the decision metrics (Figures 6-7). Last, the dialogue: dialogue-solve solves the Airbus dialogue into a
 # policy and simulates it, and wm-run runs the case where a clarification question leads to the right task.
+# Then perspective taking: a human who does not know where the glue bottle is, told (plan and executive with
+# beliefs) and untold (--no-beliefs: it looks in vain and the executive recovers by replanning).
 # Usage: scripts/demo.sh [OUTPUT_DIR]         (default: out/demo)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -76,6 +78,26 @@ echo "== wm-run --policy: unclear speech, a clarification question, the right ta
   --world problems/airbus/dialogue-clarify.world.toml --seed 1 -o "$out/airbus-dialogue.trace"
 "$trace_replay" check "$out/airbus-dialogue.trace"
 "$trace_replay" summary "$out/airbus-dialogue.trace"
+
 echo
-echo "Traces: $out/airbus-p2.trace, $out/multiple-plans.trace, $out/airbus-dialogue.trace (JSON Lines;"
+echo "== perspective taking: the human believes the glue bottle is on the table; it is on the shelf (p1-beliefs)"
+"$planner" "$domain" problems/airbus/p1-beliefs.hddl --mode optimal -q -o "$out/airbus-p1-beliefs.plan"
+"$planner" "$domain" problems/airbus/p1-beliefs.hddl --mode optimal --no-beliefs -q \
+  -o "$out/airbus-p1-untold.plan"
+echo "  with beliefs, the plan informs the human:"
+grep '^action .* inform ' "$out/airbus-p1-beliefs.plan" | sed 's/^action /    /'
+for run in beliefs untold; do
+  flag=""
+  if [ "$run" = untold ]; then flag=--no-beliefs; fi
+  echo "  wm-run ${flag:-with perspective taking}:"
+  # shellcheck disable=SC2086  # the flag is one word or none
+  "$build/apps/wm-run/wm-run" --ltm domains/airbus/ltm.pl --domain "$domain" --problem problems/airbus/p1-beliefs.hddl \
+    --plan "$out/airbus-p1-$run.plan" --world problems/airbus/p1-beliefs.world.toml \
+    --config domains/airbus/executive.toml --seed 1 $flag -o "$out/airbus-p1-$run.trace"
+  "$trace_replay" summary "$out/airbus-p1-$run.trace" | sed 's/^/    /'
+done
+
+echo
+echo "Traces: $out/airbus-p2.trace, $out/multiple-plans.trace, $out/airbus-dialogue.trace,"
+echo "$out/airbus-p1-beliefs.trace, $out/airbus-p1-untold.trace (JSON Lines;"
 echo "man -l man/saphari-formats.5). Policy: $out/airbus-dialogue.policy, its graph $out/airbus-dialogue.dot."
