@@ -38,26 +38,13 @@ ltm::Term fact_term(const std::string& subject, const std::string& property, std
 }
 
 // An argument of a fact is a name, or a fact about names (`glue-bottle.at(table)`, the argument of
-// `human1.knows`): the world's names hold none of '.', '(', ')' and ','.
+// `human1.knows`), spelled as the world's conditions are.
 ltm::Term argument_term(const std::string& text) {
-  const std::size_t open = text.find('(');
-  const std::size_t dot = text.find('.');
-  if (open == std::string::npos && dot == std::string::npos) return ltm::Term::atom(text);
-  const std::string head = text.substr(0, open);
-  const std::size_t split = head.find('.');
-  std::string subject = split == std::string::npos ? "" : head.substr(0, split);
-  std::string property = split == std::string::npos ? head : head.substr(split + 1);
+  if (text.find_first_of(".(") == std::string::npos) return ltm::Term::atom(text);
+  const world::Condition fact = world::parse_condition(text);
   std::vector<ltm::Term> arguments;
-  if (open != std::string::npos && text.back() == ')') {
-    const std::string inside = text.substr(open + 1, text.size() - open - 2);
-    for (std::size_t from = 0; from <= inside.size();) {
-      std::size_t comma = inside.find(',', from);
-      if (comma == std::string::npos) comma = inside.size();
-      arguments.push_back(ltm::Term::atom(inside.substr(from, comma - from)));
-      from = comma + 1;
-    }
-  }
-  return fact_term(subject, property, std::move(arguments));
+  for (const std::string& a : fact.arguments) arguments.push_back(argument_term(a));
+  return fact_term(fact.subject, fact.property, std::move(arguments));
 }
 
 }  // namespace
