@@ -1,5 +1,5 @@
 # Modules in dependency order: each may use only the ones above it.
-foreach(module core htn plan hatp)
+foreach(module core htn vocabulary plan hatp)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

@@ -104,6 +104,18 @@ const BehaviourSpec* find_behaviour(std::string_view name, std::size_t arity) {
   return nullptr;
 }
 
+const BehaviourSpec& domain_action_behaviour() {
+  static const BehaviourSpec spec{
+      "(domain action)",
+      BehaviourKind::Act,
+      {},
+      "distance robot-place",
+      true,
+      false,
+      "any other action of the domain (--domain): go to its place, work its :duration, then its effects"};
+  return spec;
+}
+
 std::string_view to_string(Role role) {
   switch (role) {
     case Role::Robot: return "robot";
@@ -137,6 +149,8 @@ void write_behaviour_list(std::ostream& out) {
     if (spec.interruptible) does += " [interruptible]";
     out << fmt::format("{:<39} {:<22} {}\n", signature, stimulus, does);
   }
+  const BehaviourSpec& act = domain_action_behaviour();
+  out << fmt::format("{:<39} {:<22} {}\n", "ACTION(args) of the domain", act.stimulus, act.does);
 }
 
 }  // namespace saphari::behaviour

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "saphari/core/file_header.hpp"
+#include "saphari/vocabulary/vocabulary.hpp"
 
 namespace saphari::hatp {
 namespace {
@@ -111,10 +112,16 @@ class ClauseText {
 // Writes one domain's LTM; the variables of the schema being written are `variables_`.
 class LtmWriter {
  public:
-  LtmWriter(std::ostream& out, const htn::Domain& domain) : out_(out), domain_(domain) {}
+  LtmWriter(std::ostream& out, const htn::Domain& domain)
+      : out_(out), domain_(domain), fluent_(domain.predicates.size(), false) {
+    for (const htn::Action& action : domain.actions) {
+      for (const htn::Effect& e : action.effects) fluent_[e.atom.predicate] = true;
+    }
+  }
 
   void schemata() {
-    out_ << "% Schemata: one per method, in the domain's order; the methods of a task are its alternatives.\n";
+    out_ << "% Methods: one method/3 clause per method, in the domain's order; the methods of a task are its\n"
+            "% alternatives. A primitive subtask is released by its action's precondition (its fluent literals).\n";
     for (const htn::Method& method : domain_.methods) {
       if (!method.auxiliary) schema(method);
     }
@@ -133,7 +140,8 @@ class LtmWriter {
   }
 
   void goals() {
-    out_ << "\n% Goals: the atoms each action adds, without its conditional and universal effects.\n";
+    out_ << "\n% Goals: what shows each action done, its unconditional additions as working-memory variables (its\n"
+            "% deletions, negated, when it only deletes).\n";
     for (const htn::Action& action : domain_.actions) {
       ClauseText clause(action.variables);
       clause << "goal(";
@@ -151,21 +159,73 @@ class LtmWriter {
         out_ << clause.render();
         continue;
       }
-      bool first = true;
+      std::vector<const htn::Effect*> adds, deletes;
       for (const htn::Effect& effect : action.effects) {
-        if (effect.negative) continue;
         if (!effect.bound.empty() || effect.condition.kind != Formula::Kind::True) {
-          out_ << "% left out of the goal list of " << action.name << ": " << hddl(effect, action.variables) << '\n';
+          if (!effect.negative) {
+            out_ << "% left out of the goal list of " << action.name << ": " << hddl(effect, action.variables) << '\n';
+          }
           continue;
         }
-        if (!first) clause << ",";
-        first = false;
-        compound(clause, domain_.predicates[effect.atom.predicate].name, effect.atom.arguments);
+        (effect.negative ? deletes : adds).push_back(&effect);
+      }
+      // What shows the action done: what it adds; for an action that only deletes, what it deletes.
+      const std::vector<const htn::Effect*>& shown = adds.empty() ? deletes : adds;
+      for (std::size_t i = 0; i < shown.size(); ++i) {
+        if (i > 0) clause << ",";
+        if (shown[i]->negative) clause << "-";
+        variable_of(clause, shown[i]->atom.predicate, shown[i]->atom.arguments);
       }
       clause << "]).\n";
       clause.name_variables();
       out_ << clause.render();
     }
+  }
+
+  // holds/1, the state a replan starts from: each of the domain's atoms from its working-memory variable, the
+  // names checked against the predicate's parameter types (object/2, which wm-run tells the LTM).
+  void holds() {
+    out_ << "\n% The state for replanning: wm-run tells the LTM every true working-memory variable (wmv/1) and the\n"
+            "% problem's objects with their types (object/2); holds/1 gives the domain's atoms from them.\n";
+    for (const htn::Predicate& predicate : domain_.predicates) {
+      std::vector<htn::Variable> variables;
+      std::vector<Term> arguments;
+      for (std::size_t i = 0; i < predicate.parameter_types.size(); ++i) {
+        variables.push_back({fmt::format("?x{}", i + 1), predicate.parameter_types[i]});
+        arguments.push_back(Term::variable(static_cast<VariableIndex>(i)));
+      }
+      ClauseText clause(variables);
+      clause << "holds(";
+      compound(clause, predicate.name, arguments);
+      clause << ") :- wmv(";
+      variable_of(clause, static_cast<htn::PredicateId>(&predicate - domain_.predicates.data()), arguments);
+      clause << ")";
+      for (std::size_t i = 0; i < variables.size(); ++i) {
+        if (variables[i].type == 0) continue;  // `object`: every name is one
+        clause << ", object(";
+        clause.variable(static_cast<VariableIndex>(i));
+        clause << "," << prolog_atom(domain_.types[variables[i].type].name) << ")";
+      }
+      clause << ".\n";
+      clause.name_variables();
+      out_ << clause.render();
+    }
+  }
+
+  // believes/2, the humans' beliefs for replanning with perspective taking: where each believes an object lies,
+  // from the world's H.knows(O.at(L)) and H.diverges(O). Only the beliefs that differ from the truth are said.
+  void believes() {
+    const bool beliefs =
+        !domain_.observations.empty() || std::any_of(domain_.actions.begin(), domain_.actions.end(),
+                                                     [](const htn::Action& a) { return a.communication.has_value(); });
+    const std::optional<htn::PredicateId> at = domain_.find_predicate("at");
+    if (!beliefs || !at || domain_.predicates[*at].parameter_types.size() != 2) return;
+    out_
+        << "\n% The agents' beliefs for replanning with perspective taking: situation assessment writes\n"
+           "% A.knows(O.at(L)) when agent A believes O lies at L and A.diverges(O) when that belief is not the truth.\n"
+           "believes(A,at(O,L)) :- wmv(A.diverges(O)), wmv(A.knows(O.at(L))).\n"
+           "believes(A,not(at(O,L))) :- wmv(A.diverges(O)), holds(at(O,L)), wmv(A.knows(O.at(_))).\n"
+           "believes(A,unknown(at(O,L))) :- wmv(A.diverges(O)), holds(at(O,L)), \\+ wmv(A.knows(O.at(_))).\n";
   }
 
  private:
@@ -188,21 +248,48 @@ class LtmWriter {
     classify(method.precondition, free, body);
 
     ClauseText clause(network.variables);
-    clause << "schema(";
+    clause << "method(" << prolog_atom(method.name) << ",";
     compound(clause, domain_.tasks[method.task].name, method.task_arguments);
     clause << ",[";
+    std::set<VariableIndex> mentioned;
     for (std::size_t i = 0; i < network.order.size(); ++i) {
       const htn::Subtask& subtask = network.subtasks[network.order[i]];
       clause << (i == 0 ? "\n    [" : ",\n    [");
       compound(clause, domain_.tasks[subtask.task].name, subtask.arguments);
-      clause << R"(,1,["TRUE"]])";
+      clause << ",1,";
+      releaser(clause, subtask);
+      clause << "]";
+      for (const Term& t : subtask.arguments) {
+        if (t.is_variable()) mentioned.insert(t.index);
+      }
     }
     clause << "])";
-    std::vector<const Formula*> goals = body.binders;
-    goals.insert(goals.end(), body.tests.begin(), body.tests.end());
-    for (std::size_t i = 0; i < goals.size(); ++i) {
-      clause << (i == 0 ? " :-\n    " : ",\n    ");
-      goal(clause, *goals[i]);
+    // The parameters the body's atoms bind; the other free ones that a subtask names are bound by their type.
+    std::set<VariableIndex> bound;
+    for (const Formula* f : body.binders) {
+      for (const Term& t : f->atom.arguments) {
+        if (t.is_variable()) bound.insert(t.index);
+      }
+    }
+    std::vector<VariableIndex> typed;
+    for (VariableIndex v = 0; v < network.parameter_count; ++v) {
+      if (free[v] && mentioned.contains(v) && !bound.contains(v)) typed.push_back(v);
+    }
+    std::size_t goals = 0;
+    auto next_goal = [&] { clause << (goals++ == 0 ? " :-\n    " : ",\n    "); };
+    for (const Formula* f : body.binders) {
+      next_goal();
+      goal(clause, *f);
+    }
+    for (VariableIndex v : typed) {
+      next_goal();
+      clause << "object(";
+      clause.variable(v);
+      clause << "," << prolog_atom(domain_.types[network.variables[v].type].name) << ")";
+    }
+    for (const Formula* f : body.tests) {
+      next_goal();
+      goal(clause, *f);
     }
     clause << ".\n";
     clause.name_variables();
@@ -214,22 +301,67 @@ class LtmWriter {
     for (const Formula* f : body.dropped) {
       out_ << "% left out of the body: " << hddl(*f, network.variables) << '\n';
     }
-    // The free parameters that the body does not bind stay unbound in the schema's instances: say which.
-    std::set<VariableIndex> bound;
-    for (const Formula* f : body.binders) {
-      for (const Term& t : f->atom.arguments) {
-        if (t.is_variable()) bound.insert(t.index);
-      }
-    }
-    std::vector<std::string> unbound;
-    for (VariableIndex v = 0; v < network.parameter_count; ++v) {
-      if (free[v] && clause.mentions(v) && !bound.contains(v)) {
-        unbound.push_back(fmt::format("{} ({})", clause.name(v), domain_.types[network.variables[v].type].name));
-      }
-    }
-    if (!unbound.empty())
-      out_ << "% bound by no goal of the body: " << fmt::format("{}", fmt::join(unbound, ", ")) << '\n';
     out_ << clause.render();
+  }
+
+  // A primitive subtask's releaser: its action's precondition, the fluent atoms and their negations of its
+  // top-level conjunction, with the subtask's arguments; ["TRUE"] for a compound subtask or none.
+  void releaser(ClauseText& clause, const htn::Subtask& subtask) {
+    const htn::Task& task = domain_.tasks[subtask.task];
+    std::vector<std::pair<const htn::Atom*, bool>> literals;  // (atom, negated)
+    if (task.primitive && task.action != htn::none) {
+      const htn::Action& action = domain_.actions[task.action];
+      std::vector<const Formula*> pending{&action.precondition};
+      auto parameters_only = [&](const htn::Atom& atom) {
+        return std::all_of(atom.arguments.begin(), atom.arguments.end(),
+                           [&](const Term& t) { return !t.is_variable() || t.index < action.parameter_count; });
+      };
+      while (!pending.empty()) {
+        const Formula* f = pending.back();
+        pending.pop_back();
+        if (f->kind == Formula::Kind::And) {
+          for (auto it = f->children.rbegin(); it != f->children.rend(); ++it) pending.push_back(&*it);
+        } else if (f->kind == Formula::Kind::Atom && fluent_[f->atom.predicate] && parameters_only(f->atom)) {
+          literals.emplace_back(&f->atom, false);
+        } else if (f->kind == Formula::Kind::Not && f->children[0].kind == Formula::Kind::Atom &&
+                   fluent_[f->children[0].atom.predicate] && parameters_only(f->children[0].atom)) {
+          literals.emplace_back(&f->children[0].atom, true);
+        }
+      }
+    }
+    if (literals.empty()) {
+      clause << R"(["TRUE"])";
+      return;
+    }
+    clause << "[";
+    for (std::size_t i = 0; i < literals.size(); ++i) {
+      if (i > 0) clause << ",";
+      if (literals[i].second) clause << "-";
+      std::vector<Term> arguments;
+      for (const Term& t : literals[i].first->arguments)
+        arguments.push_back(t.is_variable() ? subtask.arguments[t.index] : t);
+      variable_of(clause, literals[i].first->predicate, arguments);
+    }
+    clause << "]";
+  }
+
+  // An atom as its working-memory variable (saphari/vocabulary): O.A, X.at(L) or p(a,...).
+  void variable_of(ClauseText& clause, htn::PredicateId predicate, const std::vector<Term>& arguments) {
+    const std::string& name = domain_.predicates[predicate].name;
+    switch (vocabulary::rule_of(name, arguments.size())) {
+      case vocabulary::Rule::Holding:
+        term(clause, arguments[1]);
+        clause << ".";
+        term(clause, arguments[0]);
+        return;
+      case vocabulary::Rule::At:
+        term(clause, arguments[0]);
+        clause << ".at(";
+        term(clause, arguments[1]);
+        clause << ")";
+        return;
+      case vocabulary::Rule::Plain: compound(clause, name, arguments); return;
+    }
   }
 
   static bool mentions_free(const Formula& f, const std::vector<bool>& free) {
@@ -271,9 +403,12 @@ class LtmWriter {
     }
   }
 
+  // A body goal: an atom as holds/1 of it, so that the body reads the working memory (holds/1 below).
   void goal(ClauseText& clause, const Formula& f) {
     if (f.kind == Formula::Kind::Atom) {
+      clause << "holds(";
       compound(clause, domain_.predicates[f.atom.predicate].name, f.atom.arguments);
+      clause << ")";
     } else if (f.kind == Formula::Kind::Equal) {
       term(clause, f.left);
       clause << " == ";
@@ -283,8 +418,9 @@ class LtmWriter {
       clause << " \\== ";
       term(clause, inner.right);
     } else {
-      clause << "\\+ ";
+      clause << "\\+ holds(";
       compound(clause, domain_.predicates[inner.atom.predicate].name, inner.atom.arguments);
+      clause << ")";
     }
   }
 
@@ -363,6 +499,7 @@ class LtmWriter {
 
   std::ostream& out_;
   const htn::Domain& domain_;
+  std::vector<bool> fluent_;  // per predicate: some action changes it (a static one is no releaser's business)
 };
 
 }  // namespace
@@ -377,16 +514,20 @@ void write_ltm(std::ostream& out, const htn::Domain& domain, const LtmOptions& o
   out << "%\n"
          "% The long-term memory (LTM) of the HDDL domain "
       << source
-      << ", generated by hatp-plan --emit-ltm\n"
-         "% for wm-run, which loads it in SWI-Prolog's traditional mode. It is a draft to refine by hand: every\n"
-         "% sub-schema has emphasis 1 and the releaser \"TRUE\"; give each the emphasis and the releasing formula\n"
-         "% it needs (e.g. [Obj.present] or [\"Obj.near\"]). A schema's body binds the variables that the method's\n"
-         "% task leaves free, by the domain's predicates, which this file does not define.\n"
+      << ", generated by hatp-plan --emit-ltm.\n"
+         "% wm-run runs it unchanged with the domain and a problem of it:\n"
+         "%   wm-run --ltm THIS.pl --domain DOMAIN --problem PROBLEM --plan P.plan --world W.toml\n"
+         "% Edit it freely (man saphari-formats, section LTM, says what each predicate means): tune an emphasis,\n"
+         "% tighten a releaser, add schema/2 clauses as further alternatives of a task (attention may choose\n"
+         "% them when the plan's way stalls), or give an action's goal by hand. Releasers and goals name\n"
+         "% working-memory variables: (holding A O) is O.A, (at X L) is X.at(L), any other atom (p a b) is p(a,b).\n"
          "%\n"
-         "%   schema(Task, [[SubTask, Emphasis, Releaser], ...]) :- Body.   one per method\n"
-         "%   primitive(Action).                                             one per action\n"
-         "%   goal(Action, [Atom, ...]).                                     the atoms the action adds\n"
-         "%   goal(Inform, [-Hearer.diverges(Object)]).                      a communication action's\n"
+         "%   method(Name, Task, [[SubTask, Emphasis, Releaser], ...]) :- Body.  one per method; the plan's\n"
+         "%                                                   method names the one wm-run follows\n"
+         "%   primitive(Action).                              one per action\n"
+         "%   goal(Action, [Variable, ...]).                  what shows the action done: its effects\n"
+         "%   holds(Atom) :- wmv(Variable), object(X, Type).  the domain's state, for replanning\n"
+         "%   believes(Agent, Literal)                        its beliefs, with perspective taking\n"
          "\n"
          ":- op(500, xfy, '.').\n"
          ":- op(600, fx, '-').\n"
@@ -395,6 +536,8 @@ void write_ltm(std::ostream& out, const htn::Domain& domain, const LtmOptions& o
   writer.schemata();
   writer.primitives();
   writer.goals();
+  writer.holds();
+  writer.believes();
 }
 
 }  // namespace saphari::hatp

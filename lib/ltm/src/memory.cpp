@@ -411,10 +411,13 @@ std::vector<Solution> solve(const std::string& module, const char* name, const T
 
 }  // namespace
 
-std::vector<std::vector<SubSchema>> Memory::schemata(const Term& instance) const {
-  const std::string query_text = "schema(" + instance.to_text() + ",_)";
+namespace {
+
+// The sub-schemata lists of schema/2 or method/3 solutions.
+std::vector<std::vector<SubSchema>> sub_schemata(const std::vector<Solution>& solutions,
+                                                 const std::string& query_text) {
   std::vector<std::vector<SubSchema>> result;
-  for (const Solution& solution : solve(state_->module, "$ltm_schema", instance, query_text, false)) {
+  for (const Solution& solution : solutions) {
     auto elements = solution.list.list_elements();
     if (!elements) malformed(solution, query_text, "the sub-schemata are not a list");
     std::vector<SubSchema> subs;
@@ -441,6 +444,20 @@ std::vector<std::vector<SubSchema>> Memory::schemata(const Term& instance) const
     result.push_back(std::move(subs));
   }
   return result;
+}
+
+}  // namespace
+
+std::vector<std::vector<SubSchema>> Memory::schemata(const Term& instance) const {
+  const std::string query_text = "schema(" + instance.to_text() + ",_)";
+  return sub_schemata(solve(state_->module, "$ltm_schema", instance, query_text, false), query_text);
+}
+
+std::vector<std::vector<SubSchema>> Memory::method_schemata(const std::string& method, const Term& instance) const {
+  const Term name = Term::atom(method);
+  const std::string query_text = "method(" + name.to_text() + "," + instance.to_text() + ",_)";
+  return sub_schemata(
+      solve(state_->module, "$ltm_method_head", Term::compound("-", {name, instance}), query_text, false), query_text);
 }
 
 std::optional<std::vector<Term>> Memory::goal(const Term& instance) const {

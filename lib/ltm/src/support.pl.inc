@@ -3,8 +3,9 @@ R"PROLOG(
 
 % The loader and query driver of lib/ltm, read in traditional mode with the LTM operators.
 % Each ltm::Memory has a module ltm_N of its own; its clauses are asserted, never consulted, so two
-% memories loading the same file do not share clauses. schema/2 and goal/2 clauses are stored as
-% '$ltm_schema'(Instance, List, Names, Pos) with the clause's variable names and position, and every
+% memories loading the same file do not share clauses. schema/2, method/3 and goal/2 clauses are stored as
+% '$ltm_schema'(Instance, List, Names, Pos) ('$ltm_method'(Name, Instance, List, Names, Pos), '$ltm_goal'/4)
+% with the clause's variable names and position, and every
 % goal of their bodies is wrapped so that an exception names the clause.
 
 % A memory's module: a spare one that an earlier memory left clean, or a new ltm_N. A module cannot be deleted,
@@ -20,9 +21,16 @@ ltm_new_module(M) :-
     set_prolog_flag(M:double_quotes, string),
     set_prolog_flag(M:unknown, error),
     dynamic(M:('$ltm_schema'/4)),
+    dynamic(M:('$ltm_method'/5)),
     dynamic(M:('$ltm_goal'/4)),
     dynamic(M:(primitive/1)),
+    % A method(Name, Task, List) clause is a schema of Task too, ahead of the schema/2 clauses; its head alone
+    % (without running its body) is what a plan that names the method asks for.
+    assertz(M:('$ltm_schema'(I, L, Names, Pos) :- '$ltm_method'(_, I, L, Names, Pos))),
+    % (Not N, which holds the module's number here.)
+    assertz(M:('$ltm_method_head'(Name-I, L, Names, Pos) :- clause('$ltm_method'(Name, I, L, Names, Pos), _))),
     assertz(M:(schema(I, L) :- '$ltm_schema'(I, L, _, _))),
+    assertz(M:(method(Name, I, L) :- '$ltm_method'(Name, I, L, _, _))),
     assertz(M:(goal(I, L) :- '$ltm_goal'(I, L, _, _))).
 
 % Forgets everything a memory defined: its module's own predicates are abolished, its own operators removed. The
@@ -137,6 +145,8 @@ ltm_stored(H, B, M, Names, Pos, Stored) :-
         throw(ltm_error(Line, Col, Msg))
     ;   nonvar(H), H = schema(I, L)
     ->  ltm_wrap(B, M, Pos, WB), Stored = ('$ltm_schema'(I, L, Names, Pos) :- WB)
+    ;   nonvar(H), H = method(N, I, L)
+    ->  ltm_wrap(B, M, Pos, WB), Stored = ('$ltm_method'(N, I, L, Names, Pos) :- WB)
     ;   nonvar(H), H = goal(I, L)
     ->  ltm_wrap(B, M, Pos, WB), Stored = ('$ltm_goal'(I, L, Names, Pos) :- WB)
     ;   Stored = (H :- B)

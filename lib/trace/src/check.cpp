@@ -76,6 +76,8 @@ class Checker {
     ++report_.trials;
     plans_.clear();
     nodes_.clear();
+    step_of_node_.clear();
+    finished_.clear();
     pending_.clear();
     last_node_ = 0;
     last_t_ = e.t;
@@ -98,15 +100,31 @@ class Checker {
     } else if (e.kind == "plan-done") {
       if (auto it = plans_.find(e.detail); it != plans_.end()) {
         it->second.done = true;
+        // Every step must be finished first: completed, observed, implied or substituted (its node removed as
+        // accomplished, or an observation implied it).
+        for (std::uint64_t k = 1; k <= it->second.steps; ++k) {
+          if (!finished_.contains(fmt::format("{}:{}", e.detail, k))) {
+            error(fmt::format("plan {} is done before its step {}:{} is finished (completed, observed, implied or "
+                              "substituted)",
+                              e.detail, e.detail, k),
+                  it->second.line, fmt::format("plan {} is announced here", e.detail));
+            break;
+          }
+        }
       } else {
         error(fmt::format("plan-done of plan {}, which no goal event announced", e.detail));
       }
     } else if (e.kind == "plan-repair") {
       for (auto& [name, plan] : plans_) plan.replaced = true;
     } else if (e.kind == "observed") {
-      const std::size_t space = e.detail.rfind(' ');
-      if (space != std::string::npos && e.detail.find(':', space) != std::string::npos)
-        plan_step(e.detail.substr(space + 1), "an observed action");
+      // "ACTION node N PLAN:K" or "ACTION node N PLAN:K, implied by ACTION".
+      const std::size_t implied = e.detail.find(", implied by ");
+      const std::string named = e.detail.substr(0, implied);
+      const std::size_t space = named.rfind(' ');
+      if (space != std::string::npos && named.find(':', space) != std::string::npos) {
+        plan_step(named.substr(space + 1), "an observed action");
+        if (implied != std::string::npos) finished_.insert(named.substr(space + 1));
+      }
     }
   }
 
@@ -144,11 +162,19 @@ class Checker {
       }
       if (e.parent != 0) alive(e.parent, fmt::format("the allocation of node {}", e.node));
       nodes_[e.node] = NodeState{line_, 0};
+      // A plan step's node is allocated with its step, PLAN:K, for detail.
+      if (e.detail.find(':') != std::string::npos && e.detail.find(' ') == std::string::npos) {
+        step_of_node_[e.node] = e.detail;
+      }
       last_node_ = std::max(last_node_, e.node);
     } else if (e.op == "expanded" || e.op == "goal-bonus") {
       alive(e.node, what);
     } else if (e.op == "removed") {
       if (alive(e.node, what)) nodes_[e.node].removed_line = line_;
+      auto step = step_of_node_.find(e.node);
+      if (step != step_of_node_.end() && (e.detail == "accomplished" || e.detail == "parent-accomplished")) {
+        finished_.insert(step->second);
+      }
     } else {
       error(fmt::format("unknown node op \"{}\" (allocated, expanded, removed, goal-bonus)", e.op));
     }
@@ -237,6 +263,8 @@ class Checker {
   std::uint32_t last_t_line_ = 0;
   std::uint64_t last_node_ = 0;
   std::map<std::uint64_t, NodeState> nodes_;
+  std::map<std::uint64_t, std::string> step_of_node_;              // a plan step's node -> PLAN:K
+  std::set<std::string> finished_;                                 // the plan steps finished, PLAN:K
   std::map<std::uint64_t, std::vector<PendingDispatch>> pending_;  // node -> its dispatches without completion
   struct PlanState {
     std::uint32_t line = 0;  // of its goal event

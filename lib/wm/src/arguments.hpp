@@ -22,6 +22,7 @@ struct Resolved {
   std::string colour;
   std::vector<double> numbers;
   bool robot_does_it = true;
+  bool onto = false;  // a domain action that needs its actor at its place (`location`), not only within reach
 };
 
 /// Resolves `term`'s arguments by `spec`'s roles into `out`. Returns why when one names nothing of the world.

@@ -18,6 +18,7 @@
 #include "saphari/dialogue/manager.hpp"
 #include "saphari/hatp/planner.hpp"
 #include "saphari/plan/streams.hpp"
+#include "saphari/vocabulary/vocabulary.hpp"
 #include "saphari/wm/oracle.hpp"
 #include "saphari/wm/releaser.hpp"
 #include "saphari/world/geometry.hpp"
@@ -134,6 +135,7 @@ struct PlanStep {
 struct PlanState {
   const PlanInput* input = nullptr;
   bool retired = false;  // replaced by a replan: its nodes are gone, its steps no longer count
+  bool announced_done = false;
   std::vector<PlanStep> steps;
   std::map<plan::StepId, std::size_t> step_of_action;
   std::map<plan::StepId, const plan::Decomposition*> decomposition_of;
@@ -164,7 +166,7 @@ class Executive {
              {parameters.at_tolerance, parameters.near_distance, parameters.reach, parameters.sensing_range},
              {parameters.clean_time, parameters.glue_time, parameters.attach_time, parameters.inform_time,
               parameters.point_time},
-             static_cast<unsigned>(parameters.motion_iterations)),
+             static_cast<unsigned>(parameters.motion_iterations), scenario.actions),
         oracle_(world_, parameters.at_tolerance),
         wander_(core::RandomStreams(spec.seed).stream("wm.wander")) {}
 
@@ -270,6 +272,7 @@ class Executive {
         reshaped = true;
       }
       bool changed = wmv_.set(id, f.value);
+      if (changed) ++wmv_version_;
       if (changed && details_ && f.property != "dist") emit(trace::WmvChange{now_, wmv_.name(id), f.value});
     }
     if (reshaped) forget_unassessed(facts);
@@ -289,7 +292,10 @@ class Executive {
     }
     std::sort(now.begin(), now.end());
     for (VariableId id : assessed_) {
-      if (!std::binary_search(now.begin(), now.end(), id)) wmv_.erase(id);
+      if (!std::binary_search(now.begin(), now.end(), id)) {
+        wmv_.erase(id);
+        ++wmv_version_;
+      }
     }
     assessed_ = std::move(now);
     assessed_count_ = facts.size();
@@ -297,7 +303,9 @@ class Executive {
 
   void write_variable(const std::string& name, double value) {
     VariableId id = wmv_.intern(name);
-    if (wmv_.set(id, value) && details_) emit(trace::WmvChange{now_, name, value});
+    const bool changed = wmv_.set(id, value);
+    if (changed) ++wmv_version_;
+    if (changed && details_) emit(trace::WmvChange{now_, name, value});
   }
 
   // --- the WM tree ---
@@ -324,6 +332,7 @@ class Executive {
     core::SourceLocation goal_clause;
     std::optional<std::vector<ltm::Term>> goal =
         timed_prolog([&] { return scenario_.ltm->goal(n.instance, goal_clause); });
+    if (!goal) goal = domain_goal(n.instance);
     if (goal && !goal->empty()) {
       n.goal = Releaser::from_terms(*goal, goal_clause, "the goal of " + n.text);
       n.goal->bind(wmv_);
@@ -332,6 +341,27 @@ class Executive {
     nodes_.push_back(std::move(n));
     if (parent != none) nodes_[parent].children.push_back(index);
     return index;
+  }
+
+  // The goal of a domain action that the LTM gives none: its effects, as working-memory variables (the world
+  // writes them when the action is done, by whoever does it).
+  std::optional<std::vector<ltm::Term>> domain_goal(const ltm::Term& instance) const {
+    const std::size_t arity = instance.kind == ltm::Term::Kind::Compound ? instance.args.size() : 0;
+    if (!is_domain_action(instance.name, arity) || !is_ground(instance)) return std::nullopt;
+    std::vector<world::Fact> facts;
+    try {
+      facts = scenario_.actions->goal_facts(instance.name, argument_names(instance));
+    } catch (const std::invalid_argument&) {
+      return std::nullopt;
+    }
+    std::vector<ltm::Term> goal;
+    for (const world::Fact& f : facts) {
+      std::vector<ltm::Term> arguments;
+      for (const std::string& a : f.arguments) arguments.push_back(argument_term(a));
+      ltm::Term term = fact_term(f.subject, f.property, std::move(arguments));
+      goal.push_back(f.value != 0 ? std::move(term) : ltm::Term::compound("-", {std::move(term)}));
+    }
+    return goal;
   }
 
   void emit_node(const std::string& op, std::uint32_t index, const std::string& detail) {
@@ -457,9 +487,12 @@ class Executive {
   // The planner's state now: the LTM's holds/1 over what the executive tells it (wmv/1: every true
   // working-memory variable; object/2: the problem's objects and their types; init/1: the problem's initial
   // atoms, for what does not change), plus the atoms of the predicates no action changes.
-  std::vector<htn::GroundAtom> current_state() {
-    const htn::Domain& domain = *scenario_.domain;
-    const htn::Problem& problem = *scenario_.problem;
+  // Tells the LTM what its rules read (schema bodies, holds/1, believes/2): wmv/1, every true working-memory
+  // variable; and, with a problem, object/2, the problem's objects with their types and supertypes, and init/1,
+  // its initial atoms. Only when the variables changed since the LTM was last told.
+  void tell_ltm() {
+    if (told_version_ == wmv_version_) return;
+    told_version_ = wmv_version_;
     std::vector<ltm::Term> wmv;
     for (VariableId id = 0; id < wmv_.count(); ++id) {
       if (!wmv_.truth(id)) continue;
@@ -469,31 +502,67 @@ class Executive {
         // A behaviour's variable the LTM's syntax cannot read back is no fact the LTM can use.
       }
     }
-    std::vector<ltm::Term> objects;
-    for (const htn::Object& o : problem.objects) {
-      std::vector<htn::TypeId> types = o.types;
-      for (std::size_t k = 0; k < types.size(); ++k) {
-        for (htn::TypeId parent : domain.types[types[k]].parents) {
-          if (std::find(types.begin(), types.end(), parent) == types.end()) types.push_back(parent);
-        }
-      }
-      for (htn::TypeId t : types) {
-        objects.push_back(
-            ltm::Term::compound("object", {ltm::Term::atom(o.name), ltm::Term::atom(domain.types[t].name)}));
-      }
-    }
-    auto atom_term = [&](const htn::GroundAtom& a) {
-      std::vector<std::string> args;
-      for (htn::ObjectId o : a.arguments) args.push_back(problem.objects[o].name);
-      return action_term(domain.predicates[a.predicate].name, args);
-    };
-    std::vector<ltm::Term> init;
-    for (const htn::GroundAtom& a : problem.init) init.push_back(ltm::Term::compound("init", {atom_term(a)}));
     Clock::time_point started = Clock::now();
     scenario_.ltm->set_facts("wmv", 1, wmv);
-    scenario_.ltm->set_facts("object", 2, objects);
-    scenario_.ltm->set_facts("init", 1, init);
-    std::vector<ltm::Term> held = scenario_.ltm->find_all(ltm::Term::compound("holds", {ltm::Term::variable("X")}));
+    if (!told_problem_ && scenario_.domain && scenario_.problem) {
+      told_problem_ = true;
+      const htn::Domain& domain = *scenario_.domain;
+      const htn::Problem& problem = *scenario_.problem;
+      std::vector<ltm::Term> objects;
+      for (const htn::Object& o : problem.objects) {
+        std::vector<htn::TypeId> types = o.types;
+        for (std::size_t k = 0; k < types.size(); ++k) {
+          for (htn::TypeId parent : domain.types[types[k]].parents) {
+            if (std::find(types.begin(), types.end(), parent) == types.end()) types.push_back(parent);
+          }
+        }
+        for (htn::TypeId t : types) {
+          objects.push_back(
+              ltm::Term::compound("object", {ltm::Term::atom(o.name), ltm::Term::atom(domain.types[t].name)}));
+        }
+      }
+      std::vector<ltm::Term> init;
+      for (const htn::GroundAtom& a : problem.init) init.push_back(ltm::Term::compound("init", {atom_term(a)}));
+      scenario_.ltm->set_facts("object", 2, objects);
+      scenario_.ltm->set_facts("init", 1, init);
+    }
+    result_.prolog_seconds += seconds_since(started);
+  }
+
+  ltm::Term atom_term(const htn::GroundAtom& a) const {
+    std::vector<std::string> args;
+    for (htn::ObjectId o : a.arguments) args.push_back(scenario_.problem->objects[o].name);
+    return action_term(scenario_.domain->predicates[a.predicate].name, args);
+  }
+
+  bool ltm_defines(const char* name, int arity) const {
+    const ltm::Term defined = ltm::Term::compound(
+        "current_predicate", {ltm::Term::compound("/", {ltm::Term::atom(name), ltm::Term::integer_term(arity)})});
+    return !scenario_.ltm->find_all(defined).empty();
+  }
+
+  // The planner's state now: the LTM's holds/1 over what tell_ltm() told it, or, for an LTM without holds/1,
+  // every working-memory variable that spells an atom of the domain (saphari/vocabulary); plus the atoms of
+  // the predicates no action changes, from the problem.
+  std::vector<htn::GroundAtom> current_state() {
+    const htn::Domain& domain = *scenario_.domain;
+    const htn::Problem& problem = *scenario_.problem;
+    told_version_ = wmv_version_ - 1;  // a replan reads the state of now, whatever was told before
+    tell_ltm();
+    std::vector<htn::GroundAtom> held;
+    Clock::time_point started = Clock::now();
+    if (ltm_defines("holds", 1)) {
+      for (const ltm::Term& h : scenario_.ltm->find_all(ltm::Term::compound("holds", {ltm::Term::variable("X")}))) {
+        held.push_back(ground_atom(h.args[0], "holds/1"));
+      }
+    } else {
+      for (VariableId id = 0; id < wmv_.count(); ++id) {
+        if (!wmv_.truth(id)) continue;
+        std::optional<vocabulary::Variable> v = variable_parts(wmv_.name(id));
+        if (!v) continue;
+        if (std::optional<htn::GroundAtom> a = vocabulary::atom_of(*v, domain, problem)) held.push_back(*a);
+      }
+    }
     result_.prolog_seconds += seconds_since(started);
     std::vector<bool> changed(domain.predicates.size(), false);
     for (const htn::Action& action : domain.actions) {
@@ -503,11 +572,34 @@ class Executive {
     for (const htn::GroundAtom& a : problem.init) {
       if (!changed[a.predicate]) state.push_back(a);
     }
-    for (const ltm::Term& h : held) {
-      htn::GroundAtom ground = ground_atom(h.args[0], "holds/1");
+    for (const htn::GroundAtom& ground : held) {
       if (std::find(state.begin(), state.end(), ground) == state.end()) state.push_back(ground);
     }
     return state;
+  }
+
+  // A variable's name read back into its parts (`'cup-1'.at(counter)` -> cup-1, at, [counter]); nullopt for a
+  // name of another shape (a behaviour's own variable).
+  static std::optional<vocabulary::Variable> variable_parts(const std::string& name) {
+    ltm::Term term;
+    try {
+      term = ltm::parse_term(name);
+    } catch (const core::InputError&) {
+      return std::nullopt;
+    }
+    vocabulary::Variable v;
+    const ltm::Term* fact = &term;
+    if (term.kind == ltm::Term::Kind::Compound && term.name == "." && term.args.size() == 2) {
+      if (term.args[0].kind == ltm::Term::Kind::Compound) return std::nullopt;
+      v.subject = atom_text(term.args[0]);
+      fact = &term.args[1];
+    }
+    v.property = fact->name;
+    for (const ltm::Term& a : fact->args) {
+      if (a.kind == ltm::Term::Kind::Compound) return std::nullopt;
+      v.arguments.push_back(atom_text(a));
+    }
+    return v;
   }
 
   // What a replan took the agents to believe where it differs from the truth, for the trace:
@@ -558,10 +650,8 @@ class Executive {
   std::vector<htn::BeliefState> current_beliefs() {
     const htn::Problem& problem = *scenario_.problem;
     Clock::time_point started = Clock::now();
-    ltm::Term defined = ltm::Term::compound(
-        "current_predicate", {ltm::Term::compound("/", {ltm::Term::atom("believes"), ltm::Term::integer_term(2)})});
     std::vector<ltm::Term> said;
-    if (!scenario_.ltm->find_all(defined).empty()) {
+    if (ltm_defines("believes", 2)) {
       said = scenario_.ltm->find_all(
           ltm::Term::compound("believes", {ltm::Term::variable("A"), ltm::Term::variable("L")}));
     }
@@ -687,7 +777,7 @@ class Executive {
     // A task the plan refined is abstract even when a behaviour has its name (the plan's search(A,O) is
     // going and looking; the behaviour search/2 is what attention may do instead).
     const std::size_t arity = node.instance.kind == ltm::Term::Kind::Compound ? node.instance.args.size() : 0;
-    const BehaviourSpec* spec = node.decomposition != nullptr ? nullptr : find_behaviour(node.instance.name, arity);
+    const BehaviourSpec* spec = node.decomposition != nullptr ? nullptr : behaviour_of(node.instance.name, arity);
     if (spec != nullptr) {
       node.concrete = true;
       node.expanded = true;
@@ -697,7 +787,10 @@ class Executive {
     if (spec != nullptr) {
       emit_node("allocated", n, detail);
       Resolved args;
-      if (std::optional<std::string> why = resolve_arguments(*spec, nodes_[n].instance, world_, args)) {
+      std::optional<std::string> why = spec->kind == BehaviourKind::Act
+                                           ? resolve_domain_action(*spec, nodes_[n].instance, args)
+                                           : resolve_arguments(*spec, nodes_[n].instance, world_, args);
+      if (why) {
         remove(n, "failed: " + *why);
         return;
       }
@@ -720,6 +813,44 @@ class Executive {
     }
     emit_node("allocated", n, detail);
     unexpanded_.push_back(n);
+  }
+
+  // The behaviour an instance runs: the table's, else, for an action of the scenario's domain, the domain action.
+  const BehaviourSpec* behaviour_of(const std::string& name, std::size_t arity) const {
+    if (const BehaviourSpec* spec = find_behaviour(name, arity)) return spec;
+    return is_domain_action(name, arity) ? &behaviour::domain_action_behaviour() : nullptr;
+  }
+
+  bool is_domain_action(const std::string& name, std::size_t arity) const {
+    const htn::Action* action = scenario_.actions ? scenario_.actions->find(name) : nullptr;
+    return action != nullptr && action->parameter_count == arity;
+  }
+
+  static std::vector<std::string> argument_names(const ltm::Term& instance) {
+    std::vector<std::string> names;
+    for (const ltm::Term& a : instance.args) names.push_back(atom_text(a));
+    return names;
+  }
+
+  // A domain action's instance resolved by the world's model: who does it, where. The reason when it is none.
+  std::optional<std::string> resolve_domain_action(const BehaviourSpec& spec, const ltm::Term& instance,
+                                                   Resolved& out) const {
+    for (const ltm::Term& a : instance.args) {
+      if (a.kind == ltm::Term::Kind::Variable) return std::string("an argument is unbound");
+    }
+    world::DomainAction action;
+    try {
+      action = scenario_.actions->resolve(instance.name, argument_names(instance));
+    } catch (const std::invalid_argument& error) {
+      return std::string(error.what());
+    }
+    out.spec = &spec;
+    out.kind = BehaviourKind::Act;
+    out.agent = action.actor;
+    out.robot_does_it = std::find(action.actors.begin(), action.actors.end(), world_.robot.name) != action.actors.end();
+    out.location = action.place.value_or("");
+    out.onto = action.onto;
+    return std::nullopt;
   }
 
   void bind_instance(std::uint32_t n, const Resolved& args) {
@@ -805,12 +936,22 @@ class Executive {
       accomplish(n);
       return;
     }
-    std::vector<std::vector<ltm::SubSchema>> alternatives =
-        timed_prolog([&] { return scenario_.ltm->schemata(nodes_[n].instance); });
     if (nodes_[n].decomposition != nullptr) {
+      // The plan chose a method: the LTM's method/3 clauses of that name, when it has them; else every
+      // alternative, matched by the plan's subtasks.
+      const std::string& method = nodes_[n].decomposition->method;
+      std::vector<std::vector<ltm::SubSchema>> alternatives =
+          timed_prolog([&] { return scenario_.ltm->method_schemata(method, nodes_[n].instance); });
+      if (alternatives.empty()) {
+        tell_ltm();
+        alternatives = timed_prolog([&] { return scenario_.ltm->schemata(nodes_[n].instance); });
+      }
       expand_by_plan(n, alternatives);
       return;
     }
+    tell_ltm();
+    std::vector<std::vector<ltm::SubSchema>> alternatives =
+        timed_prolog([&] { return scenario_.ltm->schemata(nodes_[n].instance); });
     if (alternatives.empty()) {
       remove(n, "no-definition");
       return;
@@ -1128,10 +1269,14 @@ class Executive {
         }
       }
     }
-    if (next >= state.steps.size()) {
-      if (changed) emit(trace::Supervision{now_, "plan-done", state.input->name});
-      return;
+    // Done when every step is, the other agents' too: a plan whose steps are all the human's is not done when
+    // it is allocated.
+    if (!state.announced_done &&
+        std::all_of(state.steps.begin(), state.steps.end(), [](const PlanStep& step) { return step.done; })) {
+      state.announced_done = true;
+      emit(trace::Supervision{now_, "plan-done", state.input->name});
     }
+    if (next >= state.steps.size()) return;
     std::uint32_t n = state.steps[next].node;
     if (n == none || !nodes_[n].alive || nodes_[n].plan_bonus > 0 || (!changed && granted_[p] == n)) return;
     nodes_[n].plan_bonus = p_.k_p;
@@ -1402,6 +1547,7 @@ class Executive {
       case BehaviourKind::Receive:
       case BehaviourKind::Inform:
       case BehaviourKind::Point:
+      case BehaviourKind::Act:
         if (!within_reach(a)) {
           run.approaching = true;
           run.action = sim_.move_to(reach_target(a));
@@ -1425,7 +1571,8 @@ class Executive {
       case BehaviourKind::Clean:
       case BehaviourKind::Glue:
       case BehaviourKind::Attach: return world_.find_slot(a.slot)->position;
-      case BehaviourKind::Point: return a.location.empty() ? sim_.robot_position() : sim_.location_position(a.location);
+      case BehaviourKind::Point:
+      case BehaviourKind::Act: return a.location.empty() ? sim_.robot_position() : sim_.location_position(a.location);
       default: return sim_.human_position(a.human);
     }
   }
@@ -1434,7 +1581,10 @@ class Executive {
   // first (pointing: to its location, from which the human sees the robot).
   bool within_reach(const Resolved& a) const {
     if (a.kind == BehaviourKind::Receive || a.kind == BehaviourKind::Inform) return true;
-    return world::distance(sim_.robot_position(), reach_target(a)) <= p_.reach;
+    // A domain action that needs its actor at its place drives onto it (the world checks `at` within
+    // at_tolerance); the others within reach.
+    const double close = a.kind == BehaviourKind::Act && a.onto ? p_.at_tolerance : p_.reach;
+    return world::distance(sim_.robot_position(), reach_target(a)) <= close;
   }
 
   void act(Running& run) {
@@ -1456,6 +1606,11 @@ class Executive {
       case BehaviourKind::Attach: run.action = sim_.work(world::WorkKind::Attach, a.slot, a.object); break;
       case BehaviourKind::Inform: run.action = sim_.inform(a.human, a.object); break;
       case BehaviourKind::Point: run.action = sim_.point(a.human, a.object); break;
+      case BehaviourKind::Act: {
+        const ltm::Term& term = instances_[run.instance].term;
+        run.action = sim_.perform(term.name, argument_names(term));
+        break;
+      }
       default: break;
     }
   }
@@ -1533,6 +1688,13 @@ class Executive {
     running_.reset();
     last_progress_ = now_;
     Instance& inst = instances_[i];
+    // A built-in behaviour that did an action of the domain (a take, a hand-over) made its geometry true; the
+    // domain's other effects of it follow, as the world makes them for a domain action (world/actions.hpp).
+    if (done && inst.args.kind != BehaviourKind::Act && is_domain_action(inst.term.name, inst.term.args.size()) &&
+        sim_.domain_action(inst.term.name, argument_names(inst.term))) {
+      sim_.apply_effects(inst.term.name, argument_names(inst.term));
+      assess();
+    }
     emit(trace::Completion{now_, inst.text, node, done ? "done" : "failed", why});
     // The act is done for the node it was dispatched for and for the other nodes carrying it, but a plan step
     // that is not this one: a plan that makes the same move twice must make it twice.
@@ -1650,6 +1812,9 @@ class Executive {
   std::vector<std::uint32_t> dialogue_nodes_;  // the tasks the dialogue's execute moves allocated
 
   Variables wmv_;
+  std::uint64_t wmv_version_ = 1;   // counts the changes of wmv_, so that the LTM is told only what changed
+  std::uint64_t told_version_ = 0;  // the version tell_ltm() last told
+  bool told_problem_ = false;
   std::vector<std::pair<world::Fact, VariableId>> fact_ids_;
   std::vector<VariableId> assessed_;  // the variables the last assessment gave, sorted
   std::size_t assessed_count_ = 0;

@@ -8,6 +8,7 @@
 #include "saphari/dialogue/manager.hpp"
 #include "saphari/htn/hddl.hpp"
 #include "saphari/plan/reader.hpp"
+#include "saphari/wm/domain_actions.hpp"
 #include "saphari/wm/executive.hpp"
 #include "terms.hpp"
 
@@ -84,9 +85,11 @@ void check_world_against(const world::World& world, const htn::Problem& problem)
   for (const world::Human& h : world.humans) check(h.name, "human", {});
 }
 
-bool has_schema(const ltm::Memory& memory, const ltm::Term& task) {
+bool has_schema(const Scenario& scenario, const ltm::Term& task) {
   const std::size_t arity = task.kind == ltm::Term::Kind::Compound ? task.args.size() : 0;
-  return find_behaviour(task.name, arity) != nullptr || !memory.schemata(task).empty();
+  if (find_behaviour(task.name, arity) != nullptr || !scenario.ltm->schemata(task).empty()) return true;
+  const htn::Action* action = scenario.actions ? scenario.actions->find(task.name) : nullptr;
+  return action != nullptr && action->parameter_count == arity;
 }
 
 // The channel or value of a world observation that the dialogue does not know, as a message; empty when known.
@@ -109,7 +112,7 @@ void load_dialogue(Scenario& scenario, const ScenarioFiles& files) {
   for (const dialogue::Intent& intent : model->intents) {
     if (!intent.task || intent.task->is_stop()) continue;
     const ltm::Term task = ltm::parse_term(intent.task->to_text(), files.dialogue);
-    if (has_schema(*scenario.ltm, task)) continue;
+    if (has_schema(scenario, task)) continue;
     core::Diagnostic d{intent.source,
                        fmt::format("intent '{}' executes {}, which no schema/2 clause of the LTM matches and no "
                                    "behaviour is",
@@ -156,7 +159,7 @@ Scenario load_scenario(const ScenarioFiles& files) {
   Scenario scenario;
   scenario.ltm = std::make_shared<ltm::Memory>();
   for (const std::string& file : files.ltm) scenario.ltm->load_file(file);
-  scenario.world = world::read_world_file(files.world);
+  // The domain and problem first: with both, the world's script may do the domain's own actions.
   if (!files.domain.empty()) {
     auto domain = std::make_shared<htn::Domain>(htn::read_domain_file(files.domain));
     scenario.domain = domain;
@@ -166,7 +169,14 @@ Scenario load_scenario(const ScenarioFiles& files) {
   } else if (!files.problem.empty()) {
     throw core::InputError({files.problem, 0, 0}, "a problem needs its domain (--domain)");
   }
-  if (scenario.problem) check_world_against(scenario.world, *scenario.problem);
+  if (scenario.problem) {
+    const world::DomainNames names = domain_names(scenario.domain, scenario.problem);
+    scenario.world = world::read_world_file(files.world, &names);
+    check_world_against(scenario.world, *scenario.problem);
+    scenario.actions = std::make_shared<DomainActions>(scenario.domain, scenario.problem, scenario.world);
+  } else {
+    scenario.world = world::read_world_file(files.world);
+  }
   for (const std::string& file : files.plans) {
     PlanInput input;
     input.plan = plan::read_plan_file(file);
@@ -178,24 +188,33 @@ Scenario load_scenario(const ScenarioFiles& files) {
     for (const plan::Action& a : input.plan.actions) {
       const BehaviourSpec* spec = find_behaviour(a.name, a.arguments.size());
       core::SourceLocation where = a.location.file.empty() ? core::SourceLocation{file, 0, 0} : a.location;
-      if (spec == nullptr) {
-        bool primitive = scenario.ltm->primitive(action_term(a));
-        throw core::InputError(
-            where, primitive ? fmt::format("action {}/{} is a primitive of the LTM but no behaviour of wm-run "
-                                           "(wm-run --list-behaviours lists them)",
-                                           a.name, a.arguments.size())
-                             : fmt::format("action {}/{} is neither a behaviour of wm-run nor a primitive of the "
-                                           "LTM (wm-run --list-behaviours lists the behaviours)",
-                                           a.name, a.arguments.size()));
+      if (spec != nullptr) {
+        check_arguments(*spec, a, scenario.world, file);
+        continue;
       }
-      check_arguments(*spec, a, scenario.world, file);
+      // Any other action of the domain runs as a domain action (world/actions.hpp).
+      if (scenario.actions && scenario.actions->find(a.name) != nullptr) {
+        std::optional<std::size_t> argument;
+        const std::string why = check_domain_action(*scenario.domain, *scenario.problem, a.name, a.arguments, argument);
+        if (!why.empty()) throw core::InputError(where, why);
+        continue;
+      }
+      const bool primitive = scenario.ltm->primitive(action_term(a));
+      std::string message =
+          scenario.actions ? fmt::format("action {}/{} is neither a behaviour of wm-run nor an action of domain {}",
+                                         a.name, a.arguments.size(), scenario.domain->name)
+                           : fmt::format(
+                                 "action {}/{} is no behaviour of wm-run{}: give wm-run the plan's domain and problem "
+                                 "(--domain, --problem) to run it as the domain's own action",
+                                 a.name, a.arguments.size(), primitive ? ", though a primitive of the LTM" : "");
+      message += " (wm-run --list-behaviours lists the behaviours)";
+      throw core::InputError(where, message);
     }
     scenario.plans.push_back(std::move(input));
   }
   for (const std::string& text : files.tasks) {
     ltm::Term task = ltm::parse_term(text, "--task");
-    std::size_t arity = task.kind == ltm::Term::Kind::Compound ? task.args.size() : 0;
-    if (find_behaviour(task.name, arity) == nullptr && scenario.ltm->schemata(task).empty()) {
+    if (!has_schema(scenario, task)) {
       throw core::InputError({"--task", 1, 1},
                              fmt::format("unknown schema {}: no schema/2 clause of the LTM matches it and it is no "
                                          "behaviour",

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "saphari/core/edit_distance.hpp"
 #include "saphari/core/toml_diagnostics.hpp"
 #include "saphari/world/world.hpp"
 
@@ -109,7 +110,8 @@ class TableReader {
 
 class WorldReader {
  public:
-  WorldReader(const toml::table& root, const std::string& file) : root_(root), file_(file) {}
+  WorldReader(const toml::table& root, const std::string& file, const DomainNames* domain)
+      : root_(root), file_(file), domain_(domain) {}
 
   World read() {
     TableReader top(file_, root_, "the world file",
@@ -387,25 +389,56 @@ class WorldReader {
   void read_script(const toml::table& t) {
     TableReader table(file_, t, "[[script]]", {"time", "human", "action", "arguments", "when"});
     ScriptEntry entry;
+    entry.source = table.where();
     entry.time = table.number("time");
     if (entry.time < 0) table.fail("time", "a script entry's time must not be negative");
     entry.human = human_of(table, "[[script]]");
     std::string action = table.string("action");
-    std::optional<HumanAction> parsed = parse_human_action(action);
-    if (!parsed) {
-      table.fail(
-          "action",
-          fmt::format("unknown action '{}' (idle, move, take, give, receive, place, leave, clean, glue or attach)",
-                      action));
-    }
-    entry.action = *parsed;
+    entry.action_source = table.at("action");
     std::vector<core::SourceLocation> places;
     entry.arguments = table.strings("arguments", &places);
-    check_arguments(table, entry, places);
+    std::optional<HumanAction> parsed = parse_human_action(action);
+    // The script's own action when it has the script's arguments; else an action of the domain, with all its
+    // arguments (a domain's take(?a ?o ?l) takes three where the script's take takes one).
+    const bool own =
+        parsed && *parsed != HumanAction::Domain &&
+        (domain_ == nullptr || !is_domain_action(action) || argument_kinds(*parsed).size() == entry.arguments.size());
+    if (own) {
+      entry.action = *parsed;
+      check_arguments(table, entry, places);
+    } else if (domain_ != nullptr && is_domain_action(action)) {
+      entry.action = HumanAction::Domain;
+      entry.domain_action = action;
+      check_domain_action(table, entry, places);
+    } else {
+      std::string known = "idle, move, take, give, receive, place, leave, clean, glue or attach";
+      if (domain_ != nullptr) known += fmt::format(", or an action of domain {}", domain_->domain);
+      std::vector<std::string> candidates{"idle",  "move",  "take",  "give", "receive",
+                                          "place", "leave", "clean", "glue", "attach"};
+      if (domain_ != nullptr) candidates.insert(candidates.end(), domain_->actions.begin(), domain_->actions.end());
+      table.fail("action",
+                 fmt::format("unknown action '{}' ({}){}", action, known, core::did_you_mean(action, candidates)));
+    }
     std::vector<core::SourceLocation> condition_places;
     entry.when = table.strings("when", &condition_places);
     for (std::size_t i = 0; i < entry.when.size(); ++i) check_condition(entry.when[i], condition_places[i]);
     world_.script.push_back(std::move(entry));
+  }
+
+  bool is_domain_action(const std::string& name) const {
+    return domain_ != nullptr &&
+           std::find(domain_->actions.begin(), domain_->actions.end(), name) != domain_->actions.end();
+  }
+
+  void check_domain_action(const TableReader& table, const ScriptEntry& entry,
+                           const std::vector<core::SourceLocation>& places) const {
+    if (!domain_->check_action) return;
+    std::optional<std::size_t> argument;
+    const std::string why = domain_->check_action(entry.domain_action, entry.arguments, argument);
+    if (why.empty()) return;
+    if (argument && *argument < places.size()) throw core::InputError(places[*argument], why);
+    if (table.has("arguments")) table.fail("arguments", why);
+    throw core::InputError(table.where(), why);
   }
 
   void check_condition(const std::string& text, const core::SourceLocation& place) const {
@@ -415,7 +448,7 @@ class WorldReader {
     } catch (const std::invalid_argument& error) {
       throw core::InputError(place, error.what());
     }
-    if (std::optional<std::string> name = unknown_name(world_, condition)) {
+    if (std::optional<std::string> name = unknown_name(world_, condition, domain_)) {
       throw core::InputError(place, fmt::format("unknown name '{}' in condition '{}'", *name, text));
     }
   }
@@ -471,27 +504,28 @@ class WorldReader {
 
   const toml::table& root_;
   const std::string& file_;
+  const DomainNames* domain_;
   World world_;
 };
 
 }  // namespace
 
-World read_world(std::string_view text, const std::string& file) {
+World read_world(std::string_view text, const std::string& file, const DomainNames* domain) {
   toml::table root;
   try {
     root = toml::parse(text, file);
   } catch (const toml::parse_error& error) {
     throw core::InputError(core::toml_location(file, error.source()), std::string(error.description()));
   }
-  return WorldReader(root, file).read();
+  return WorldReader(root, file, domain).read();
 }
 
-World read_world_file(const std::string& path) {
+World read_world_file(const std::string& path, const DomainNames* domain) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw core::InputError(core::SourceLocation{path, 0, 0}, "cannot open the world file");
   std::ostringstream text;
   text << in.rdbuf();
-  return read_world(text.str(), path);
+  return read_world(text.str(), path, domain);
 }
 
 }  // namespace saphari::world

@@ -5,9 +5,11 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <unordered_map>
 #include <utility>
 
 #include "saphari/core/rng.hpp"
+#include "saphari/world/actions.hpp"
 #include "saphari/world/motion.hpp"
 
 namespace saphari::world {
@@ -17,7 +19,7 @@ namespace {
 // 1.0 a rounding error early or late.
 constexpr double clock_tolerance = 1e-9;
 
-enum class ActionKind { Move, Pick, Place, Give, Receive, Work, Inform, Point };
+enum class ActionKind { Move, Pick, Place, Give, Receive, Work, Inform, Point, Domain };
 
 struct RobotAction {
   ActionKind kind = ActionKind::Move;
@@ -28,7 +30,8 @@ struct RobotAction {
   // Work only.
   WorkKind work = WorkKind::Clean;
   std::size_t slot = 0;
-  double ends = 0;  ///< the clock when the work, inform or point is done
+  double ends = 0;                     ///< the clock when the work, inform, point or domain action is done
+  std::optional<DomainAction> domain;  ///< a domain action
 };
 
 struct SlotState {
@@ -71,6 +74,9 @@ struct HumanState {
   Point goal;
   /// For clean, glue and attach: the clock when the work is done, once the human is within reach of the slot.
   std::optional<double> work_ends;
+  /// The domain action the human is doing (by `doing`'s motion, or by walking to its place and working there
+  /// when `doing` is HumanAction::Domain); its effects follow its success.
+  std::optional<DomainAction> domain;
 };
 
 std::optional<WorkKind> work_kind(HumanAction action) {
@@ -109,7 +115,7 @@ void check_script(const World& world) {
       throw std::invalid_argument(fmt::format("script entry at {} s: unknown human '{}'", entry.time, entry.human));
     }
     const std::vector<ArgumentKind> kinds = argument_kinds(entry.action);
-    bool good = entry.arguments.size() == kinds.size();
+    bool good = entry.action == HumanAction::Domain || entry.arguments.size() == kinds.size();
     for (std::size_t i = 0; good && i < kinds.size(); ++i) {
       const std::string& name = entry.arguments[i];
       switch (kinds[i]) {
@@ -176,12 +182,19 @@ struct Simulation::State {
   std::optional<ActionId> move;  // the running move
   std::uint64_t moves = 0;       // move_to calls so far: each plans with its own seed
   double driven = 0;
-  std::vector<ObjectState> objects;  // in the world's order
-  std::vector<std::string> held;     // by the robot, in pick order
-  std::vector<HumanState> humans;    // in the world's order
-  std::vector<SlotState> slots;      // in the world's order
-  std::optional<ActionId> working;   // the robot's running work
-  std::optional<ActionId> telling;   // the robot's running inform or point
+  std::vector<ObjectState> objects;    // in the world's order
+  std::vector<std::string> held;       // by the robot, in pick order
+  std::vector<HumanState> humans;      // in the world's order
+  std::vector<SlotState> slots;        // in the world's order
+  std::optional<ActionId> working;     // the robot's running work
+  std::optional<ActionId> telling;     // the robot's running inform or point
+  std::optional<ActionId> performing;  // the robot's running domain action
+  // Domain actions (actions.hpp): the model, and the facts the world keeps that are not geometry (the problem's
+  // initial atoms, then what domain actions made true or false), in the order they first appeared.
+  std::shared_ptr<const ActionModel> model;
+  std::vector<Fact> kept;
+  std::unordered_map<std::string, std::size_t> kept_index;  // fact_key() -> its index in `kept`
+  std::vector<std::optional<DomainAction>> entry_actions;   // per script entry: its domain action, resolved
   // Perspective taking: per human, per object (world order), the belief, and its value and divergence as step()
   // last reported them (the baseline of the belief events).
   std::vector<std::vector<BeliefState>> beliefs;
@@ -223,7 +236,7 @@ struct Simulation::State {
   Point location(const std::string& name) const { return world.locations[*location_index(name)].position; }
 
   ActionId add(ActionKind kind, std::string object = {}, std::string human = {}) {
-    actions.push_back({kind, ActionStatus::Running, {}, std::move(object), std::move(human)});
+    actions.push_back({kind, ActionStatus::Running, {}, std::move(object), std::move(human), {}, 0, 0, {}});
     return actions.size();
   }
   const RobotAction& action(ActionId id) const {
@@ -460,6 +473,180 @@ struct Simulation::State {
     return id;
   }
 
+  std::vector<Fact> facts() const {
+    const State& s = *this;
+    const std::string& robot_name = world.robot.name;
+    std::vector<Fact> facts;
+    // As many facts as last time, give or take a human who left: one allocation, no regrowth (this runs every
+    // cycle of the executive).
+    facts.reserve(s.facts_last_time + 8);
+    auto truth = [&](std::string subject, std::string property, std::vector<std::string> arguments, bool value) {
+      facts.push_back({std::move(subject), std::move(property), std::move(arguments), value ? 1.0 : 0.0});
+    };
+    auto at = [&](Point p, const Location& location) {
+      return distance(p, location.position) <= settings.at_tolerance;
+    };
+
+    for (const Location& location : world.locations) truth(robot_name, "at", {location.name}, at(s.robot, location));
+    truth(robot_name, "moving", {}, s.move.has_value());
+
+    for (std::size_t o = 0; o < world.objects.size(); ++o) {
+      const std::string& name = world.objects[o].name;
+      const ObjectState& object = s.objects[o];
+      // An object that left with a human cannot be seen: its truths are false and its distance unknown.
+      const Point p = s.object_position(o);
+      // The robot sees what lies within its sensing range (all of it when the range is 0) and what it holds.
+      const bool in_range = settings.sensing_range <= 0 || object.holder == Holder::Robot ||
+                            distance(s.robot, p) <= settings.sensing_range;
+      const bool seen = (object.holder != Holder::Human || s.humans[object.human].present) && in_range;
+      truth(name, "present", {}, object.holder != Holder::Human && in_range);
+      for (const Location& location : world.locations) truth(name, "at", {location.name}, seen && at(p, location));
+      truth(name, "near", {}, seen && distance(s.robot, p) <= settings.near_distance);
+      if (seen) facts.push_back({"", "dist", {robot_name, name}, distance(s.robot, p)});
+      truth("hand", name, {}, object.holder == Holder::Robot);
+      truth(name, robot_name, {}, object.holder == Holder::Robot);  // O.A for every agent A, the robot included
+      for (std::size_t h = 0; h < world.humans.size(); ++h) truth(name, world.humans[h].name, {}, s.human_holds(h, o));
+    }
+
+    for (std::size_t h = 0; h < world.humans.size(); ++h) {
+      const std::string& name = world.humans[h].name;
+      const HumanState& human = s.humans[h];
+      truth(name, "present", {}, human.present);
+      if (human.present) facts.push_back({"", "dist", {robot_name, name}, distance(s.robot, human.position)});
+      truth(name, "near", {}, human.present && distance(s.robot, human.position) <= settings.near_distance);
+      for (const Location& location : world.locations) {
+        truth(name, "at", {location.name}, human.present && at(human.position, location));
+      }
+      if (!s.perspective()) continue;
+      // Every location gets its fact, 0 or 1, as O.at(L) does: a belief that moves on or is lost must turn the
+      // old fact false, not leave it unsaid (a reader keeps the last value it was told). A human who has left is
+      // not seen: its facts are 0.
+      for (std::size_t o = 0; o < world.objects.size(); ++o) {
+        const std::string& object = world.objects[o].name;
+        const std::optional<std::size_t> believed =
+            human.present ? s.believed_location(s.beliefs[h][o]) : std::optional<std::size_t>();
+        for (std::size_t l = 0; l < world.locations.size(); ++l) {
+          truth(name, "knows", {s.object_at_location[o * world.locations.size() + l]}, believed == l);
+        }
+        truth(name, "diverges", {object}, human.present && s.diverges(h, o));
+      }
+    }
+
+    for (const Location& location : world.locations) {
+      for (std::size_t o = 0; o < world.objects.size(); ++o) {
+        const Point p = s.objects[o].position;
+        const bool in_range = settings.sensing_range <= 0 || distance(s.robot, p) <= settings.sensing_range;
+        truth(location.name, world.objects[o].name, {},
+              s.objects[o].holder == Holder::Nobody && in_range && at(p, location));
+      }
+    }
+
+    for (std::size_t i = 0; i < world.slots.size(); ++i) {
+      const std::string& name = world.slots[i].name;
+      const SlotState& slot = s.slots[i];
+      truth(name, "cleaned", {}, slot.cleaned);
+      truth(name, "pasted", {}, slot.glued);  // the seed's LTM says pasted for glued
+      truth(name, "installed", {}, slot.bracket.has_value());
+      if (slot.bracket) truth(world.objects[*slot.bracket].name, "installed", {}, true);
+    }
+    // The facts the world keeps (actions.hpp), last, in the order they first appeared.
+    facts.insert(facts.end(), s.kept.begin(), s.kept.end());
+    s.facts_last_time = facts.size();
+    return facts;
+  }
+
+  // ---- domain actions (actions.hpp) ----
+
+  std::optional<std::size_t> agent_holder(const std::string& name, Holder& holder) const {
+    if (name == world.robot.name) {
+      holder = Holder::Robot;
+      return 0;
+    }
+    holder = Holder::Human;
+    return human_index(name);
+  }
+  Point agent_position(Holder holder, std::size_t h) const {
+    return holder == Holder::Robot ? robot : humans[h].position;
+  }
+
+  // Whether a fact is geometry, which assessment computes (actions.hpp): (holding A O) as O.A, (at X L) as
+  // X.at(L), for the world's objects, agents and locations.
+  bool is_geometry(const Fact& fact) const {
+    Holder holder = Holder::Nobody;
+    if (fact.property == "at" && fact.arguments.size() == 1 && location_index(fact.arguments[0])) {
+      return object_index(fact.subject) || agent_holder(fact.subject, holder);
+    }
+    return fact.arguments.empty() && object_index(fact.subject) && agent_holder(fact.property, holder);
+  }
+
+  // Applies an effect that is geometry and returns true; false for any other fact, which the world keeps.
+  bool apply_geometry(const Fact& fact) {
+    const std::optional<std::size_t> o = object_index(fact.subject);
+    if (fact.property == "at" && fact.arguments.size() == 1 && location_index(fact.arguments[0])) {
+      if (o) {
+        if (fact.value != 0) put_down(*o, location(fact.arguments[0]));
+        return true;
+      }
+      Holder holder = Holder::Nobody;
+      return agent_holder(fact.subject, holder).has_value();  // an agent walked there: nothing to change
+    }
+    if (!o || !fact.arguments.empty()) return false;
+    Holder holder = Holder::Nobody;
+    const std::optional<std::size_t> h = agent_holder(fact.property, holder);
+    if (!h) return false;
+    const bool holds = objects[*o].holder == holder && (holder == Holder::Robot || objects[*o].human == *h);
+    if (fact.value != 0 && !holds) {
+      put_down(*o, objects[*o].position);  // from whoever held it
+      if (holder == Holder::Robot) {
+        hand_to_robot(*o);
+      } else {
+        objects[*o].holder = Holder::Human;
+        objects[*o].human = *h;
+      }
+    } else if (fact.value == 0 && holds) {
+      put_down(*o, agent_position(holder, *h));
+    }
+    return true;
+  }
+
+  void keep(const Fact& fact) {
+    const std::string key = fact_key(fact.subject, fact.property, fact.arguments);
+    auto [it, inserted] = kept_index.try_emplace(key, kept.size());
+    if (inserted) {
+      kept.push_back(fact);
+    } else {
+      kept[it->second].value = fact.value;
+    }
+  }
+
+  // Deletions first, then additions: HDDL adds what an action both deletes and adds.
+  void apply_effects(const std::vector<Fact>& effects) {
+    for (int pass = 0; pass < 2; ++pass) {
+      for (const Fact& fact : effects) {
+        if ((fact.value != 0) != (pass == 1)) continue;
+        if (!apply_geometry(fact)) keep(fact);
+      }
+    }
+  }
+
+  // Why the action cannot be done now, or "": its precondition in the facts of now.
+  std::string domain_refusal(const DomainAction& action, const std::vector<Fact>& facts) const {
+    return model->refusal(action, FactTable(facts));
+  }
+
+  void finish_domain(ActionId id, const std::vector<Fact>& facts) {
+    RobotAction& action = actions[id - 1];
+    if (time < action.ends - clock_tolerance) return;
+    if (performing == id) performing.reset();
+    std::string refusal = domain_refusal(*action.domain, facts);
+    if (!refusal.empty()) {
+      finish(id, ActionStatus::Failed, std::move(refusal));
+      return;
+    }
+    apply_effects(model->effects(*action.domain, FactTable(facts)));
+    finish(id, ActionStatus::Done);
+  }
+
   // ---- the humans ----
 
   void event(std::vector<HumanEvent>& events, std::size_t h, std::string what, std::vector<std::string> arguments,
@@ -483,25 +670,38 @@ struct Simulation::State {
     return true;
   }
 
-  // Starts the entry; its event bears the clock `at`.
-  void start(const ScriptEntry& entry, double at, std::vector<HumanEvent>& events) {
+  // Starts the entry; its event bears the clock `at`. `domain` is the entry's domain action, resolved.
+  void start(const ScriptEntry& entry, double at, std::vector<HumanEvent>& events,
+             const std::optional<DomainAction>& domain) {
     const std::size_t h = *human_index(entry.human);  // the reader checked the names
     HumanState& human = humans[h];
     if (!human.present) return;  // who has left does nothing more
-    event(events, h, std::string(to_string(entry.action)), entry.arguments, at);
-    human.doing = entry.action;
-    human.arguments = entry.arguments;
+    const bool own = entry.action != HumanAction::Domain;
+    event(events, h, own ? std::string(to_string(entry.action)) : entry.domain_action, entry.arguments, at);
+    // A domain action done by one of the script's motions runs as that motion, its effects after it.
+    const HumanAction action = own ? entry.action : domain->motion.value_or(HumanAction::Domain);
+    human.doing = action;
+    human.arguments = own || !domain->motion ? entry.arguments : domain->motion_arguments;
+    human.domain = own ? std::nullopt : domain;
     human.walk = {};
-    switch (entry.action) {
+    human.work_ends.reset();
+    switch (action) {
+      case HumanAction::Domain:
+        if (human.domain->place) {
+          walk_to(h, domain_place(*human.domain), events);
+        } else {
+          human.walk = {};
+        }
+        break;
       case HumanAction::Idle: human.doing.reset(); break;
       case HumanAction::Leave:
         human.doing.reset();
         human.present = false;
         event(events, h, "left", {});
         break;
-      case HumanAction::Move: walk_to(h, location(entry.arguments[0]), events); break;
+      case HumanAction::Move: walk_to(h, location(human.arguments[0]), events); break;
       case HumanAction::Take: {
-        const std::size_t o = *object_index(entry.arguments[0]);
+        const std::size_t o = *object_index(human.arguments[0]);
         if (!takeable(o)) {
           human.doing.reset();  // the robot or a human has it, or it is installed: nothing to take
         } else if (!perspective()) {
@@ -515,23 +715,23 @@ struct Simulation::State {
         break;
       }
       case HumanAction::Place:
-        if (!human_holds(h, *object_index(entry.arguments[0]))) {
+        if (!human_holds(h, *object_index(human.arguments[0]))) {
           human.doing.reset();
         } else {
-          walk_to(h, location(entry.arguments[1]), events);
+          walk_to(h, location(human.arguments[1]), events);
         }
         break;
       case HumanAction::Give:
-        if (!human_holds(h, *object_index(entry.arguments[0]))) human.doing.reset();
+        if (!human_holds(h, *object_index(human.arguments[0]))) human.doing.reset();
         break;
       case HumanAction::Receive: break;  // stands ready until a robot give completes or the script moves on
       case HumanAction::Clean:
       case HumanAction::Glue:
       case HumanAction::Attach: {
         human.work_ends.reset();
-        const std::size_t slot = *slot_index(entry.arguments.back());
-        const bool holds = entry.action != HumanAction::Attach || human_holds(h, *object_index(entry.arguments[0]));
-        if (!holds || !slot_refusal(*work_kind(entry.action), slot).empty()) {
+        const std::size_t slot = *slot_index(human.arguments.back());
+        const bool holds = action != HumanAction::Attach || human_holds(h, *object_index(human.arguments[0]));
+        if (!holds || !slot_refusal(*work_kind(action), slot).empty()) {
           event(events, h, "blocked", human.arguments);
           human.doing.reset();
         } else {
@@ -558,6 +758,7 @@ struct Simulation::State {
     human.doing.reset();
     human.walk = {};
     event(events, h, "took", {world.objects[o].name});
+    performed(h, events);
     return true;
   }
 
@@ -570,6 +771,7 @@ struct Simulation::State {
         if (arrived(h)) {
           event(events, h, "arrived", human.arguments);
           human.doing.reset();
+          performed(h, events);
         }
         break;
       case HumanAction::Place:
@@ -582,6 +784,7 @@ struct Simulation::State {
           if (human_holds(h, o)) {
             put_down(o, location(arguments[1]));
             event(events, h, "placed", arguments);
+            performed(h, events);
           }
         }
         break;
@@ -613,6 +816,7 @@ struct Simulation::State {
       case HumanAction::Clean:
       case HumanAction::Glue:
       case HumanAction::Attach: work(h, dt, events); break;
+      case HumanAction::Domain: domain_work(h, dt, events); break;
       case HumanAction::Idle:
       case HumanAction::Give:
       case HumanAction::Receive:
@@ -653,6 +857,62 @@ struct Simulation::State {
     event(events, h, "worked", arguments);
   }
 
+  // Where a domain action is done: its place.
+  Point domain_place(const DomainAction& action) const { return location(*action.place); }
+
+  // The domain action a human did by one of the script's motions succeeded: its effects, `performed`.
+  void performed(std::size_t h, std::vector<HumanEvent>& events) {
+    HumanState& human = humans[h];
+    if (!human.domain) return;
+    const DomainAction action = std::move(*human.domain);
+    human.domain.reset();
+    const std::vector<Fact> now = facts();
+    apply_effects(model->effects(action, FactTable(now)));
+    std::vector<std::string> arguments{action.name};
+    arguments.insert(arguments.end(), action.arguments.begin(), action.arguments.end());
+    event(events, h, "performed", std::move(arguments));
+  }
+
+  // A human's own domain action: walks to its place (onto it, or within reach, as the action needs), works there
+  // for its duration, then its effects when its precondition holds then, else `blocked`. The precondition is
+  // checked on arriving too.
+  void domain_work(std::size_t h, double dt, std::vector<HumanEvent>& events) {
+    HumanState& human = humans[h];
+    const DomainAction& action = *human.domain;
+    if (!human.work_ends) {
+      if (action.place) {
+        const Point where = domain_place(action);
+        const double close = action.onto ? settings.at_tolerance : settings.reach;
+        if (distance(human.position, where) > close) walk(h, dt);
+        if (distance(human.position, where) > close) {
+          if (arrived(h)) {  // no walk gets within reach: cannot happen for a location on the map
+            event(events, h, "blocked", human.arguments);
+            human.doing.reset();
+            human.domain.reset();
+          }
+          return;
+        }
+      }
+      human.walk = {};
+      if (!domain_refusal(action, facts()).empty()) {
+        event(events, h, "blocked", human.arguments);
+        human.doing.reset();
+        human.domain.reset();
+        return;
+      }
+      human.work_ends = time + action.duration;
+    }
+    if (time < *human.work_ends - clock_tolerance) return;
+    human.work_ends.reset();
+    human.doing.reset();
+    if (!domain_refusal(action, facts()).empty()) {
+      event(events, h, "blocked", human.arguments);
+      human.domain.reset();
+      return;
+    }
+    performed(h, events);
+  }
+
   // ---- hand-overs between the robot and the humans ----
 
   void hand_over(ActionId id, std::vector<HumanEvent>& events) {
@@ -677,6 +937,7 @@ struct Simulation::State {
         human.doing.reset();
         finish(id, ActionStatus::Done);
         event(events, h, "received", {action.object});
+        performed(h, events);
       }
       return;
     }
@@ -687,6 +948,7 @@ struct Simulation::State {
       human.doing.reset();
       finish(id, ActionStatus::Done);
       event(events, h, "gave", {action.object});
+      performed(h, events);
     }
   }
 };
@@ -704,7 +966,7 @@ Simulation::Simulation(World world, std::uint64_t seed, AssessmentSettings setti
     : Simulation(std::move(world), seed, settings, WorkDurations{}, motion_iterations) {}
 
 Simulation::Simulation(World world, std::uint64_t seed, AssessmentSettings settings, WorkDurations durations,
-                       unsigned motion_iterations)
+                       unsigned motion_iterations, std::shared_ptr<const ActionModel> actions)
     : state_(std::make_unique<State>()) {
   check_script(world);
   check_beliefs(world);
@@ -727,13 +989,41 @@ Simulation::Simulation(World world, std::uint64_t seed, AssessmentSettings setti
   s.robot = s.world.robot.start;
   s.path = Path{0.0, {s.robot}};
   for (const Object& object : s.world.objects) s.objects.push_back({object.position, Holder::Nobody, 0, {}});
-  for (const Human& human : s.world.humans) s.humans.push_back({human.position, true, std::nullopt, {}, {}, {}, {}});
+  for (const Human& human : s.world.humans)
+    s.humans.push_back({human.position, true, std::nullopt, {}, {}, {}, {}, {}});
   s.slots.resize(s.world.slots.size());
   for (std::size_t i = 0; i < s.world.slots.size(); ++i) {
     s.slots[i].cleaned = s.world.slots[i].cleaned;
     s.slots[i].glued = s.world.slots[i].glued;
   }
+  s.model = std::move(actions);
+  if (s.model) {
+    for (const Fact& fact : s.model->initial_facts()) {
+      Fact kept = fact;
+      kept.value = 1;
+      if (!s.is_geometry(kept)) s.keep(kept);
+    }
+  }
   for (const ScriptEntry& entry : s.world.script) {
+    std::optional<DomainAction> domain;
+    if (entry.action == HumanAction::Domain) {
+      if (!s.model) {
+        throw std::invalid_argument(
+            fmt::format("script entry at {} s: '{}' is no action of the script, and there is "
+                        "no domain to do it",
+                        entry.time, entry.domain_action));
+      }
+      try {
+        domain = s.model->resolve(entry.domain_action, entry.arguments);
+      } catch (const std::invalid_argument& error) {
+        throw std::invalid_argument(fmt::format("script entry at {} s: {}", entry.time, error.what()));
+      }
+      if (std::find(domain->actors.begin(), domain->actors.end(), entry.human) == domain->actors.end()) {
+        throw std::invalid_argument(fmt::format("script entry at {} s: {} is done by {}, not by {}", entry.time,
+                                                entry.domain_action, domain->actor, entry.human));
+      }
+    }
+    s.entry_actions.push_back(std::move(domain));
     s.entry_humans.push_back(*s.human_index(entry.human));
     std::vector<Condition> conditions;
     for (const std::string& text : entry.when) conditions.push_back(parse_condition(text));
@@ -771,6 +1061,7 @@ std::vector<HumanEvent> Simulation::step(double dt) {
     if (action.kind == ActionKind::Give || action.kind == ActionKind::Receive) s.hand_over(id, events);
     if (action.kind == ActionKind::Work) s.finish_work(id);
     if (action.kind == ActionKind::Inform || action.kind == ActionKind::Point) s.finish_telling(id);
+    if (action.kind == ActionKind::Domain && s.time >= action.ends - clock_tolerance) s.finish_domain(id, s.facts());
   }
   if (s.perspective()) {
     s.perceive();
@@ -812,7 +1103,7 @@ void Simulation::start_script_entries(std::vector<HumanEvent>& events) {
     // An entry that could not start in the step its time came starts now, at the step's end.
     const bool late = s.entries[i] == EntryState::Waiting;
     s.entries[i] = EntryState::Started;
-    s.start(script[i], late ? s.time : script[i].time, events);
+    s.start(script[i], late ? s.time : script[i].time, events, s.entry_actions[i]);
   }
   while (s.next_entry < script.size() && s.entries[s.next_entry] == EntryState::Started) ++s.next_entry;
 }
@@ -943,11 +1234,61 @@ ActionId Simulation::point(const std::string& human, const std::string& object) 
   return state_->tell(ActionKind::Point, human, object);
 }
 
+ActionId Simulation::perform(const std::string& action, const std::vector<std::string>& arguments) {
+  State& s = *state_;
+  if (s.performing) cancel(*s.performing);
+  const ActionId id = s.add(ActionKind::Domain);
+  if (!s.model) return s.finish(id, ActionStatus::Failed, fmt::format("no domain to do {}", action));
+  DomainAction resolved;
+  try {
+    resolved = s.model->resolve(action, arguments);
+  } catch (const std::invalid_argument& error) {
+    return s.finish(id, ActionStatus::Failed, error.what());
+  }
+  if (std::find(resolved.actors.begin(), resolved.actors.end(), s.world.robot.name) == resolved.actors.end()) {
+    return s.finish(id, ActionStatus::Failed,
+                    fmt::format("{} is done by {}, not by {}", action, resolved.actor, s.world.robot.name));
+  }
+  if (resolved.place) {
+    const double close = resolved.onto ? s.settings.at_tolerance : s.settings.reach;
+    if (distance(s.robot, s.location(*resolved.place)) > close + clock_tolerance) {
+      return s.finish(id, ActionStatus::Failed, fmt::format("{} is out of reach", *resolved.place));
+    }
+  }
+  std::string refusal = s.domain_refusal(resolved, s.facts());
+  if (!refusal.empty()) return s.finish(id, ActionStatus::Failed, std::move(refusal));
+  RobotAction& running = s.actions[id - 1];
+  running.ends = s.time + resolved.duration;
+  running.domain = std::move(resolved);
+  s.performing = id;
+  if (running.ends <= s.time) s.finish_domain(id, s.facts());
+  return id;
+}
+
+void Simulation::apply_effects(const std::string& action, const std::vector<std::string>& arguments) {
+  State& s = *state_;
+  if (!s.model) return;
+  const DomainAction resolved = s.model->resolve(action, arguments);
+  const std::vector<Fact> now = s.facts();
+  s.apply_effects(s.model->effects(resolved, FactTable(now)));
+}
+
+std::optional<DomainAction> Simulation::domain_action(const std::string& action,
+                                                      const std::vector<std::string>& arguments) const {
+  if (!state_->model) return std::nullopt;
+  try {
+    return state_->model->resolve(action, arguments);
+  } catch (const std::invalid_argument&) {
+    return std::nullopt;
+  }
+}
+
 void Simulation::cancel(ActionId action) {
   State& s = *state_;
   if (s.action(action).status != ActionStatus::Running) return;
   if (s.working == action) s.working.reset();
   if (s.telling == action) s.telling.reset();
+  if (s.performing == action) s.performing.reset();
   if (s.move == action) {
     s.stop_moving();
   } else {
@@ -959,85 +1300,7 @@ ActionStatus Simulation::status(ActionId action) const { return state_->action(a
 
 std::string Simulation::failure(ActionId action) const { return state_->action(action).failure; }
 
-std::vector<Fact> Simulation::assess() const {
-  const State& s = *state_;
-  const World& world = s.world;
-  const std::string& robot = world.robot.name;
-  const AssessmentSettings& settings = s.settings;
-  std::vector<Fact> facts;
-  // As many facts as last time, give or take a human who left: one allocation, no regrowth (this runs every
-  // cycle of the executive).
-  facts.reserve(s.facts_last_time + 8);
-  auto truth = [&](std::string subject, std::string property, std::vector<std::string> arguments, bool value) {
-    facts.push_back({std::move(subject), std::move(property), std::move(arguments), value ? 1.0 : 0.0});
-  };
-  auto at = [&](Point p, const Location& location) { return distance(p, location.position) <= settings.at_tolerance; };
-
-  for (const Location& location : world.locations) truth(robot, "at", {location.name}, at(s.robot, location));
-  truth(robot, "moving", {}, s.move.has_value());
-
-  for (std::size_t o = 0; o < world.objects.size(); ++o) {
-    const std::string& name = world.objects[o].name;
-    const ObjectState& object = s.objects[o];
-    // An object that left with a human cannot be seen: its truths are false and its distance unknown.
-    const Point p = s.object_position(o);
-    // The robot sees what lies within its sensing range (all of it when the range is 0) and what it holds.
-    const bool in_range =
-        settings.sensing_range <= 0 || object.holder == Holder::Robot || distance(s.robot, p) <= settings.sensing_range;
-    const bool seen = (object.holder != Holder::Human || s.humans[object.human].present) && in_range;
-    truth(name, "present", {}, object.holder != Holder::Human && in_range);
-    for (const Location& location : world.locations) truth(name, "at", {location.name}, seen && at(p, location));
-    truth(name, "near", {}, seen && distance(s.robot, p) <= settings.near_distance);
-    if (seen) facts.push_back({"", "dist", {robot, name}, distance(s.robot, p)});
-    truth("hand", name, {}, object.holder == Holder::Robot);
-    truth(name, robot, {}, object.holder == Holder::Robot);  // O.A for every agent A, the robot included
-    for (std::size_t h = 0; h < world.humans.size(); ++h) truth(name, world.humans[h].name, {}, s.human_holds(h, o));
-  }
-
-  for (std::size_t h = 0; h < world.humans.size(); ++h) {
-    const std::string& name = world.humans[h].name;
-    const HumanState& human = s.humans[h];
-    truth(name, "present", {}, human.present);
-    if (human.present) facts.push_back({"", "dist", {robot, name}, distance(s.robot, human.position)});
-    truth(name, "near", {}, human.present && distance(s.robot, human.position) <= settings.near_distance);
-    for (const Location& location : world.locations) {
-      truth(name, "at", {location.name}, human.present && at(human.position, location));
-    }
-    if (!s.perspective()) continue;
-    // Every location gets its fact, 0 or 1, as O.at(L) does: a belief that moves on or is lost must turn the
-    // old fact false, not leave it unsaid (a reader keeps the last value it was told). A human who has left is
-    // not seen: its facts are 0.
-    for (std::size_t o = 0; o < world.objects.size(); ++o) {
-      const std::string& object = world.objects[o].name;
-      const std::optional<std::size_t> believed =
-          human.present ? s.believed_location(s.beliefs[h][o]) : std::optional<std::size_t>();
-      for (std::size_t l = 0; l < world.locations.size(); ++l) {
-        truth(name, "knows", {s.object_at_location[o * world.locations.size() + l]}, believed == l);
-      }
-      truth(name, "diverges", {object}, human.present && s.diverges(h, o));
-    }
-  }
-
-  for (const Location& location : world.locations) {
-    for (std::size_t o = 0; o < world.objects.size(); ++o) {
-      const Point p = s.objects[o].position;
-      const bool in_range = settings.sensing_range <= 0 || distance(s.robot, p) <= settings.sensing_range;
-      truth(location.name, world.objects[o].name, {},
-            s.objects[o].holder == Holder::Nobody && in_range && at(p, location));
-    }
-  }
-
-  for (std::size_t i = 0; i < world.slots.size(); ++i) {
-    const std::string& name = world.slots[i].name;
-    const SlotState& slot = s.slots[i];
-    truth(name, "cleaned", {}, slot.cleaned);
-    truth(name, "pasted", {}, slot.glued);  // the seed's LTM says pasted for glued
-    truth(name, "installed", {}, slot.bracket.has_value());
-    if (slot.bracket) truth(world.objects[*slot.bracket].name, "installed", {}, true);
-  }
-  s.facts_last_time = facts.size();
-  return facts;
-}
+std::vector<Fact> Simulation::assess() const { return state_->facts(); }
 
 Point Simulation::robot_position() const { return state_->robot; }
 double Simulation::distance_driven() const { return state_->driven; }
@@ -1106,6 +1369,30 @@ std::vector<Divergence> Simulation::divergences() const {
     }
   }
   return result;
+}
+
+std::string fact_key(const std::string& subject, const std::string& property,
+                     const std::vector<std::string>& arguments) {
+  std::string key = subject.empty() ? property : subject + "." + property;
+  if (!arguments.empty()) key += fmt::format("({})", fmt::join(arguments, ","));
+  return key;
+}
+
+FactTable::FactTable(const std::vector<Fact>& facts) {
+  values_.reserve(facts.size());
+  for (const Fact& fact : facts) values_[fact_key(fact.subject, fact.property, fact.arguments)] = fact.value;
+}
+
+std::optional<double> FactTable::value(const std::string& subject, const std::string& property,
+                                       const std::vector<std::string>& arguments) const {
+  auto it = values_.find(fact_key(subject, property, arguments));
+  return it == values_.end() ? std::nullopt : std::optional<double>(it->second);
+}
+
+bool FactTable::holds(const std::string& subject, const std::string& property,
+                      const std::vector<std::string>& arguments) const {
+  std::optional<double> v = value(subject, property, arguments);
+  return v && *v != 0;
 }
 
 }  // namespace saphari::world

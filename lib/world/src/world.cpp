@@ -125,11 +125,12 @@ std::string to_string(const Condition& condition) {
   return text;
 }
 
-std::optional<std::string> unknown_name(const World& world, const Condition& condition) {
+std::optional<std::string> unknown_name(const World& world, const Condition& condition, const DomainNames* domain) {
   auto known = [&](const std::string& name) {
     return std::find(fact_words.begin(), fact_words.end(), name) != fact_words.end() || name == world.robot.name ||
            world.find_object(name) != nullptr || world.find_location(name) != nullptr ||
-           world.find_slot(name) != nullptr || world.find_human(name) != nullptr;
+           world.find_slot(name) != nullptr || world.find_human(name) != nullptr ||
+           (domain != nullptr && std::find(domain->words.begin(), domain->words.end(), name) != domain->words.end());
   };
   if (!condition.subject.empty() && !known(condition.subject)) return condition.subject;
   if (!known(condition.property)) return condition.property;
@@ -146,7 +147,7 @@ std::optional<std::string> unknown_name(const World& world, const Condition& con
     } catch (const std::invalid_argument&) {
       return argument;
     }
-    if (std::optional<std::string> name = unknown_name(world, fact)) return name;
+    if (std::optional<std::string> name = unknown_name(world, fact, domain)) return name;
   }
   return std::nullopt;
 }
@@ -162,6 +163,7 @@ bool Rectangle::contains_strictly(Point p, double margin) const {
 Rectangle Rectangle::inflated(double by) const { return {x - by, y - by, width + 2 * by, height + 2 * by}; }
 
 std::string_view to_string(HumanAction action) {
+  if (action == HumanAction::Domain) return "domain";
   for (const auto& [value, name] : action_names) {
     if (value == action) return name;
   }
@@ -186,7 +188,8 @@ std::vector<ArgumentKind> argument_kinds(HumanAction action) {
     case HumanAction::Glue: return {ArgumentKind::Slot};
     case HumanAction::Attach: return {ArgumentKind::Object, ArgumentKind::Slot};
     case HumanAction::Idle:
-    case HumanAction::Leave: break;
+    case HumanAction::Leave:
+    case HumanAction::Domain: break;  // the domain says
   }
   return {};
 }

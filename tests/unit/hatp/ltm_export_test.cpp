@@ -114,40 +114,42 @@ const char* const mini_shop = R"(
 
 // What follows the header of the mini shop's LTM, clause by clause.
 const char* const mini_shop_ltm =
-    R"(% Schemata: one per method, in the domain's order; the methods of a task are its alternatives.
+    R"(% Methods: one method/3 clause per method, in the domain's order; the methods of a task are its
+% alternatives. A primitive subtask is released by its action's precondition (its fluent literals).
 
 % method go-direct
-schema('Go'(I,To),[
-    [carry(I,From_place,From_place_3),1,["TRUE"]],
-    [carry(I,From_place_3,From_place_2),1,["TRUE"]]]) :-
-    at(I,From_place),
-    near(From_place,From_place_3),
-    near(From_place_3,From_place_2),
+method('go-direct','Go'(I,To),[
+    [carry(I,From_place,From_place_3),1,[I.at(From_place)]],
+    [carry(I,From_place_3,From_place_2),1,[I.at(From_place_3)]]]) :-
+    holds(at(I,From_place)),
+    holds(near(From_place,From_place_3)),
+    holds(near(From_place_3,From_place_2)),
     From_place \== 'Shelf',
     From_place_2 == To,
-    \+ 'is-open'(From_place_3).
+    \+ holds('is-open'(From_place_3)).
 
 % method go-around
 % its subtasks are partially ordered: listed in one order that their orderings allow
 % left out of the body: (forall (?j - item) (not (at ?j ?via)))
 % left out of the body: (or (is-open ?via) (near ?via ?to))
-% bound by no goal of the body: Via (place), X2 (item)
-schema('Go'(I,To),[
-    [carry(I,Via,To),1,["TRUE"]],
-    [carry(X2,Via,To),1,["TRUE"]],
+method('go-around','Go'(I,To),[
+    [carry(I,Via,To),1,[I.at(Via)]],
+    [carry(X2,Via,To),1,[X2.at(Via)]],
     ['clean-slot'(Via),1,["TRUE"]]]) :-
+    object(Via,place),
+    object(X2,item),
     X2 \== I.
 
 % method clean-done
-schema('clean-slot'(_P),[]).
+method('clean-done','clean-slot'(_P),[]).
 
 % method clean-near
-schema('clean-slot'(P),[
+method('clean-near','clean-slot'(P),[
     [wipe(P),1,["TRUE"]]]) :-
-    near(P,_Q).
+    holds(near(P,_Q)).
 
 % method restock-all
-schema(restock,[
+method('restock-all',restock,[
     [wipe('Shelf'),1,["TRUE"]],
     [wipe(home),1,["TRUE"]],
     ['Wait',1,["TRUE"]]]).
@@ -157,11 +159,20 @@ primitive(carry(_I,_From,_To)).
 primitive(wipe(_P)).
 primitive('Wait').
 
-% Goals: the atoms each action adds, without its conditional and universal effects.
+% Goals: what shows each action done, its unconditional additions as working-memory variables (its
+% deletions, negated, when it only deletes).
 % left out of the goal list of carry: (forall (?j - item) (when (at ?j ?from) (at ?j ?to)))
-goal(carry(I,_From,To),[at(I,To)]).
+goal(carry(I,_From,To),[I.at(To)]).
 goal(wipe(P),['is-open'(P)]).
-goal('Wait',[]).
+goal('Wait',[-ready]).
+
+% The state for replanning: wm-run tells the LTM every true working-memory variable (wmv/1) and the
+% problem's objects with their types (object/2); holds/1 gives the domain's atoms from them.
+holds(at(X1,X2)) :- wmv(X1.at(X2)), object(X1,item), object(X2,place).
+holds(near(X1,X2)) :- wmv(near(X1,X2)), object(X1,place), object(X2,place).
+holds('is-open'(X1)) :- wmv('is-open'(X1)), object(X1,place).
+holds('Broken'(X1)) :- wmv('Broken'(X1)), object(X1,item).
+holds(ready) :- wmv(ready).
 )";
 
 htn::Domain mini_shop_domain() {
@@ -177,7 +188,7 @@ std::string ltm_of(const htn::Domain& domain, const LtmOptions& options = {}) {
   return out.str();
 }
 
-std::string after_header(const std::string& ltm) { return ltm.substr(ltm.find("% Schemata")); }
+std::string after_header(const std::string& ltm) { return ltm.substr(ltm.find("% Methods")); }
 
 class LtmFiles : public ::testing::Test {
  protected:
@@ -204,18 +215,18 @@ class LtmFiles : public ::testing::Test {
   fs::path scratch_;
 };
 
-TEST(LtmExport, WritesEveryMethodAsASchemaAndEveryActionAsAPrimitiveAndItsGoal) {
+TEST(LtmExport, WritesEveryMethodItsActionsGoalsAndTheStateForReplanning) {
   EXPECT_EQ(after_header(ltm_of(mini_shop_domain())), mini_shop_ltm);
 }
 
 TEST(LtmExport, QuotesTheNamesThatAreNotPlainPrologAtoms) {
   std::string ltm = ltm_of(mini_shop_domain());
-  EXPECT_TRUE(contains(ltm, "schema('Go'(I,To),"));                // a capital
+  EXPECT_TRUE(contains(ltm, "method('go-direct','Go'(I,To),"));    // a capital
   EXPECT_TRUE(contains(ltm, "['clean-slot'(Via),1,[\"TRUE\"]]"));  // a hyphen
   EXPECT_TRUE(contains(ltm, "[wipe('Shelf'),1,[\"TRUE\"]],"));     // a constant
   EXPECT_TRUE(contains(ltm, "[wipe(home),1,[\"TRUE\"]],"));        // a plain one, as it is
   EXPECT_TRUE(contains(ltm, "\nprimitive('Wait').\n"));            // no parameters: an atom, not 'Wait'()
-  EXPECT_TRUE(contains(ltm, "\nschema(restock,["));
+  EXPECT_TRUE(contains(ltm, "\nmethod('restock-all',restock,["));
 }
 
 TEST(LtmExport, EscapesQuotesAndBackslashesInQuotedNamesAndKeepsVariablesToLettersDigitsAndUnderscores) {
@@ -230,27 +241,28 @@ TEST(LtmExport, EscapesQuotesAndBackslashesInQuotedNamesAndKeepsVariablesToLette
 )",
                                         "odd.hddl");
   std::string ltm = ltm_of(domain);
-  EXPECT_TRUE(contains(ltm, "schema('o\\'clock'(X_y,V1st),[\n    ['back\\\\slash'(X_y,V1st),1,[\"TRUE\"]]]).\n"));
+  EXPECT_TRUE(contains(ltm, "method(m,'o\\'clock'(X_y,V1st),[\n    ['back\\\\slash'(X_y,V1st),1,[\"TRUE\"]]]).\n"));
 }
 
 TEST(LtmExport, NamesVariablesInPrologStyleAndSuffixesTwoThatWouldShareAName) {
   std::string ltm = ltm_of(mini_shop_domain());
   // ?from-place, ?from_place and ?from-place-2: the second would be From_place, whose _2 the third already is.
   EXPECT_TRUE(contains(ltm,
-                       "[carry(I,From_place,From_place_3),1,[\"TRUE\"]],\n"
-                       "    [carry(I,From_place_3,From_place_2),1,[\"TRUE\"]]]"));
-  EXPECT_TRUE(contains(ltm, "[carry(X2,Via,To),1,[\"TRUE\"]]"));
+                       "[carry(I,From_place,From_place_3),1,[I.at(From_place)]],\n"
+                       "    [carry(I,From_place_3,From_place_2),1,[I.at(From_place_3)]]]"));
+  EXPECT_TRUE(contains(ltm, "[carry(X2,Via,To),1,[X2.at(Via)]]"));
 }
 
 TEST(LtmExport, MarksAVariableThatOccursOnceInAClauseAsASingleton) {
   std::string ltm = ltm_of(mini_shop_domain());
-  EXPECT_TRUE(contains(ltm, "\nschema('clean-slot'(_P),[]).\n"));
-  EXPECT_TRUE(contains(ltm, "    near(P,_Q).\n"));
-  EXPECT_TRUE(contains(ltm, "\ngoal(carry(I,_From,To),[at(I,To)]).\n"));
+  EXPECT_TRUE(contains(ltm, "\nmethod('clean-done','clean-slot'(_P),[]).\n"));
+  EXPECT_TRUE(contains(ltm, "    holds(near(P,_Q)).\n"));
+  EXPECT_TRUE(contains(ltm, "\ngoal(carry(I,_From,To),[I.at(To)]).\n"));
 }
 
 TEST(LtmExport, BodyHoldsOnlyThePreconditionPartsThatMentionAVariableTheTaskLeavesFree) {
-  std::string ltm = ltm_of(mini_shop_domain());
+  const std::string all = ltm_of(mini_shop_domain());
+  const std::string ltm = all.substr(0, all.find("% Primitive"));  // the methods
   // (not (Broken ?i)), (is-open ?to) and (ready) name no free variable; nor do go-around's exists and imply.
   EXPECT_TRUE(lacks(ltm, "'Broken'"));
   EXPECT_TRUE(lacks(ltm, "'is-open'(To)"));
@@ -264,10 +276,10 @@ TEST(LtmExport, BodyHoldsOnlyThePreconditionPartsThatMentionAVariableTheTaskLeav
 TEST(LtmExport, EqualityInequalityAndNegationBecomePrologTestsAfterTheAtomsThatBind) {
   std::string ltm = ltm_of(mini_shop_domain());
   EXPECT_TRUE(contains(ltm,
-                       "    near(From_place_3,From_place_2),\n"
+                       "    holds(near(From_place_3,From_place_2)),\n"
                        "    From_place \\== 'Shelf',\n"
                        "    From_place_2 == To,\n"
-                       "    \\+ 'is-open'(From_place_3).\n"));
+                       "    \\+ holds('is-open'(From_place_3)).\n"));
 }
 
 TEST(LtmExport, NamesTheQuantifiersAndDisjunctionsLeftOutOfABodyInACommentAboveIt) {
@@ -277,8 +289,7 @@ TEST(LtmExport, NamesTheQuantifiersAndDisjunctionsLeftOutOfABodyInACommentAboveI
                        "% its subtasks are partially ordered: listed in one order that their orderings allow\n"
                        "% left out of the body: (forall (?j - item) (not (at ?j ?via)))\n"
                        "% left out of the body: (or (is-open ?via) (near ?via ?to))\n"
-                       "% bound by no goal of the body: Via (place), X2 (item)\n"
-                       "schema('Go'(I,To),[\n"));
+                       "method('go-around','Go'(I,To),[\n"));
 }
 
 TEST(LtmExport, LeavesOutAuxiliaryMethods) {
@@ -289,24 +300,62 @@ TEST(LtmExport, LeavesOutAuxiliaryMethods) {
   EXPECT_TRUE(contains(ltm_of(domain), "% method clean-helper\n"));
 }
 
-TEST(LtmExport, GoalListsHoldTheUnconditionalAddsAndNameTheConditionalOnesInAComment) {
+TEST(LtmExport, GoalListsHoldTheUnconditionalAddsOrElseTheDeletionsAndNameTheConditionalOnesInAComment) {
   std::string ltm = ltm_of(mini_shop_domain());
   EXPECT_TRUE(contains(ltm,
                        "% left out of the goal list of carry: (forall (?j - item) (when (at ?j ?from) (at ?j "
-                       "?to)))\ngoal(carry(I,_From,To),[at(I,To)]).\n"));
-  EXPECT_TRUE(contains(ltm, "\ngoal('Wait',[]).\n"));  // it only deletes
+                       "?to)))\ngoal(carry(I,_From,To),[I.at(To)]).\n"));
+  EXPECT_TRUE(contains(ltm, "\ngoal('Wait',[-ready]).\n"));  // it only deletes: done when they are gone
 }
 
 TEST(LtmExport, OpensWithTheHeaderLineAndTheOperatorsOfTheSeedsSyntax) {
   std::string ltm = ltm_of(mini_shop_domain(), {.seed = 42});
   std::string header =
-      core::header_line({"saphari-ltm", 1, "hatp-plan", std::string(core::saphari_version()), 42}, "%");
+      core::header_line({"saphari-ltm", 2, "hatp-plan", std::string(core::saphari_version()), 42}, "%");
   EXPECT_EQ(ltm.substr(0, ltm.find('\n')), header);
-  EXPECT_EQ(ltm.rfind("% saphari-ltm 1 hatp-plan ", 0), 0u);
+  EXPECT_EQ(ltm.rfind("% saphari-ltm 2 hatp-plan ", 0), 0u);
   // The source by the domain's name and the file's base name: no directory, nothing machine-specific.
   EXPECT_TRUE(contains(ltm, "of the HDDL domain mini-shop (mini-shop.hddl), generated by hatp-plan --emit-ltm"));
   EXPECT_TRUE(lacks(ltm, "tests/unit"));
   EXPECT_TRUE(contains(ltm, "\n:- op(500, xfy, '.').\n:- op(600, fx, '-').\n"));
+}
+
+// tests/data/kitchen: a user's own small domain (issue 21).
+std::string kitchen_ltm() { return ltm_of(htn::read_domain_file(test::source_path("tests/data/kitchen/domain.hddl"))); }
+
+TEST(LtmExport, ReleasesAPrimitiveSubtaskByTheFluentLiteralsOfItsActionsPrecondition) {
+  const std::string ltm = kitchen_ltm();
+  // take's precondition (at ?a ?l) (at ?t ?l) (free ?a) (not (closed ?l)) with the subtask's arguments.
+  EXPECT_TRUE(contains(ltm, "    [take(R,C,From),1,[R.at(From),C.at(From),free(R),-closed(From)]],\n"));
+  EXPECT_TRUE(contains(ltm, "    [handover(R,C,H),1,[C.R,free(H)]]]) :-\n"));  // (holding ?r ?t) is T.R
+  // A compound subtask is released at once: its own subtasks' releasers wait.
+  EXPECT_TRUE(contains(ltm, "    [go(R,From),1,[\"TRUE\"]],\n"));
+}
+
+TEST(LtmExport, SpellsGoalsAndTheStateInWorkingMemoryVariables) {
+  const std::string ltm = kitchen_ltm();
+  EXPECT_TRUE(contains(ltm, "\ngoal(take(A,T,_L),[T.A]).\n"));
+  EXPECT_TRUE(contains(ltm, "\ngoal(open(_R,D),[-closed(D)]).\n"));  // it only deletes
+  EXPECT_TRUE(contains(ltm, "\nholds(holding(X1,X2)) :- wmv(X2.X1), object(X1,agent), object(X2,thing).\n"));
+  EXPECT_TRUE(contains(ltm, "\nholds(at(X1,X2)) :- wmv(X1.at(X2)), object(X1,locatable), object(X2,location).\n"));
+  EXPECT_TRUE(contains(ltm, "\nholds(poured(X1)) :- wmv(poured(X1)), object(X1,cup).\n"));
+}
+
+TEST(LtmExport, BindsTheFreeVariablesThroughHoldsAndTheRestByTheirType) {
+  EXPECT_TRUE(contains(kitchen_ltm(),
+                       "method('deliver-handover',deliver(C,H,L),[\n"
+                       "    [go(R,From),1,[\"TRUE\"]],\n"
+                       "    [take(R,C,From),1,[R.at(From),C.at(From),free(R),-closed(From)]],\n"
+                       "    [go(R,L),1,[\"TRUE\"]],\n"
+                       "    [handover(R,C,H),1,[C.R,free(H)]]]) :-\n"
+                       "    holds(at(C,From)),\n"
+                       "    object(R,robot).\n"));
+}
+
+TEST(LtmExport, WritesBelievesOnlyForADomainWithPerspectiveTaking) {
+  EXPECT_TRUE(lacks(kitchen_ltm(), "\nbelieves("));
+  const std::string airbus = ltm_of(htn::read_domain_file(test::source_path("domains/airbus/domain.hddl")));
+  EXPECT_TRUE(contains(airbus, "\nbelieves(A,at(O,L)) :- wmv(A.diverges(O)), wmv(A.knows(O.at(L))).\n"));
 }
 
 TEST_F(LtmFiles, WritesTheGoldenLtmOfTheAirbusDomain) {

@@ -376,6 +376,24 @@ TEST(Memory, LoadsTheAirbusLtmThatHatpPlanWrites) {
                                       "['fix-bracket'(b1,s1),1,[\"TRUE\"]]"}));
 }
 
+TEST(Memory, FindsAMethodByItsNameWithoutRunningItsBody) {
+  Memory memory;
+  memory.load_text(
+      ":- op(500, xfy, '.').\n"
+      "method(by_hand, fetch(A, O), [[take(A, O, L), 1, [A.at(L)]]]) :- holds(at(O, L)).\n"
+      "method(by_cart, fetch(A, O), [[push(A, O), 2, [\"TRUE\"]]]).\n"
+      "schema(fetch(_, _), [[wait, 1, [\"TRUE\"]]]).\n",
+      "m.pl");
+  auto by_hand = memory.method_schemata("by_hand", parse_term("fetch(r1, cup)"));
+  ASSERT_EQ(by_hand.size(), 1u) << "holds/1 is defined nowhere: the body must not run";
+  EXPECT_EQ(texts_of(by_hand[0]), (std::vector<std::string>{"[take(r1,cup,_1),1,[r1.at(_1)]]"}));
+  EXPECT_TRUE(memory.method_schemata("by_air", parse_term("fetch(r1, cup)")).empty());
+  // schema/2 sees the methods too, first, bodies run (by_hand's throws here: holds/1 is unknown).
+  EXPECT_THROW(memory.schemata(parse_term("fetch(r1, cup)")), core::InputError);
+  memory.load_text("holds(at(cup, shelf)).\n", "state.pl");
+  EXPECT_EQ(memory.schemata(parse_term("fetch(r1, cup)")).size(), 3u);
+}
+
 }  // namespace
 }  // namespace saphari::ltm
 

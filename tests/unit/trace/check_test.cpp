@@ -132,7 +132,7 @@ TEST(TraceCheck, RefusesAnAchievedTrialWhosePlanIsNeitherDoneNorReplaced) {
   EXPECT_EQ(errors(trial({Supervision{.t = 0, .kind = "goal", .detail = "plan red (4 steps)"}})),
             (Texts{"t.trace:4:1: error: trial 0 ends \"achieved\" while plan red is neither done nor replaced\n"
                    "t.trace:3:1: note: plan red is announced here"}));
-  EXPECT_EQ(errors(trial({Supervision{.t = 0, .kind = "goal", .detail = "plan red (4 steps)"},
+  EXPECT_EQ(errors(trial({Supervision{.t = 0, .kind = "goal", .detail = "plan red (0 steps)"},
                           Supervision{.t = 5, .kind = "plan-done", .detail = "red"}})),
             Texts{});
   EXPECT_EQ(errors(trial({Supervision{.t = 0, .kind = "goal", .detail = "plan red (4 steps)"},
@@ -141,9 +141,32 @@ TEST(TraceCheck, RefusesAnAchievedTrialWhosePlanIsNeitherDoneNorReplaced) {
   EXPECT_EQ(errors(trial({Supervision{.t = 0, .kind = "goal", .detail = "plan red (4 steps)"}}, "stuck")), Texts{});
 }
 
+// traces/airbus/p1-replan.trace had `plan-done replan1` at 22.04 s, its only step (the human's) observed at 29.00 s.
+TEST(TraceCheck, RefusesAPlanDoneBeforeItsStepsAreFinished) {
+  const Event goal = Supervision{.t = 0, .kind = "goal", .detail = "plan red (2 steps)"};
+  NodeEvent step1 = node(0, "allocated", 1);
+  step1.detail = "red:1";
+  NodeEvent step2 = node(0, "allocated", 2);
+  step2.detail = "red:2";
+  NodeEvent accomplished = node(1, "removed", 1);
+  accomplished.detail = "accomplished";
+  const Event done = Supervision{.t = 9, .kind = "plan-done", .detail = "red"};
+  EXPECT_EQ(errors(trial({goal, step1, step2, accomplished, done})),
+            (Texts{"t.trace:7:1: error: plan red is done before its step red:2 is finished (completed, observed, "
+                   "implied or substituted)\n"
+                   "t.trace:3:1: note: plan red is announced here"}));
+  // A step another's observed step implied is finished too, node or not.
+  const Event implied =
+      Supervision{.t = 2, .kind = "observed", .detail = "move(h,a,b) node 2 red:2, implied by take(h,o) node 3"};
+  EXPECT_EQ(errors(trial({goal, step1, step2, accomplished, implied, done})), Texts{});
+  NodeEvent removed2 = node(2, "removed", 2);
+  removed2.detail = "parent-accomplished";
+  EXPECT_EQ(errors(trial({goal, step1, step2, accomplished, removed2, done})), Texts{});
+}
+
 TEST(TraceCheck, RefusesAPlanStepOutsideItsPlan) {
   const Event goal = Supervision{.t = 0, .kind = "goal", .detail = "plan red (2 steps)"};
-  const Event done = Supervision{.t = 9, .kind = "plan-done", .detail = "red"};
+  const Event done = Supervision{.t = 9, .kind = "plan-repair", .detail = "a plan step failed"};
   EXPECT_EQ(errors(trial({goal, node(0, "allocated", 1),
                           Dispatch{.t = 1, .behaviour = "go(a)", .node = 1, .plan_step = "red:3"},
                           Completion{.t = 2, .behaviour = "go(a)", .node = 1, .outcome = "done"}, done})),

@@ -15,7 +15,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const char* golden = "traces/airbus/p2-handover-to-place.trace";
+// A frozen copy of the handover -> place run (traces/airbus/p2-handover-to-place.trace as it was): these tests
+// edit it line by line, so it must not move with the golden trace.
+const char* golden = "tests/data/trace/handover-to-place.trace";
 
 std::string text_of(const DiffResult& result) {
   std::ostringstream out;

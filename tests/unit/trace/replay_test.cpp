@@ -13,7 +13,9 @@
 namespace saphari::trace {
 namespace {
 
-const std::string handover = test::source_path("traces/airbus/p2-handover-to-place.trace");
+// A frozen copy of the handover -> place run (traces/airbus/p2-handover-to-place.trace as it was): these tests
+// edit it line by line, so it must not move with the golden trace.
+const std::string handover = test::source_path("tests/data/trace/handover-to-place.trace");
 
 // The golden trace with `from` replaced by `to` on line `changed` and the lines `dropped` left out, written beside
 // the test's binary.

@@ -251,9 +251,10 @@ TEST_F(TraceReplayCli, SummaryAsJsonHoldsEveryTrialWithItsLists) {
   EXPECT_EQ(std::count(run.out.begin(), run.out.end(), '\n'), 1) << "one line";
 }
 
-// The golden trace with `from` replaced by `to` on line `number`, written to `path`.
+// The frozen handover -> place trace (tests/data/trace) with `from` replaced by `to` on line `number`, written to
+// `path`.
 void write_changed_golden(const std::string& path, std::size_t number, const std::string& from, const std::string& to) {
-  std::ifstream in(saphari::test::source_path("traces/airbus/p2-handover-to-place.trace"));
+  std::ifstream in(saphari::test::source_path("tests/data/trace/handover-to-place.trace"));
   std::ofstream out(path);
   std::size_t n = 0;
   for (std::string line; std::getline(in, line);) {
@@ -263,7 +264,7 @@ void write_changed_golden(const std::string& path, std::size_t number, const std
 }
 
 TEST_F(TraceReplayCli, DiffOfATraceWithItselfPrintsIdenticalAndExitsWith0) {
-  for (const char* trace : {"traces/airbus/p2-handover-to-place.trace", "traces/pick-carry-place-2.trace"}) {
+  for (const char* trace : {"tests/data/trace/handover-to-place.trace", "traces/pick-carry-place-2.trace"}) {
     ToolRun run = trace_replay(std::string("diff ") + trace + " " + trace);
     EXPECT_EQ(run.status, 0) << run.err;
     EXPECT_EQ(run.out, "identical\n");
@@ -278,14 +279,14 @@ TEST_F(TraceReplayCli, DiffOfATraceWithItselfPrintsIdenticalAndExitsWith0) {
 TEST_F(TraceReplayCli, DiffOfTracesThatDifferPrintsTheFirstDifferencesAndExitsWith1) {
   std::string b = scratch("b.trace");
   write_changed_golden(b, 182, "table)\"", "work1)\"");
-  ToolRun run = trace_replay("diff traces/airbus/p2-handover-to-place.trace " + b);
+  ToolRun run = trace_replay("diff tests/data/trace/handover-to-place.trace " + b);
   EXPECT_EQ(run.status, 1) << run.err;
   EXPECT_EQ(run.err, "");
-  EXPECT_EQ(run.out, "traces/airbus/p2-handover-to-place.trace:182 " + b +
+  EXPECT_EQ(run.out, "tests/data/trace/handover-to-place.trace:182 " + b +
                          ":182: trial 0, t=0.03: dispatch differs: behaviour \"take(robot1,'glue-bottle',table)\" vs "
                          "\"take(robot1,'glue-bottle',work1)\"\n"
-                         "1 event differs, first at traces/airbus/p2-handover-to-place.trace:182\n");
-  ToolRun quiet = trace_replay("diff -q traces/airbus/p2-handover-to-place.trace " + b);
+                         "1 event differs, first at tests/data/trace/handover-to-place.trace:182\n");
+  ToolRun quiet = trace_replay("diff -q tests/data/trace/handover-to-place.trace " + b);
   EXPECT_EQ(quiet.status, 1);
   EXPECT_EQ(quiet.out, "");
 }
@@ -293,24 +294,24 @@ TEST_F(TraceReplayCli, DiffOfTracesThatDifferPrintsTheFirstDifferencesAndExitsWi
 TEST_F(TraceReplayCli, DiffToleranceAndMaxDifferences) {
   std::string b = scratch("b.trace");
   write_changed_golden(b, 3, "\"x\":1,", "\"x\":1.5,");
-  EXPECT_EQ(trace_replay("diff traces/airbus/p2-handover-to-place.trace " + b).status, 1);
-  ToolRun loose = trace_replay("diff --tolerance 0.5 traces/airbus/p2-handover-to-place.trace " + b);
+  EXPECT_EQ(trace_replay("diff tests/data/trace/handover-to-place.trace " + b).status, 1);
+  ToolRun loose = trace_replay("diff --tolerance 0.5 tests/data/trace/handover-to-place.trace " + b);
   EXPECT_EQ(loose.status, 0) << loose.err;
   EXPECT_EQ(loose.out, "identical\n");
   ToolRun shifted = trace_replay(
-      "diff --max-differences 2 traces/airbus/p2-handover-to-place.trace "
+      "diff --max-differences 2 tests/data/trace/handover-to-place.trace "
       "traces/airbus/p2-nominal.trace");
   EXPECT_EQ(shifted.status, 1) << shifted.err;
   std::size_t lines = static_cast<std::size_t>(std::count(shifted.out.begin(), shifted.out.end(), '\n'));
   EXPECT_LE(lines, 4u) << shifted.out;  // two differences, perhaps the tail, the count
   EXPECT_TRUE(
-      shifted.out.ends_with(" only in traces/airbus/p2-handover-to-place.trace), first at "
-                            "traces/airbus/p2-handover-to-place.trace:1\n"))
+      shifted.out.ends_with(" only in tests/data/trace/handover-to-place.trace), first at "
+                            "tests/data/trace/handover-to-place.trace:1\n"))
       << shifted.out;
 }
 
 TEST_F(TraceReplayCli, DiffOfAMalformedSecondTraceExitsWith30AtItsLocation) {
-  ToolRun run = trace_replay("diff traces/airbus/p2-handover-to-place.trace tests/data/trace/bad/malformed-json.trace");
+  ToolRun run = trace_replay("diff tests/data/trace/handover-to-place.trace tests/data/trace/bad/malformed-json.trace");
   EXPECT_EQ(run.status, 30);
   EXPECT_EQ(run.out, "");
   EXPECT_EQ(run.err, read_file(SAPHARI_SOURCE_DIR "/tests/data/trace/bad/malformed-json.expected"));

@@ -389,7 +389,9 @@ TEST(Supervision, ARepairBeyondItsNodeBudgetEndsTheTrialFailedNamingTheBudget) {
 
 TEST(Supervision, AnotherAgentsActionWithoutAGoalIsReportedAtItsPlanLine) {
   ScenarioFiles files = airbus_p1("p1-nominal.world.toml");
-  files.ltm.clear();  // no goal/2 says when the human's clean is done
+  files.ltm.clear();     // no goal/2 says when the human's clean is done,
+  files.domain.clear();  // nor do the effects of the domain's clean
+  files.problem.clear();
   Scenario scenario = load_scenario(files);
   Recorder r;
   try {
@@ -587,8 +589,9 @@ TEST(LoadScenario, RefusesAPlanActionThatIsNoBehaviourNorPrimitive) {
   } catch (const core::InputError& e) {
     EXPECT_EQ(core::format(e.diagnostic()),
               test::source_path("tests/data/wm/unknown-action.plan") +
-                  ":13:1: error: action fly/3 is neither a behaviour of wm-run nor a primitive of the LTM (wm-run "
-                  "--list-behaviours lists the behaviours)");
+                  ":13:1: error: action fly/3 is no behaviour of wm-run: give wm-run the plan's domain and problem "
+                  "(--domain, --problem) to run it as the domain's own action (wm-run --list-behaviours lists the "
+                  "behaviours)");
   }
 }
 

@@ -53,7 +53,7 @@ World small_world(Point human = {2, 7}) {
 
 ScriptEntry entry(double time, HumanAction action, std::vector<std::string> arguments = {},
                   std::vector<std::string> when = {}, const std::string& human = "human1") {
-  return {time, human, action, std::move(arguments), std::move(when)};
+  return {time, human, action, std::move(arguments), std::move(when), {}, {}, {}};
 }
 
 using Happening = std::pair<std::string, std::vector<std::string>>;

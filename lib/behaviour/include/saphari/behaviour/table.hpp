@@ -35,6 +35,7 @@ enum class BehaviourKind {
   Look,      ///< drive to a location and look around it: writes LOCATION.searched
   Inform,    ///< tell a human where an object is: the human's belief of it becomes the truth
   Point,     ///< point at an object for a human who can see the robot: the same, by gesture
+  Act,       ///< any other action of the user's domain: go to its place, work its duration, its effects
 };
 
 /// What an argument names.
@@ -55,6 +56,12 @@ const std::vector<BehaviourSpec>& behaviour_table();
 
 /// The behaviour of an instance `name(args...)` with `arity` arguments; nullptr when there is none.
 const BehaviourSpec* find_behaviour(std::string_view name, std::size_t arity);
+
+/// The behaviour of every action of a user's domain that the table does not list (issue 21): the robot drives
+/// to the action's place (onto it, or within reach), works there for the action's `:duration`, and the world
+/// makes its effects true (world/actions.hpp). Its stimulus is the distance to the place; it has no fixed
+/// parameters (the domain gives them).
+const BehaviourSpec& domain_action_behaviour();
 
 /// The table as `wm-run --list-behaviours` prints it: one line per signature, its stimulus and what it does.
 void write_behaviour_list(std::ostream& out);

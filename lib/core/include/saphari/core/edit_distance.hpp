@@ -1,10 +1,12 @@
 #pragma once
-/// The Levenshtein distance between two names: what the readers' "did you mean" hints rank candidates by.
+/// The Levenshtein distance between two names, and the readers' "did you mean" hints ranked by it.
 ///
 ///     core::edit_distance("clen", "clean") == 1
+///     core::did_you_mean("prsent", {"present", "near"}) == " (did you mean 'present'?)"
 
 #include <algorithm>
 #include <cstddef>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -23,6 +25,30 @@ inline std::size_t edit_distance(std::string_view a, std::string_view b) {
     }
   }
   return row[b.size()];
+}
+
+/// The candidate nearest `wanted` within a third of its length (at least 2 edits), the first of equals; empty
+/// when none is that near or the nearest is `wanted` itself (a hint must never repeat what was typed).
+template <typename Range>
+std::string nearest_name(std::string_view wanted, const Range& candidates) {
+  std::string best;
+  std::size_t best_distance = std::max<std::size_t>(2, wanted.size() / 3) + 1;
+  for (const auto& candidate : candidates) {
+    const std::string_view name(candidate);
+    const std::size_t distance = edit_distance(name, wanted);
+    if (distance > 0 && distance < best_distance) {
+      best_distance = distance;
+      best = std::string(name);
+    }
+  }
+  return best;
+}
+
+/// " (did you mean 'x'?)" for the nearest candidate, or "" when none is near.
+template <typename Range>
+std::string did_you_mean(std::string_view wanted, const Range& candidates) {
+  const std::string best = nearest_name(wanted, candidates);
+  return best.empty() ? std::string() : " (did you mean '" + best + "'?)";
 }
 
 }  // namespace saphari::core

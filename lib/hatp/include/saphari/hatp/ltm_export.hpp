@@ -35,7 +35,7 @@ namespace saphari::hatp {
 
 /// The format name and version in the LTM file's header line.
 inline constexpr std::string_view ltm_format = "saphari-ltm";
-inline constexpr int ltm_format_version = 1;
+inline constexpr int ltm_format_version = 2;
 
 struct LtmOptions {
   std::uint64_t seed = 0;  ///< recorded in the header line; nothing is random

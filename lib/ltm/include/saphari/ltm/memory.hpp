@@ -9,6 +9,9 @@
 /// - `schema(Instance, [[Name, Emphasis, Releaser], ...])`: schemata() returns every solution in clause
 ///   order (the alternatives of a task), each a list of SubSchema with the bindings of the clause's body.
 /// - `goal(Instance, GoalList)`: goal() returns the first solution's list.
+/// - `method(Name, Instance, [[Name, Emphasis, Releaser], ...])`, the LTM that `hatp-plan --emit-ltm` writes:
+///   a schema of Instance named by the domain's method (schemata() gives these first), which
+///   method_schemata() finds by name, without running the clause's body, for a plan that chose the method.
 ///
 ///     ltm::Memory memory;
 ///     memory.load_file("domains/pick-carry-place/seed-figure12.pl");
@@ -77,6 +80,10 @@ class Memory {
   /// Every solution of schema(instance, List), in clause order; variables of `instance` are shared by name.
   /// Throws core::InputError when a body throws or a list is not [[Name, Emphasis, Releaser], ...].
   std::vector<std::vector<SubSchema>> schemata(const Term& instance) const;
+  /// The lists of the clauses method(method, instance, List) in clause order, their bodies not run: the
+  /// alternatives a plan that chose this method names (the plan's bindings stand in for the body's). Empty
+  /// when there is none. Throws core::InputError when a list is not [[Name, Emphasis, Releaser], ...].
+  std::vector<std::vector<SubSchema>> method_schemata(const std::string& method, const Term& instance) const;
   /// The list of the first solution of goal(instance, List), nullopt when there is none. Throws
   /// core::InputError like schemata().
   std::optional<std::vector<Term>> goal(const Term& instance) const;

@@ -28,6 +28,7 @@
 #include "saphari/plan/plan.hpp"
 #include "saphari/pomdp/policy.hpp"
 #include "saphari/trace/events.hpp"
+#include "saphari/wm/domain_actions.hpp"
 #include "saphari/wm/parameters.hpp"
 #include "saphari/world/world.hpp"
 
@@ -69,6 +70,8 @@ struct Scenario {
   std::shared_ptr<ltm::Memory> ltm;
   std::shared_ptr<const htn::Domain> domain;    ///< when ScenarioFiles::domain was given
   std::shared_ptr<const htn::Problem> problem;  ///< when ScenarioFiles::problem was given
+  /// The domain's own actions as the world does them, with both a domain and a problem (domain_actions.hpp).
+  std::shared_ptr<const DomainActions> actions;
   std::vector<PlanInput> plans;
   std::vector<ltm::Term> tasks;
   world::World world;                               ///< random positions not yet drawn
@@ -79,8 +82,9 @@ struct Scenario {
   std::vector<std::pair<double, std::size_t>> dialogue_turns;
 };
 
-/// Reads and cross-checks the files: every plan action must be a concrete behaviour (saphari/behaviour/table.hpp) or a
-/// `primitive/1` of the LTM, and name things the world has where the behaviour needs them; every task must
+/// Reads and cross-checks the files: every plan action must be a concrete behaviour (saphari/behaviour/table.hpp),
+/// naming things the world has where the behaviour needs them, or, with a domain and a problem, an action of the
+/// domain with objects of the problem for its arguments; every task must
 /// have a schema; with a domain and a problem, each plan must name them in its header and every thing of the
 /// world (location, object, slot, robot, human) must be an object of the problem. Throws core::InputError at
 /// the file and line at fault, with a note at the other file. With a dialogue: the policy must be solved for it,

@@ -93,22 +93,11 @@
 #include <string_view>
 #include <vector>
 
+#include "saphari/world/actions.hpp"
 #include "saphari/world/geometry.hpp"
 #include "saphari/world/world.hpp"
 
 namespace saphari::world {
-
-/// One fact of situation assessment. Its working-memory name is built by lib/wm in the LTM's syntax:
-/// subject and property joined by '.' when subject is not empty (`red-cube.present`, `hand.red-cube`,
-/// `robot1.at(spot-red)`), else the property alone (`dist(robot1,human1)`); arguments go in parentheses after
-/// the property. value is 1/0 for truths, metres for distances.
-struct Fact {
-  std::string subject;
-  std::string property;
-  std::vector<std::string> arguments;
-  double value = 0;
-  friend bool operator==(const Fact&, const Fact&) = default;
-};
 
 /// Distances that decide the truth facts, in metres; the executive's Parameters hold the user's values.
 struct AssessmentSettings {
@@ -184,8 +173,11 @@ class Simulation {
   /// The same with the durations of the work on slots and of inform and point; throws std::invalid_argument for a
   /// negative duration. Both throw std::invalid_argument for initial beliefs (World::beliefs) about an unknown
   /// human or object, or two of one human about one object.
+  /// `actions`, when given, lets the robot perform() and the script's humans do the domain's own actions
+  /// (actions.hpp); its initial facts that are not geometry become facts of the world. Throws
+  /// std::invalid_argument for a script entry of a domain action the model refuses or another agent does.
   Simulation(World world, std::uint64_t seed, AssessmentSettings settings, WorkDurations durations,
-             unsigned motion_iterations = 20000);
+             unsigned motion_iterations = 20000, std::shared_ptr<const ActionModel> actions = nullptr);
 
   ~Simulation();
   Simulation(Simulation&&) noexcept;
@@ -229,6 +221,18 @@ class Simulation {
   /// about the object is the truth when the human can see the robot's position then (can_see()); else Failed
   /// ("human1 cannot see robot1"). Failed at once when the human has left. Cancels like inform(), throws like it.
   ActionId point(const std::string& human, const std::string& object);
+  /// Does a domain action (actions.hpp) with the robot as its actor, which must be at its place already (onto
+  /// it or within reach, as the action needs): Failed at once when the model refuses it, another agent does it,
+  /// the robot is away from its place or the precondition does not hold; else Running for its duration, then
+  /// Done with its effects when the precondition still holds, Failed otherwise. A domain action in progress is
+  /// cancelled first; a move or a work is not.
+  ActionId perform(const std::string& action, const std::vector<std::string>& arguments);
+  /// Makes the effects of a domain action true now, without checks: the robot did it by a built-in behaviour
+  /// (a take, a hand-over) whose own effect is geometry, and the domain's other facts must follow. Nothing
+  /// without a model; throws std::invalid_argument when the model refuses the action.
+  void apply_effects(const std::string& action, const std::vector<std::string>& arguments);
+  /// The domain action name(arguments) as the model resolves it; nullopt without a model or when refused.
+  std::optional<DomainAction> domain_action(const std::string& action, const std::vector<std::string>& arguments) const;
   /// Stops an action in progress: it becomes Failed, "cancelled" (a move stops where the robot is); no effect
   /// on a finished one. Unknown names in an action make it Failed with the reason; an unknown ActionId throws
   /// std::out_of_range here and in status() and failure().

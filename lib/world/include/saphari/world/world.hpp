@@ -113,6 +113,7 @@
 /// takes its position when place_randomly() has run. Bad input throws core::InputError located at
 /// the key or value at fault (`world.toml:12:5: error: ...`), at the table when a key is missing.
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -205,8 +206,9 @@ struct Human {
 
 struct World;
 
-/// What a human does in the script.
-enum class HumanAction { Idle, Move, Take, Give, Receive, Place, Leave, Clean, Glue, Attach };
+/// What a human does in the script: one of the script's own actions, or an action of the domain (issue 21),
+/// named by ScriptEntry::domain_action.
+enum class HumanAction { Idle, Move, Take, Give, Receive, Place, Leave, Clean, Glue, Attach, Domain };
 
 /// The script's spelling of an action (`idle`, `move`, ...).
 std::string_view to_string(HumanAction action);
@@ -228,6 +230,12 @@ struct ScriptEntry {
   std::vector<std::string> arguments;
   /// The conditions for the entry to start, as the file spells them (parse_condition() reads each); all must hold.
   std::vector<std::string> when;
+  /// For HumanAction::Domain: the domain action's name (its arguments are `arguments`, all of them, the human's
+  /// own name too).
+  std::string domain_action;
+  /// Where the entry's table starts in the file; its `action` key (for diagnostics).
+  core::SourceLocation source;
+  core::SourceLocation action_source;
 };
 
 /// One condition of a script entry's `when`: a fact of Simulation::assess() (same subject, property and
@@ -248,11 +256,25 @@ Condition parse_condition(std::string_view text);
 /// The condition spelled as parse_condition() reads it.
 std::string to_string(const Condition& condition);
 
+/// What a domain adds to the names a world file may use (issue 21), given by lib/wm from the HDDL domain and
+/// problem: the humans' script may do the domain's actions, and conditions may name its facts.
+struct DomainNames {
+  std::string domain;                ///< the domain's name, for messages
+  std::vector<std::string> actions;  ///< the domain's action names
+  std::vector<std::string> words;    ///< names a fact may have: the predicates and the problem's objects
+  /// Checks a script entry's domain action: the reason it is wrong ("pour takes 4 arguments, not 3"), empty
+  /// when right; `argument` receives the index of the argument at fault, if one is.
+  std::function<std::string(const std::string& action, const std::vector<std::string>& arguments,
+                            std::optional<std::size_t>& argument)>
+      check_action;
+};
+
 /// The first name of `condition` (subject, property, then arguments, an argument's fact read the same way) that is
 /// neither an object, location, slot or human of `world`, nor its robot, nor a word of assess() (`at`, `moving`,
-/// `present`, `near`, `dist`, `hand`, `cleaned`, `pasted`, `installed`, `knows`, `diverges`); nullopt when every
-/// name is known.
-std::optional<std::string> unknown_name(const World& world, const Condition& condition);
+/// `present`, `near`, `dist`, `hand`, `cleaned`, `pasted`, `installed`, `knows`, `diverges`), nor a word of
+/// `domain` when given; nullopt when every name is known.
+std::optional<std::string> unknown_name(const World& world, const Condition& condition,
+                                        const DomainNames* domain = nullptr);
 
 /// An interpreted dialogue observation (a speech intent, a gesture, a reply) with the recogniser's confidence.
 /// Observations with the same time form one dialogue turn.
@@ -306,10 +328,11 @@ struct World {
   bool is_free(Point p) const;
 };
 
-/// Reads a world file. Throws core::InputError for a file that cannot be read and for bad input.
-World read_world_file(const std::string& path);
+/// Reads a world file. Throws core::InputError for a file that cannot be read and for bad input. With `domain`,
+/// the humans' script may do the domain's actions and conditions may name its facts.
+World read_world_file(const std::string& path, const DomainNames* domain = nullptr);
 
 /// Reads a world from text; `file` names it in diagnostics. Throws core::InputError for bad input.
-World read_world(std::string_view text, const std::string& file);
+World read_world(std::string_view text, const std::string& file, const DomainNames* domain = nullptr);
 
 }  // namespace saphari::world
