@@ -125,7 +125,29 @@ class Naming {
   int fresh_ = 0;
 };
 
+Term to_term_node(term_t term, Naming& naming);
+
+// A list's cells are nested in their tails: they are collected in a loop and linked from the end, so that a list of
+// 10^5 sub-schemata needs no deep recursion (the loader bounds the nesting of the elements, not the length).
 Term to_term(term_t term, Naming& naming) {
+  std::vector<Term> heads;
+  term_t cell = PL_copy_term_ref(term);
+  term_t head = PL_new_term_ref();
+  while (PL_get_list(cell, head, cell)) heads.push_back(to_term_node(head, naming));
+  Term result = to_term_node(cell, naming);
+  if (result.is_atom("[]")) return Term::list(std::move(heads));
+  for (auto it = heads.rbegin(); it != heads.rend(); ++it) {
+    // Not compound(".", {head, result}): an initializer list is copied, and with it the rest of the chain.
+    std::vector<Term> args;
+    args.reserve(2);
+    args.push_back(std::move(*it));
+    args.push_back(std::move(result));
+    result = Term::compound(".", std::move(args));
+  }
+  return result;
+}
+
+Term to_term_node(term_t term, Naming& naming) {
   switch (PL_term_type(term)) {
     case PL_VARIABLE: return Term::variable(naming.name_of(term));
     case PL_NIL: return Term::atom("[]");
@@ -165,7 +187,35 @@ Term to_term(term_t term, Naming& naming) {
   return Term::atom(text_of(term, CVT_WRITEQ));
 }
 
+term_t to_prolog_node(const Term& term, std::map<std::string, term_t>& variables);
+
+bool is_cell(const Term& term) {
+  return term.kind == Term::Kind::Compound && term.name == "." && term.args.size() == 2;
+}
+
+// As to_term(): a list's cells in a loop, linked from the end (the facts of set_facts() are one list).
 term_t to_prolog(const Term& term, std::map<std::string, term_t>& variables) {
+  std::vector<const Term*> cells;
+  const Term* rest = &term;
+  for (; is_cell(*rest); rest = &rest->args[1]) cells.push_back(rest);
+  if (cells.empty()) return to_prolog_node(term, variables);
+  // The heads first, left to right, so that a variable is first met where a recursive walk would meet it.
+  std::vector<term_t> heads;
+  heads.reserve(cells.size());
+  for (const Term* cell : cells) heads.push_back(to_prolog(cell->args[0], variables));
+  term_t result = to_prolog_node(*rest, variables);
+  atom_t dot_name = PL_new_atom(".");
+  functor_t dot = PL_new_functor(dot_name, 2);
+  PL_unregister_atom(dot_name);
+  for (auto it = heads.rbegin(); it != heads.rend(); ++it) {
+    term_t cell = PL_new_term_ref();
+    if (!PL_cons_functor(cell, dot, *it, result)) throw std::runtime_error("ltm: SWI-Prolog could not build a list");
+    result = cell;
+  }
+  return result;
+}
+
+term_t to_prolog_node(const Term& term, std::map<std::string, term_t>& variables) {
   term_t result = PL_new_term_ref();
   bool ok = true;
   switch (term.kind) {
@@ -286,9 +336,13 @@ std::string substitute(const std::string& text, const std::map<std::string, Term
   return out;
 }
 
+// Along last arguments (a list's tail) in a loop, as Term's own walks.
 void substitute_strings(Term& term, const std::map<std::string, Term>& names) {
-  if (term.kind == Term::Kind::String) term.name = substitute(term.name, names);
-  for (Term& arg : term.args) substitute_strings(arg, names);
+  for (Term* t = &term;; t = &t->args.back()) {
+    if (t->kind == Term::Kind::String) t->name = substitute(t->name, names);
+    if (t->args.empty()) return;
+    for (std::size_t i = 0; i + 1 < t->args.size(); ++i) substitute_strings(t->args[i], names);
+  }
 }
 
 // The position pos(File, Line, Col) of a clause.

@@ -199,9 +199,11 @@ std::string step_around_reader_buffer_growth(const std::string& text, const std:
   std::size_t comment_bytes_not_kept = 0;
   // The quotes after digits met so far in the clause: in the text, and in the reader's buffer before the spaces.
   std::vector<std::pair<std::size_t, std::size_t>> quotes_in_clause;
+  // Within the token only: searched back from it to the text's start, a clause of 10^5 spaces on one line took
+  // quadratic time (40 s for 600 KB).
   auto note_line_breaks = [&](const Token& t) {
-    std::size_t at = text.rfind('\n', t.end - 1);
-    if (at != std::string::npos && at >= t.begin) last_line_break = at;
+    std::size_t at = std::string_view(text).substr(t.begin, t.end - t.begin).rfind('\n');
+    if (at != std::string_view::npos) last_line_break = t.begin + at;
   };
   while (tokenizer.next(token)) {
     const bool is_space = token.kind == Token::Kind::Layout || token.kind == Token::Kind::Comment;

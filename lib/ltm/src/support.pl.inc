@@ -65,17 +65,25 @@ ltm_load_terms(M, S, File, Refs0) :-
         ltm_load_terms(M, S, File, Refs1)
     ).
 
-% True when Term nests deeper than Max levels, a list of n elements being n levels deep. SWI-Prolog compiles and
-% writes terms by recursion on the C stack, which the embedded engine does not guard (see memory.cpp); this walk
-% is on Prolog's own stacks and stops at Max.
+% True when Term nests deeper than Max levels. SWI-Prolog compiles and writes terms by recursion on the C stack,
+% which the embedded engine does not guard (see memory.cpp); this walk is on Prolog's own stacks and stops at Max.
+% A list's elements are siblings, one level below the list: its n cells are nested '.'/2 terms, but SWI-Prolog
+% (assertz, findall, write) and lib/ltm (memory.cpp, term.hpp) follow a tail in a loop, and a schema of 10,000
+% sub-schemata is a list of 10,000 cells. In traditional mode X.a.b is the same chain of cells, walked alike.
 ltm_deep(Term, Max) :- \+ ltm_within(Term, Max).
 
 ltm_within(T, D) :-
     (   compound(T)
     ->  D > 0,
         D1 is D - 1,
-        compound_name_arity(T, _, N),
-        ltm_args_within(N, T, D1)
+        (   compound_name_arity(T, '.', 2)
+        ->  arg(1, T, Head),
+            ltm_within(Head, D1),
+            arg(2, T, Tail),
+            ltm_within(Tail, D)  % the next cell, at the list's own level (a last call: no stack)
+        ;   compound_name_arity(T, _, N),
+            ltm_args_within(N, T, D1)
+        )
     ;   true
     ).
 

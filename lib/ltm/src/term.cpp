@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -103,9 +104,12 @@ std::string text_of(const Term& term) {
     return text + "]";
   }
   if (is_dot(term)) {
-    // xfy: the left operand below 500, the right one up to 500.
-    return operand(term.args[0], 499, true) + "." +
-           (is_dot(term.args[1]) ? text_of(term.args[1]) : operand(term.args[1], 499, true));
+    // xfy: the left operand below 500, the right one up to 500, which is the rest of the chain: walked in a loop,
+    // as no rest of a chain that is not a list is a list.
+    std::string text;
+    const Term* cell = &term;
+    for (; is_dot(*cell); cell = &cell->args[1]) text += operand(cell->args[0], 499, true) + ".";
+    return text + operand(*cell, 499, true);
   }
   if (is_minus(term)) {
     // `-1` would read as the integer: the compound is `-(1)`.
@@ -128,20 +132,109 @@ std::string text_of(const Term& term) {
 
 }  // namespace
 
-Term Term::atom(std::string name) { return Term{Kind::Atom, std::move(name), 0, 0.0, {}}; }
-Term Term::integer_term(std::int64_t value) { return Term{Kind::Integer, {}, value, 0.0, {}}; }
-Term Term::float_term(double value) { return Term{Kind::Float, {}, 0, value, {}}; }
-Term Term::string(std::string text) { return Term{Kind::String, std::move(text), 0, 0.0, {}}; }
-Term Term::variable(std::string name) { return Term{Kind::Variable, std::move(name), 0, 0.0, {}}; }
+namespace {
+
+Term make(Term::Kind kind, std::string name, std::int64_t integer = 0, double real = 0.0) {
+  Term term;
+  term.kind = kind;
+  term.name = std::move(name);
+  term.integer = integer;
+  term.real = real;
+  return term;
+}
+
+// The cell '.'(head, tail). Not compound(".", {head, tail}): an initializer list is copied, and so would be the
+// tail, which made a list of n elements cost n^2.
+Term cons(Term head, Term tail) {
+  Term cell = make(Term::Kind::Compound, ".");
+  cell.args.reserve(2);
+  cell.args.push_back(std::move(head));
+  cell.args.push_back(std::move(tail));
+  return cell;
+}
+
+// Copies every field but the arguments.
+void copy_node(Term& to, const Term& from) {
+  to.kind = from.kind;
+  to.name = from.name;
+  to.integer = from.integer;
+  to.real = from.real;
+}
+
+}  // namespace
+
+// A list's tail is its last argument: each of these three follows last arguments in a loop and recurses only into
+// the others, whose depth the readers bound.
+Term::Term(const Term& other) {
+  copy_node(*this, other);
+  Term* to = this;
+  for (const Term* from = &other; !from->args.empty(); from = &from->args.back()) {
+    to->args.reserve(from->args.size());
+    for (std::size_t i = 0; i + 1 < from->args.size(); ++i) to->args.push_back(from->args[i]);
+    to->args.emplace_back();
+    to = &to->args.back();
+    copy_node(*to, from->args.back());
+  }
+}
+
+Term& Term::operator=(const Term& other) {
+  if (this != &other) *this = Term(other);
+  return *this;
+}
+
+Term::~Term() {
+  // Arguments that have arguments of their own are moved out and taken apart here, so that destroying each one
+  // finds only leaves: a flat term (the common case) allocates nothing.
+  auto has_deep_argument = [](const Term& term) {
+    return std::any_of(term.args.begin(), term.args.end(), [](const Term& arg) { return !arg.args.empty(); });
+  };
+  if (!has_deep_argument(*this)) return;
+  std::vector<Term> pending;
+  auto take_deep_arguments = [&pending](Term& term) {
+    for (Term& arg : term.args) {
+      if (!arg.args.empty()) pending.push_back(std::move(arg));  // leaves `arg` without arguments
+    }
+  };
+  take_deep_arguments(*this);
+  while (!pending.empty()) {
+    Term term = std::move(pending.back());
+    pending.pop_back();
+    take_deep_arguments(term);
+  }
+}
+
+bool operator==(const Term& x, const Term& y) {
+  const Term* a = &x;
+  const Term* b = &y;
+  while (true) {
+    if (a->kind != b->kind || a->name != b->name || a->integer != b->integer || a->real != b->real ||
+        a->args.size() != b->args.size()) {
+      return false;
+    }
+    if (a->args.empty()) return true;
+    for (std::size_t i = 0; i + 1 < a->args.size(); ++i) {
+      if (!(a->args[i] == b->args[i])) return false;
+    }
+    a = &a->args.back();
+    b = &b->args.back();
+  }
+}
+
+Term Term::atom(std::string name) { return make(Kind::Atom, std::move(name)); }
+Term Term::integer_term(std::int64_t value) { return make(Kind::Integer, {}, value); }
+Term Term::float_term(double value) { return make(Kind::Float, {}, 0, value); }
+Term Term::string(std::string text) { return make(Kind::String, std::move(text)); }
+Term Term::variable(std::string name) { return make(Kind::Variable, std::move(name)); }
 Term Term::compound(std::string name, std::vector<Term> args) {
   if (args.empty()) return atom(std::move(name));
-  return Term{Kind::Compound, std::move(name), 0, 0.0, std::move(args)};
+  Term term = make(Kind::Compound, std::move(name));
+  term.args = std::move(args);
+  return term;
 }
 
 Term Term::list(std::vector<Term> elements) {
   Term list = atom("[]");
-  for (auto it = elements.rbegin(); it != elements.rend(); ++it)
-    list = compound(".", {std::move(*it), std::move(list)});
+  for (auto it = elements.rbegin(); it != elements.rend(); ++it) list = cons(std::move(*it), std::move(list));
   return list;
 }
 
@@ -227,24 +320,23 @@ class Reader {
     ++pos_;
   }
 
-  // A term is a tree that everything after the reader walks recursively (to_text, ==, the destructor), a list
-  // of n elements being n levels deep: past this depth hostile input would overflow the stack.
+  // A term is a tree that everything after the reader walks recursively (to_text, unification in lib/wm): past
+  // this depth hostile input would overflow the stack. A list's elements are siblings, one level below the list:
+  // its cells are walked in loops (term.hpp), and a schema may well have 10,000 sub-schemata.
   static constexpr std::size_t max_depth = 1000;
 
   // Counts one level of nesting for as long as it lives.
   class Level {
    public:
-    Level(Reader& reader, std::size_t levels = 1) : reader_(reader), levels_(levels) {
-      reader_.depth_ += levels_;
-      if (reader_.depth_ > max_depth) reader_.fail(fmt::format("nesting deeper than {} levels", max_depth));
+    explicit Level(Reader& reader) : reader_(reader) {
+      if (++reader_.depth_ > max_depth) reader_.fail(fmt::format("nesting deeper than {} levels", max_depth));
     }
-    ~Level() { reader_.depth_ -= levels_; }
+    ~Level() { --reader_.depth_; }
     Level(const Level&) = delete;
     Level& operator=(const Level&) = delete;
 
    private:
     Reader& reader_;
-    std::size_t levels_;
   };
 
   Term read_term(int max_priority) {
@@ -256,7 +348,7 @@ class Reader {
     if (peek() == '.' && !at_end_token() && max_priority >= 500 && priority <= 499) {
       ++pos_;
       Term right = read_term(500);
-      left = Term::compound(".", {std::move(left), std::move(right)});
+      left = cons(std::move(left), std::move(right));
     }
     return left;
   }
@@ -370,10 +462,7 @@ class Reader {
         return name_or_compound("[]");
       }
       std::vector<Term> elements;
-      std::optional<Level> cells;  // the list's n cells nest n deep
       do {
-        cells.reset();
-        cells.emplace(*this, elements.size());
         elements.push_back(read_term(999));
         skip_layout();
       } while (peek() == ',' && ++pos_);
@@ -384,7 +473,7 @@ class Reader {
       }
       expect(']', "',', '|' or ']'");
       for (auto it = elements.rbegin(); it != elements.rend(); ++it) {
-        tail = Term::compound(".", {std::move(*it), std::move(tail)});
+        tail = cons(std::move(*it), std::move(tail));
       }
       return tail;
     }

@@ -289,6 +289,58 @@ TEST(Memory, DirectivesAndHelperPredicatesRunInTheMemorysModule) {
   EXPECT_EQ(texts_of(alternatives[1]), (std::vector<std::string>{"[take(cube2),1,[cube2.near]]"}));
 }
 
+// bench/wm-executive --behaviours 10000 loads one schema of 10,000 sub-schemata: a list's length is no nesting.
+TEST(Memory, LoadsAndConvertsASchemaOfFiveThousandSubSchemata) {
+  std::string text = "schema(many, [\n";
+  for (int k = 0; k < 5000; ++k) {
+    text += "  [gotoxy(" + std::to_string(k) + "," + std::to_string(k % 7) + "),1,[\"TRUE\"]]" +
+            (k < 4999 ? ",\n" : "]).\n");
+  }
+  Memory memory;
+  memory.load_text(text, "many.pl");
+  auto alternatives = memory.schemata(a("many"));
+  ASSERT_EQ(alternatives.size(), 1u);
+  ASSERT_EQ(alternatives[0].size(), 5000u);
+  EXPECT_EQ(text_of(alternatives[0][4999]), "[gotoxy(4999,1),1,[\"TRUE\"]]");
+}
+
+// SWI-Prolog's expand_term/2 walks a clause by recursion on its own stacks: a list of about 10^5 elements in a
+// clause exhausts their 64 MB (a located error, "stack limit (64.0Mb) exceeded"). A list that no clause holds,
+// find_all()'s solutions, may be longer.
+TEST(Memory, AListsLengthIsNoNesting) {
+  std::string text = "goal(t, [a";
+  for (int k = 1; k < 20'000; ++k) text += ",f(a)";
+  Memory memory;
+  memory.load_text(text + "]).\n", "long.pl");
+  auto goal = memory.goal(a("t"));
+  ASSERT_TRUE(goal);
+  EXPECT_EQ(goal->size(), 20'000u);
+  memory.set_facts("seen", 1, std::vector<Term>(100'000, Term::compound("seen", {a("x")})));
+  EXPECT_EQ(memory.find_all(parse_term("seen(X)")).size(), 100'000u);
+}
+
+// Lists are no nesting, but a term 10^5 levels deep is still refused, whether its brackets say so (checked in the
+// text) or its operators do (checked in the term read).
+TEST(Memory, RefusesATermAHundredThousandLevelsDeep) {
+  const int deep = 100'000;
+  std::string calls;
+  for (int k = 0; k < deep; ++k) calls += "f(";
+  Memory memory;
+  EXPECT_EQ(error_of([&] { memory.load_text("a.\nb(" + calls + "x" + std::string(deep, ')') + ").\n", "deep.pl"); }),
+            "deep.pl:2:2002: error: nesting deeper than 1000 levels");
+  std::string lists(deep, '[');
+  EXPECT_EQ(error_of([&] { memory.load_text("goal(t, " + lists + std::string(deep, ']') + ").\n", "deep.pl"); }),
+            "deep.pl:1:1008: error: nesting deeper than 1000 levels");
+  std::string sum = "b";
+  for (int k = 0; k < deep; ++k) sum += "+b";
+  EXPECT_EQ(error_of([&] { memory.load_text("a.\n\n  sum(" + sum + ").\n", "deep.pl"); }),
+            "deep.pl:3:3: error: nesting deeper than 1000 levels");
+  std::string body = "true";
+  for (int k = 0; k < deep; ++k) body += ", true";
+  EXPECT_EQ(error_of([&] { memory.load_text("schema(t, []) :- " + body + ".\n", "deep.pl"); }),
+            "deep.pl:1:1: error: nesting deeper than 1000 levels");
+}
+
 TEST(Memory, GoalReturnsItsList) {
   Memory memory;
   memory.load_text("goal(take(O), [hand.O, -O.present]).\n", "goal.pl");

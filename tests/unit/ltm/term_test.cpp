@@ -140,12 +140,32 @@ TEST(TermParser, RefusesNestingDeeperThanAThousandLevels) {
   std::string dots;
   for (int k = 0; k < deep; ++k) dots += "a.";
   EXPECT_EQ(error_of(dots + "a"), "cli:1:2001: error: nesting deeper than 1000 levels");
+  EXPECT_EQ(error_of(std::string(deep, '[') + std::string(deep, ']')),
+            "cli:1:1001: error: nesting deeper than 1000 levels");
+}
+
+// A list's cells are nested in their tails, but its elements are siblings: only their own nesting counts.
+TEST(TermParser, ReadsAListOfAHundredThousandElements) {
   std::string list = "[a";
-  for (int k = 0; k < deep; ++k) list += ",a";
-  EXPECT_EQ(error_of(list + "]"), "cli:1:2000: error: nesting deeper than 1000 levels");
-  std::string shallow = "[a";
-  for (int k = 0; k < 900; ++k) shallow += ",a";
-  EXPECT_EQ(parse_term(shallow + "]").list_elements()->size(), 901u);
+  for (int k = 1; k < 100'000; ++k) list += ",f(a)";
+  EXPECT_EQ(parse_term(list + "]").list_elements()->size(), 100'000u);
+}
+
+TEST(Term, CopiesComparesPrintsAndDestroysAListOfAMillionElementsWithoutDeepRecursion) {
+  std::vector<Term> elements(1'000'000, Term::compound("f", {a("x")}));
+  Term list = Term::list(std::move(elements));
+  Term copy = list;
+  EXPECT_EQ(copy, list);
+  copy.args[0] = a("y");
+  EXPECT_NE(copy, list);
+  Term chain = a("end");
+  for (int k = 0; k < 1'000'000; ++k) {
+    std::vector<Term> cell;
+    cell.push_back(a("x"));
+    cell.push_back(std::move(chain));
+    chain = Term::compound(".", std::move(cell));
+  }
+  EXPECT_EQ(chain.to_text().size(), 2'000'003u);  // x.x. ... .end
 }
 
 }  // namespace

@@ -15,6 +15,11 @@
 /// parse_term() reads the same syntax back (`take(bracket1)`, `goto(3,4)`, `-red.present`). Both know no
 /// operator but the LTM's two (`.` xfy 500, prefix `-` fx 600): other compounds print and read in
 /// canonical form, `<(d,1)`.
+///
+/// A list of n elements is n '.' cells, each nested in the tail of the one before. Copying, comparing and
+/// destroying a Term walk such a chain of last arguments in a loop, never by recursion, so a list of 10^5
+/// sub-schemata costs no stack: only the nesting of other arguments (an element, f(g(...))) is recursion, and
+/// readers bound that (1000 levels).
 
 #include <cstdint>
 #include <optional>
@@ -34,6 +39,13 @@ struct Term {
   double real = 0.0;         ///< Kind::Float only.
   std::vector<Term> args;    ///< Kind::Compound only, never empty.
 
+  Term() = default;
+  Term(const Term& other);
+  Term(Term&&) noexcept = default;
+  Term& operator=(const Term& other);
+  Term& operator=(Term&&) noexcept = default;
+  ~Term();
+
   static Term atom(std::string name);
   static Term integer_term(std::int64_t value);
   static Term float_term(double value);
@@ -52,7 +64,7 @@ struct Term {
   /// `[explorexy(1,2),1,[-red.present]]`. Atoms are quoted when they would not read back as themselves.
   std::string to_text() const;
 
-  friend bool operator==(const Term&, const Term&) = default;
+  friend bool operator==(const Term& x, const Term& y);
 };
 
 /// Reads one term in the LTM's syntax, optionally ended by `.`: atoms (plain, quoted, symbolic), integers,
