@@ -49,6 +49,7 @@ int main(int argc, char** argv) {
                "no perspective taking: the humans' beliefs stay out of the WM and replans (--set beliefs=0)");
   app.add_flag("--metrics", options.metrics, "print the decision metrics table (stderr when the trace is stdout)");
   app.add_flag("--list-behaviours", options.list_behaviours, "print the behaviours and exit");
+  app.add_flag("--trust-ltm", options.trust_ltm, "run the LTM files' code unchecked, without the sandbox");
   bool quiet = false;
   bool verbose = false;
   app.add_flag("-q,--quiet", quiet, "print errors only");

@@ -370,11 +370,15 @@ struct Memory::State {
   }
 };
 
-Memory::Memory() : state_(std::make_unique<State>()) {
+Memory::Memory() : Memory(Trust::Sandboxed) {}
+
+Memory::Memory(Trust trust) : state_(std::make_unique<State>()) {
   ensure_engine();
   Frame frame;
-  term_t args = PL_new_term_refs(1);
-  Query query("saphari_ltm", "ltm_new_module", 1, args);
+  term_t args = PL_new_term_refs(2);
+  const char* trust_name = trust == Trust::Trusted ? "trusted" : "sandboxed";
+  if (!PL_put_atom_chars(args + 1, trust_name)) throw std::runtime_error("ltm: cannot create a Prolog module");
+  Query query("saphari_ltm", "ltm_new_module", 2, args);
   if (!query.next()) throw std::runtime_error("ltm: cannot create a Prolog module");
   state_->module = text_of(args, CVT_ATOM);
 }

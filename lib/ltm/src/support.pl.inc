@@ -6,16 +6,27 @@ R"PROLOG(
 % memories loading the same file do not share clauses. schema/2 and goal/2 clauses are stored as
 % '$ltm_schema'(Instance, List, Names, Pos) with the clause's variable names and position, and every
 % goal of their bodies is wrapped so that an exception names the clause.
+%
+% A memory is sandboxed unless it trusts its files (ltm_trusted/1): every clause's body is checked by SWI-Prolog's
+% library(sandbox) before it is asserted, and its directives may only declare. See ltm_check_clause/3.
+
+:- use_module(library(sandbox), [safe_goal/1]).
 
 % A memory's module: a spare one that an earlier memory left clean, or a new ltm_N. A module cannot be deleted,
 % so without reuse every memory would keep its module's tables for the rest of the process.
 :- dynamic ltm_spare_module/1.
 
-ltm_new_module(M) :-
+:- dynamic ltm_trusted/1.
+
+ltm_new_module(M, Trust) :-
     (   retract(ltm_spare_module(M))
     ->  true
     ;   flag(saphari_ltm_modules, N, N+1),
         atom_concat(ltm_, N, M)
+    ),
+    (   Trust == trusted
+    ->  assertz(ltm_trusted(M))
+    ;   true
     ),
     set_prolog_flag(M:double_quotes, string),
     set_prolog_flag(M:unknown, error),
@@ -28,13 +39,16 @@ ltm_new_module(M) :-
 % Forgets everything a memory defined: its module's own predicates are abolished, its own operators removed. The
 % module is spared for the next memory only when nothing else of this one is left in it: an import (use_module,
 % an autoloaded library predicate) or an operator it hid would change how the next memory's files read and run.
+% A trusted memory's module is never spared: its directives may have changed it in ways not looked for here.
 ltm_drop_module(M) :-
     forall(( current_predicate(M:Name/Arity),
              functor(H, Name, Arity),
              \+ predicate_property(M:H, imported_from(_)) ),
            catch(abolish(M:Name/Arity), _, true)),
     forall(ltm_own_op(M, _, Type, Op), catch(op(0, Type, M:Op), _, true)),
-    (   ltm_left_clean(M)
+    (   retract(ltm_trusted(M))
+    ->  true
+    ;   ltm_left_clean(M)
     ->  assertz(ltm_spare_module(M))
     ;   true
     ).
@@ -48,21 +62,39 @@ ltm_left_clean(M) :-
 
 ltm_own_op(M, P, T, Op) :- current_op(P, T, M:Op), \+ current_op(P, T, user:Op).
 
-ltm_load_text(M, Text, File) :-
-    setup_call_cleanup(open_string(Text, S),
-                       ltm_load_terms(M, S, File, []),
-                       close(S)).
+% The initialization/1,2 goals of a trusted file, run once its clauses are in, as consult/1 runs them.
+:- dynamic ltm_pending_initialization/3.
 
-ltm_load_terms(M, S, File, Refs0) :-
+ltm_load_text(M, Text, File) :-
+    retractall(ltm_pending_initialization(M, _, _)),
+    catch(setup_call_cleanup(open_string(Text, S),
+                             ltm_load_terms(M, S, File, [], Refs),
+                             close(S)),
+          E,
+          (retractall(ltm_pending_initialization(M, _, _)), throw(E))),
+    findall(G-Pos, retract(ltm_pending_initialization(M, G, Pos)), Initializations),
+    catch(forall(member(G-pos(_, Line, Col), Initializations), ltm_initialize(M, G, Line, Col)),
+          E2,
+          (ltm_erase(Refs), throw(E2))).
+
+ltm_initialize(M, G, Line, Col) :-
+    (   catch(M:G, E, ltm_load_error(Line, Col, E))
+    ->  true
+    ;   ltm_goal_text(G, Text),
+        format(string(Msg), 'initialization goal failed: ~w', [Text]),
+        throw(ltm_error(Line, Col, Msg))
+    ).
+
+ltm_load_terms(M, S, File, Refs0, Refs) :-
     catch(ltm_read(M, S, Term, Names, Line, Col), E, (ltm_erase(Refs0), throw(E))),
     (   Term == end_of_file
-    ->  true
+    ->  Refs = Refs0
     ;   ltm_deep(Term, 1000)
     ->  ltm_erase(Refs0),
         throw(ltm_error(Line, Col, 'nesting deeper than 1000 levels'))
     ;   catch(ltm_handle(M, Term, Names, pos(File, Line, Col), Refs0, Refs1), E2,
               (ltm_erase(Refs0), throw(E2))),
-        ltm_load_terms(M, S, File, Refs1)
+        ltm_load_terms(M, S, File, Refs1, Refs)
     ).
 
 % True when Term nests deeper than Max levels. SWI-Prolog compiles and writes terms by recursion on the C stack,
@@ -128,6 +160,7 @@ ltm_handle(M, Term, Names, Pos, Refs0, Refs) :-
 
 ltm_add_all([], _, _, _, Refs, Refs).
 ltm_add_all([C|Cs], M, Names, Pos, Refs0, Refs) :-
+    ltm_check_clause(M, C, Pos),
     ltm_stored(C, M, Names, Pos, Stored),
     Pos = pos(_, Line, Col),
     catch(assertz(M:Stored, Ref), E, ltm_load_error(Line, Col, E)),
@@ -161,6 +194,103 @@ ltm_wrap((A *-> B), M, Pos, (WA *-> WB)) :- !, ltm_wrap(A, M, Pos, WA), ltm_wrap
 ltm_wrap(\+ A, M, Pos, \+ WA) :- !, ltm_wrap(A, M, Pos, WA).
 ltm_wrap(G, M, Pos, saphari_ltm:ltm_call(M:G, Pos)).
 
+% The sandbox. A clause of a sandboxed memory is asserted only when library(sandbox)'s safe_goal/1 finds its body
+% safe: every predicate it can reach is one the library lists as safe (no shell/1, halt/0, open/3, assert of a
+% rule, ...) and no goal is left unknown until it runs (call(G) of an unbound G). Checking each clause once, as it
+% is loaded, is sound with one rule added to the library's (ltm_own_predicate/2): a call of a predicate of the
+% memory's own module is safe, because every clause that module can hold was checked the same way when it came in
+% (set_facts/4 adds only facts, and the sandbox lets a body assert only facts). So a query never needs checking:
+% the goal of wm-run's every WM expansion (schema/2) costs nothing more. A predicate of the module that is not
+% defined yet counts as its own (a later clause or file defines it, or calling it raises an existence error),
+% unless a library defines it, which the check then loads and checks as SWI-Prolog would on the call.
+%
+% That is also why a sandboxed file may not import (use_module/1,2): an import made after a clause was checked
+% could turn a predicate that clause took for the module's own into a library's unchecked one.
+ltm_check_clause(M, _, _) :- ltm_trusted(M), !.
+ltm_check_clause(M, Clause, pos(_, Line, Col)) :-
+    (   nonvar(Clause), Clause = (_ :- Body)
+    ->  true
+    ;   Body = true
+    ),
+    (   Body == true
+    ->  true
+    ;   catch(ltm_safe(M, Body), E, true),
+        (   var(E)
+        ->  true
+        ;   ltm_refusal(M, E, clause, Msg),
+            throw(ltm_error(Line, Col, Msg))
+        )
+    ).
+
+ltm_safe(M, Goal) :-
+    b_setval(saphari_ltm_sandboxed, M),
+    safe_goal(M:Goal),
+    b_setval(saphari_ltm_sandboxed, []).
+
+% A clause `sandbox:safe_primitive(G) :- Body` would go through library(sandbox)'s own term_expansion, which
+% wants a goal, not a pattern: written as sandbox:(Head :- Body), it is an ordinary clause of that multifile
+% predicate. It holds only while ltm_safe/2 checks the module's own clause, never for another memory's module.
+:- multifile sandbox:safe_primitive/1.
+sandbox:(safe_primitive(M:G) :- saphari_ltm:ltm_own_predicate(M, G)).
+
+ltm_own_predicate(M, G) :-
+    atom(M),
+    callable(G),
+    nb_current(saphari_ltm_sandboxed, Checked),
+    Checked == M,
+    predicate_property(M:G, implementation_module(M)).
+
+% What the sandbox refused, for the message: the goal of the memory's own clause that leads to it (shell/1 rather
+% than the '$syspreds':shell/2 it calls), else the refused goal itself.
+ltm_refusal(M, error(instantiation_error, sandbox(_, Parents)), What, Msg) :- !,
+    (   ltm_refused_goal(M, Parents, Goal)
+    ->  true
+    ;   Parents = [Goal0|_], nonvar(Goal0)
+    ->  Goal = Goal0
+    ;   Goal = call(_)
+    ),
+    ltm_indicator(M, Goal, PI),
+    format(string(Msg), 'unsafe ~w: it calls ~w with a goal unknown until it runs, which the LTM sandbox \c
+                         cannot check (only a trusted LTM may)', [What, PI]).
+ltm_refusal(M, error(permission_error(call, sandboxed, Culprit), sandbox(Goal0, Parents)), What, Msg) :- !,
+    (   ltm_refused_goal(M, [Goal0|Parents], Goal)
+    ->  true
+    ;   Goal = Culprit
+    ),
+    ltm_indicator(M, Goal, PI),
+    format(string(Msg), 'unsafe ~w: it calls ~w, which the LTM sandbox refuses (only a trusted LTM may)',
+           [What, PI]).
+ltm_refusal(_, E, What, Msg) :-
+    ltm_error_text(E, Text),
+    format(string(Msg), 'unsafe ~w: ~w', [What, Text]).
+
+ltm_refused_goal(M, [G|Gs], Goal) :-
+    (   nonvar(G), G = Q:Goal0, Q == M, callable(Goal0)
+    ->  Goal = Goal0
+    ;   ltm_refused_goal(M, Gs, Goal)
+    ).
+
+ltm_indicator(M, Goal, PI) :-
+    (   nonvar(Goal), Goal = Q:G, nonvar(Q), Q \== M, callable(G)
+    ->  functor(G, N, A), format(string(PI), '~q:~q/~w', [Q, N, A])
+    ;   nonvar(Goal), Goal = _:G, callable(G)
+    ->  functor(G, N, A), format(string(PI), '~q/~w', [N, A])
+    ;   callable(Goal)
+    ->  functor(Goal, N, A), format(string(PI), '~q/~w', [N, A])
+    ;   PI = "a goal"
+    ).
+
+% A query (find_all/1's goal, which the caller gives) is checked as a clause's body is, at every call: a goal of the
+% memory's own predicates (holds/1) is found safe at once, and nothing else is asked on a hot path.
+ltm_check_query(M, _) :- ltm_trusted(M), !.
+ltm_check_query(M, Goal) :-
+    catch(ltm_safe(M, Goal), E, true),
+    (   var(E)
+    ->  true
+    ;   ltm_refusal(M, E, goal, Msg),
+        throw(ltm_clause_error(pos('', 0, 0), Msg))
+    ).
+
 ltm_primitive(M, I) :-
     catch(once(M:primitive(I)), E, (ltm_error_text(E, Msg), throw(ltm_clause_error(pos('', 0, 0), Msg)))).
 
@@ -174,6 +304,7 @@ ltm_set_facts(M, Name, Arity, Facts) :-
 
 % Every solution of Goal in the memory's module, as instances of Goal, in order.
 ltm_find_all(M, Goal, List) :-
+    ltm_check_query(M, Goal),
     catch(findall(Goal, M:Goal, List), E, ltm_rethrow(E, pos('', 0, 0))).
 
 ltm_call(G, Pos) :- catch(G, E, ltm_rethrow(E, Pos)).
@@ -183,16 +314,34 @@ ltm_rethrow(E, _) :- E = ltm_clause_error(_, _), !, throw(E).
 ltm_rethrow('$aborted', _) :- !, throw('$aborted').
 ltm_rethrow(E, Pos) :- ltm_error_text(E, Msg), throw(ltm_clause_error(Pos, Msg)).
 
-% A directive runs while the file loads, so only declarations run: any other goal (halt/0, shell/1, a loop) would
-% let an LTM file stop, hang or change the process that reads it. No declaration may name another module.
+% A directive runs while the file loads, so a sandboxed file's directives may only declare: any other goal (halt/0, shell/1, a
+% loop, an initialization/1 goal) would let an LTM file stop, hang or change the process that reads it, and an
+% import would undo the sandbox's reasoning (ltm_check_clause/3). A trusted file's directives run, its
+% initialization/1,2 goals after its clauses. No directive may name another module, trusted or not: the memory's
+% clauses and operators are its own.
 ltm_directive(M, Goal, pos(_, Line, Col)) :-
-    (   ltm_allowed_directive(Goal)
+    (   \+ callable(Goal)
+    ->  ltm_directive_refused(Goal, Line, Col, 'not a goal')
+    ;   sub_term(T, Goal), compound(T), T = _:_
+    ->  ltm_directive_refused(Goal, Line, Col, 'a directive may not name a module')
+    ;   ltm_trusted(M)
     ->  true
-    ;   ltm_goal_text(Goal, Text),
-        format(string(Msg), 'directive not allowed: ~w (an LTM file may only declare op/3, dynamic/1, \c
-                             discontiguous/1, and use_module/1,2 or ensure_loaded/1 of a library(...))', [Text]),
-        throw(ltm_error(Line, Col, Msg))
+    ;   ltm_declaration(Goal)
+    ->  true
+    ;   ltm_directive_refused(Goal, Line, Col,
+                              'a sandboxed LTM file may only declare op/3, dynamic/1 and discontiguous/1')
     ),
+    (   ltm_trusted(M), ( Goal = initialization(G) ; Goal = initialization(G, _) )
+    ->  assertz(ltm_pending_initialization(M, G, pos('', Line, Col)))
+    ;   ltm_directive_run(M, Goal, Line, Col)
+    ).
+
+ltm_directive_refused(Goal, Line, Col, Why) :-
+    ltm_goal_text(Goal, Text),
+    format(string(Msg), 'directive not allowed: ~w (~w)', [Text, Why]),
+    throw(ltm_error(Line, Col, Msg)).
+
+ltm_directive_run(M, Goal, Line, Col) :-
     ltm_local_goal(Goal, M, Local),
     (   catch(M:Local, E, ltm_load_error(Line, Col, E))
     ->  true
@@ -206,22 +355,11 @@ ltm_directive(M, Goal, pos(_, Line, Col)) :-
 ltm_local_goal(op(P, T, Names), M, op(P, T, M:Names)) :- !.
 ltm_local_goal(Goal, _, Goal).
 
-ltm_allowed_directive(Goal) :-
-    callable(Goal),
-    \+ ( sub_term(T, Goal), compound(T), T = _:_ ),
-    ltm_declaration(Goal).
-
+% What a sandboxed file may declare: none of these runs code of the file's or loads a file (library predicates
+% need no use_module/1: a call autoloads them, and the sandbox checks them as it does built-ins).
 ltm_declaration(op(_, _, _)).
 ltm_declaration(dynamic(_)).
 ltm_declaration(discontiguous(_)).
-ltm_declaration(use_module(Library)) :- ltm_library(Library).
-ltm_declaration(use_module(Library, _)) :- ltm_library(Library).
-ltm_declaration(ensure_loaded(Library)) :- ltm_library(Library).
-
-% library(lists), library(clp/clpfd): a system library, never a file of the caller's choosing.
-ltm_library(Library) :- nonvar(Library), Library = library(Name), ltm_library_name(Name).
-ltm_library_name(Name) :- atom(Name), !.
-ltm_library_name(Dir/Name) :- ltm_library_name(Dir), atom(Name).
 
 ltm_load_error(_, _, E) :- E = ltm_error(_, _, _), !, throw(E).
 ltm_load_error(Line, Col, E) :- ltm_error_text(E, Msg), throw(ltm_error(Line, Col, Msg)).

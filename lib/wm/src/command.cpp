@@ -158,7 +158,7 @@ core::ExitCode run_command(const CommandOptions& options, std::ostream& out, std
     for (const std::string& f : options.files.ltm) {
       if (f == "-") throw core::InputError({"-", 0, 0}, "inputs must be files (their hashes go in the trace)");
     }
-    Scenario scenario = load_scenario(options.files);
+    Scenario scenario = load_scenario(options.files, options.trust_ltm ? ltm::Trust::Trusted : ltm::Trust::Sandboxed);
     trace::Header header = header_of(options, parameters);
     core::AtomicOutput output(options.output_path);
     trace::Writer(output.stream()).write(header);

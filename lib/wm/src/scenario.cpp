@@ -152,9 +152,9 @@ void load_dialogue(Scenario& scenario, const ScenarioFiles& files) {
 
 }  // namespace
 
-Scenario load_scenario(const ScenarioFiles& files) {
+Scenario load_scenario(const ScenarioFiles& files, ltm::Trust trust) {
   Scenario scenario;
-  scenario.ltm = std::make_shared<ltm::Memory>();
+  scenario.ltm = std::make_shared<ltm::Memory>(trust);
   for (const std::string& file : files.ltm) scenario.ltm->load_file(file);
   scenario.world = world::read_world_file(files.world);
   if (!files.domain.empty()) {

@@ -159,12 +159,10 @@ TEST(Memory, ReportsAThrowingDirective) {
 }
 
 // A directive runs while the file loads: anything but a declaration could stop the process (halt/0), run a
-// program (shell/1) or never end, so it is refused unrun, at the directive.
+// program (shell/1) or never end, so a sandboxed memory refuses it unrun, at the directive.
 TEST(Memory, RefusesADirectiveThatIsNoDeclarationWithoutRunningIt) {
   Memory memory;
-  const std::string allowed =
-      " (an LTM file may only declare op/3, dynamic/1, discontiguous/1, and use_module/1,2 "
-      "or ensure_loaded/1 of a library(...))";
+  const std::string allowed = " (a sandboxed LTM file may only declare op/3, dynamic/1 and discontiguous/1)";
   EXPECT_EQ(error_of([&] { memory.load_text("a.\n:- halt.\n", "d.pl"); }),
             "d.pl:2:1: error: directive not allowed: halt" + allowed);
   EXPECT_EQ(error_of([&] { memory.load_text("?- shell('touch ltm-ran-a-shell').\n", "d.pl"); }),
@@ -175,14 +173,15 @@ TEST(Memory, RefusesADirectiveThatIsNoDeclarationWithoutRunningIt) {
   EXPECT_EQ(error_of([&] { memory.load_text(":- use_module('/tmp/x.pl').\n", "d.pl"); }),
             "d.pl:1:1: error: directive not allowed: use_module('/tmp/x.pl')" + allowed);
   EXPECT_EQ(error_of([&] { memory.load_text(":- dynamic(user:foo/1).\n", "d.pl"); }),
-            "d.pl:1:1: error: directive not allowed: dynamic user:foo/1" + allowed);
+            "d.pl:1:1: error: directive not allowed: dynamic user:foo/1 (a directive may not name a module)");
+  EXPECT_EQ(error_of([&] { memory.load_text(":- use_module(library(lists)).\n", "d.pl"); }),
+            "d.pl:1:1: error: directive not allowed: use_module(library(lists))" + allowed);
 }
 
 TEST(Memory, RunsTheDeclarationsALtmFileMayHold) {
   Memory memory;
   memory.load_text(
       ":- op(700, xfx, ===>).\n:- dynamic(seen/1).\n:- discontiguous(schema/2).\n"
-      ":- use_module(library(lists)).\n:- ensure_loaded(library(apply)).\n"
       "schema(t, [[a,1,[\"TRUE\"]]]) :- X = (p ===> q), X \\== none, memberchk(a, [a]).\n",
       "decl.pl");
   EXPECT_EQ(memory.schemata(a("t")).size(), 1u);
@@ -278,7 +277,7 @@ TEST(Memory, CutInABodyCommitsToItsClause) {
 }
 
 TEST(Memory, DirectivesAndHelperPredicatesRunInTheMemorysModule) {
-  Memory memory;
+  Memory memory(Trust::Trusted);  // use_module/1 is a trusted file's
   memory.load_text(
       ":- use_module(library(lists)).\n"
       "near_of(X, X.near).\n"
@@ -461,6 +460,103 @@ TEST(MemoryFacts, AnUndefinedPredicateInARuleIsAnInputErrorNamingIt) {
   } catch (const core::InputError& e) {
     EXPECT_NE(e.diagnostic().message.find("nowhere/1"), std::string::npos) << e.diagnostic().message;
   }
+}
+
+}  // namespace
+}  // namespace saphari::ltm
+
+namespace saphari::ltm {
+namespace {
+
+// An LTM is Prolog: a clause body may run a program, stop the process or write files when a query runs it. A
+// sandboxed memory checks each clause as it loads, with SWI-Prolog's library(sandbox), and refuses it at its
+// first line, naming the predicate.
+TEST(MemorySandbox, RefusesAClauseWhoseBodyCallsShellAtTheClauseNamingThePredicate) {
+  Memory memory;
+  EXPECT_EQ(error_of([&] {
+              memory.load_text(
+                  "schema(alive, [[a,1,[\"TRUE\"]]]).\n\n  schema(t, [[b,1,[\"TRUE\"]]]) :-\n"
+                  "    X = 1, shell('touch ltm-sandbox-ran-a-shell'), X > 0.\n",
+                  "s.pl");
+            }),
+            "s.pl:3:3: error: unsafe clause: it calls shell/1, which the LTM sandbox refuses (only a trusted LTM may)");
+  EXPECT_FALSE(std::filesystem::exists("ltm-sandbox-ran-a-shell"));
+  EXPECT_TRUE(memory.schemata(a("alive")).empty()) << "a file that fails to load leaves none of its clauses";
+}
+
+TEST(MemorySandbox, ChecksHelperPredicatesAndWhatTheyReachNotOnlySchemata) {
+  Memory memory;
+  EXPECT_EQ(error_of([&] { memory.load_text("p :- q.\nq :- halt.\n", "h.pl"); }),
+            "h.pl:2:1: error: unsafe clause: it calls halt/0, which the LTM sandbox refuses (only a trusted LTM may)");
+  EXPECT_EQ(error_of([&] { memory.load_text("p :- forall(member(X, [a]), assertz((X :- true))).\n", "h.pl"); }),
+            "h.pl:1:1: error: unsafe clause: it calls assertz/1, which the LTM sandbox refuses (only a trusted LTM "
+            "may)");
+  EXPECT_EQ(error_of([&] { memory.load_text("p :- process_create(path(ls), [], []).\n", "h.pl"); }),
+            "h.pl:1:1: error: unsafe clause: it calls process_create/3, which the LTM sandbox refuses (only a trusted "
+            "LTM may)");
+}
+
+TEST(MemorySandbox, LetsABodyCallLibraryPredicatesAndTheFilesOwnEvenBeforeTheyAreDefined) {
+  Memory memory;
+  memory.load_text(
+      "schema(tidy(Objs), [[take(O),1,[\"TRUE\"]]]) :- later(Objs, Sorted), member(O, Sorted).\n"
+      "later(Objs, Sorted) :- msort(Objs, Sorted), \\+ seen(Sorted), findall(X, member(X, Sorted), _).\n"
+      "seen(none).\n",
+      "ok.pl");
+  ASSERT_EQ(memory.schemata(parse_term("tidy([b,a])")).size(), 2u);
+  EXPECT_EQ(memory.schemata(parse_term("tidy([b,a])"))[0][0].schema, Term::compound("take", {a("a")}));
+}
+
+TEST(MemorySandbox, RefusesAnUnsafeFindAllGoal) {
+  Memory memory;
+  EXPECT_EQ(
+      error_of([&] { memory.find_all(parse_term("shell('true')")); }),
+      "error: shell(true): unsafe goal: it calls shell/1, which the LTM sandbox refuses (only a trusted LTM may)");
+  EXPECT_EQ(memory.find_all(parse_term("member(X, [a])")), (std::vector<Term>{parse_term("member(a,[a])")}));
+}
+
+// The sandbox refuses these files (tests/bad-input/ltm): trusted, they load, their bodies run and their
+// initialization goals run once the file is in.
+TEST(MemorySandbox, ATrustedMemoryLoadsWhatTheSandboxRefusesAndRunsIt) {
+  Memory memory(Trust::Trusted);
+  memory.load_file("tests/bad-input/ltm/unsafe-body-shell.pl");
+  memory.load_file("tests/bad-input/ltm/unsafe-body-call-of-a-variable.pl");
+  memory.load_file("tests/bad-input/ltm/directive-shell.pl");  // runs `echo ran >&2`
+  EXPECT_EQ(memory.schemata(parse_term("tidy(cube)")).size(), 1u) << "its body ran shell('true')";
+  EXPECT_EQ(memory.find_all(parse_term("shell('true')")).size(), 1u);
+  memory.load_text(":- dynamic(ran/0).\n:- initialization(assertz(ran)).\n", "init.pl");
+  EXPECT_EQ(memory.find_all(a("ran")).size(), 1u);
+}
+
+TEST(MemorySandboxDeathTest, ATrustedMemoryRunsAnInitializationHalt) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");  // the engine has threads of its own
+  EXPECT_EXIT(
+      {
+        Memory memory(Trust::Trusted);
+        memory.load_file("tests/bad-input/ltm/directive-initialization-halt.pl");
+      },
+      ::testing::ExitedWithCode(0), "");
+}
+
+// What ships with saphari must load and run sandboxed.
+TEST(MemorySandbox, LoadsAndRunsEveryShippedLtmSandboxed) {
+  const std::vector<std::string> files = {"domains/airbus/ltm.pl", "domains/pick-carry-place/ltm.pl",
+                                          "domains/pick-carry-place/seed-figure12.pl", "tests/data/ltm/airbus.pl",
+                                          "tests/unit/ltm/data/colors.pl"};
+  for (const std::string& file : files) {
+    Memory memory;
+    EXPECT_NO_THROW(memory.load_file(file)) << file;
+  }
+  Memory airbus;
+  airbus.load_file("domains/airbus/ltm.pl");
+  airbus.set_facts("object", 2, {parse_term("object(r, agent)"), parse_term("object(l, location)")});
+  airbus.set_facts("wmv", 1, {parse_term("wmv(r.at(l))")});
+  airbus.set_facts("init", 1, {});
+  EXPECT_EQ(airbus.find_all(parse_term("holds(at(A,L))")), (std::vector<Term>{parse_term("holds(at(r,l))")}));
+  Memory seed;
+  seed.load_file(figure12);
+  seed.load_file("tests/unit/ltm/data/colors.pl");
+  EXPECT_EQ(seed.schemata(parse_term("pickup(cube1)")).size(), 1u);
 }
 
 }  // namespace

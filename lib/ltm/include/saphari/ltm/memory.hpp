@@ -23,11 +23,19 @@
 /// Every Memory loads into its own Prolog module, so two memories never see each other's clauses or
 /// operators (an ended memory's module, emptied, may serve the next one); the
 /// clauses of several files accumulate (a second file adds clauses to a predicate, it does not replace
-/// them). Clauses are asserted, not consulted: a file may hold clauses, DCG rules and declarations as directives
-/// (`:- op/3`, `:- dynamic/1`, `:- discontiguous/1`, `:- use_module/1,2` or `:- ensure_loaded/1` of a
-/// `library(...)`); any other directive (`:- halt.`, `:- shell(...)`, `:- module/2`, `:- include/1`) is refused
-/// unrun, since loading a file must not stop, hang or change the process. Neither a clause nor a directive may
-/// name another module (`user:foo.`): that would reach past the memory's own.
+/// them). Clauses are asserted, not consulted. Neither a clause nor a directive may name another module
+/// (`user:foo.`): that would reach past the memory's own.
+///
+/// An LTM is a program, so a memory is sandboxed unless made Trust::Trusted. Sandboxed, every clause's body is
+/// checked as it loads by SWI-Prolog's library(sandbox) (safe_goal/1): a clause that could call shell/1, halt/0,
+/// open/3, assert a rule or call a goal unknown until it runs is refused, at the clause, naming the predicate
+/// (`ltm.pl:12:1: error: unsafe clause: it calls shell/1, which the LTM sandbox refuses (only a trusted LTM
+/// may)`); find_all()'s goal is checked likewise. Calls of the file's own predicates need no check at query time,
+/// their clauses having been checked, so queries cost what they did. A sandboxed file's directives may only
+/// declare (`:- op/3`, `:- dynamic/1`, `:- discontiguous/1`); any other (`:- halt.`, `:- shell(...)`,
+/// `:- initialization(...)`, `:- use_module(...)`) is refused unrun, since loading a file must not stop, hang or
+/// change the process. A trusted memory checks no body and runs every directive, its `initialization/1,2` goals
+/// once the file's clauses are in, as consult/1 would.
 ///
 /// Errors are core::InputError naming the LTM file: a syntax error at its exact `file:line:col`, a missing
 /// file, a directive not allowed, one that throws or fails; when a query runs a clause body that throws (an undefined
@@ -58,18 +66,27 @@ struct SubSchema {
   core::SourceLocation location;  ///< where its schema/2 clause begins, for diagnostics about it
 };
 
+/// Whether a memory runs its files' code unchecked.
+enum class Trust {
+  Sandboxed,  ///< bodies checked by library(sandbox), directives only declare (the default)
+  Trusted,    ///< an LTM of one's own: any body, any directive
+};
+
 class Memory {
  public:
-  /// An empty memory in a fresh Prolog module. Starts the engine on first use; throws std::runtime_error when
-  /// SWI-Prolog cannot start.
+  /// An empty sandboxed memory in a fresh Prolog module. Starts the engine on first use; throws
+  /// std::runtime_error when SWI-Prolog cannot start.
   Memory();
+  /// An empty memory that trusts its files as `trust` says.
+  explicit Memory(Trust trust);
   ~Memory();
   Memory(const Memory&) = delete;
   Memory& operator=(const Memory&) = delete;
   Memory(Memory&&) noexcept;
   Memory& operator=(Memory&&) noexcept;
 
-  /// Reads an LTM file ("-" is standard input). Throws core::InputError.
+  /// Reads an LTM file ("-" is standard input). Throws core::InputError, also for an unsafe clause or a directive
+  /// not allowed (sandboxed).
   void load_file(const std::string& path);
   /// Reads LTM text; `file` names it in diagnostics. Throws core::InputError.
   void load_text(const std::string& text, const std::string& file);
@@ -92,7 +109,8 @@ class Memory {
   /// of another name or arity.
   void set_facts(const std::string& name, std::size_t arity, const std::vector<Term>& facts);
   /// Every solution of `goal` (its variables shared by name), as instances of it, in the order Prolog finds
-  /// them. Throws core::InputError when a clause throws (an undefined predicate, a type error).
+  /// them. Throws core::InputError when a clause throws (an undefined predicate, a type error) or, sandboxed, when
+  /// the goal is unsafe.
   std::vector<Term> find_all(const Term& goal) const;
 
  private:

@@ -35,6 +35,8 @@ struct CommandOptions {
   bool details = true;           ///< activation, contention and WMV events (off: --events decisions)
   bool metrics = false;
   bool list_behaviours = false;
+  /// Run the LTM files' code unchecked, without SWI-Prolog's sandbox (--trust-ltm).
+  bool trust_ltm = false;
   bool progress = false;  ///< draw a progress line on `err` (the app sets it when stderr is a terminal)
   int verbosity = 0;      ///< -1 quiet, 0 normal, 1 verbose (the time split per trial)
 };

@@ -86,7 +86,8 @@ struct Scenario {
 /// the file and line at fault, with a note at the other file. With a dialogue: the policy must be solved for it,
 /// every intent's task must have a schema (or be a behaviour, or `stop`), and every world observation must name
 /// a channel and value of the dialogue.
-Scenario load_scenario(const ScenarioFiles& files);
+/// The LTM files load sandboxed unless `trust` says otherwise (ltm::Memory).
+Scenario load_scenario(const ScenarioFiles& files, ltm::Trust trust = ltm::Trust::Sandboxed);
 
 struct TrialSpec {
   std::uint64_t trial = 0;
