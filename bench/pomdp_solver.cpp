@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <iostream>
 
+#include "saphari/core/diagnostic.hpp"
+#include "saphari/core/exit_code.hpp"
 #include "saphari/pomdp/cassandra.hpp"
 #include "saphari/pomdp/solver.hpp"
 
@@ -21,9 +23,7 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   CLI::App app{"pomdp-solver: anytime bounds and reference-value times of the POMDP solver"};
   std::string folder = std::string(SAPHARI_SOURCE_DIR) + "/../shared/benchmarks/pomdp";
   std::vector<std::string> models = {"Hallway.pomdp", "RockSample_5_5.pomdp"};
@@ -70,4 +70,19 @@ int main(int argc, char** argv) {
     }
   }
   return 0;
+}
+
+}  // namespace
+
+// As the tools do: a located message and exit 30 for a model it cannot read, never `terminate called`.
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const saphari::core::InputError& error) {
+    saphari::core::report(std::cerr, error.diagnostic());
+    return saphari::core::to_int(saphari::core::ExitCode::BadInput);
+  } catch (const std::exception& error) {
+    std::cerr << "pomdp-solver: internal error: " << error.what() << '\n';
+    return saphari::core::to_int(saphari::core::ExitCode::InternalError);
+  }
 }

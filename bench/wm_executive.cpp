@@ -15,8 +15,11 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <vector>
 
+#include "saphari/core/diagnostic.hpp"
+#include "saphari/core/exit_code.hpp"
 #include "saphari/wm/executive.hpp"
 #include "saphari/wm/parameters.hpp"
 
@@ -136,8 +139,18 @@ int main(int argc, char** argv) {
   double virtual_seconds = 100;
   app.add_option("--seconds", virtual_seconds, "virtual seconds the large WM runs for")->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
-  bench_trials(source, trials);
-  bench_airbus(source);
-  bench_cycles(source, behaviours, virtual_seconds);
+  // As the tools do: a located message and exit 30 for bad input (a generated LTM it refuses), never
+  // `terminate called`, which is how --behaviours 10000 once ended.
+  try {
+    bench_trials(source, trials);
+    bench_airbus(source);
+    bench_cycles(source, behaviours, virtual_seconds);
+  } catch (const core::InputError& error) {
+    core::report(std::cerr, error.diagnostic());
+    return core::to_int(core::ExitCode::BadInput);
+  } catch (const std::exception& error) {
+    std::cerr << "wm-executive: internal error: " << error.what() << '\n';
+    return core::to_int(core::ExitCode::InternalError);
+  }
   return 0;
 }
