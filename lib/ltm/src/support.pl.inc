@@ -283,6 +283,9 @@ ltm_indicator(M, Goal, PI) :-
 % A query (find_all/1's goal, which the caller gives) is checked as a clause's body is, at every call: a goal of the
 % memory's own predicates (holds/1) is found safe at once, and nothing else is asked on a hot path.
 ltm_check_query(M, _) :- ltm_trusted(M), !.
+% Whether the memory defines a predicate (lib/wm asks before it asks believes/2): the sandbox refuses
+% current_predicate/1 in general (it enumerates modules), but a ground name and arity only looks.
+ltm_check_query(_, current_predicate(Name/Arity)) :- atom(Name), integer(Arity), !.
 ltm_check_query(M, Goal) :-
     catch(ltm_safe(M, Goal), E, true),
     (   var(E)

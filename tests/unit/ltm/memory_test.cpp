@@ -513,6 +513,9 @@ TEST(MemorySandbox, RefusesAnUnsafeFindAllGoal) {
       error_of([&] { memory.find_all(parse_term("shell('true')")); }),
       "error: shell(true): unsafe goal: it calls shell/1, which the LTM sandbox refuses (only a trusted LTM may)");
   EXPECT_EQ(memory.find_all(parse_term("member(X, [a])")), (std::vector<Term>{parse_term("member(a,[a])")}));
+  memory.load_text("believes(h, at(b, l)).\n", "b.pl");
+  const Term defined = Term::compound("current_predicate", {Term::compound("/", {a("believes"), i(2)})});
+  EXPECT_EQ(memory.find_all(defined).size(), 1u) << "as lib/wm asks it";
 }
 
 // The sandbox refuses these files (tests/bad-input/ltm): trusted, they load, their bodies run and their
