@@ -2,6 +2,8 @@
 
 #include <deque>
 #include <map>
+#include <string>
+#include <vector>
 
 #include "bounds.hpp"
 #include "dynamics.hpp"
@@ -10,12 +12,22 @@
 namespace saphari::pomdp {
 namespace {
 
-std::string quoted(std::string_view text) {
-  std::string out = "\"";
+std::string escaped(std::string_view text) {
+  std::string out;
   for (char c : text) {
     if (c == '"' || c == '\\') out += '\\';
     out += c;
   }
+  return out;
+}
+
+std::string quoted(std::string_view text) { return '"' + escaped(text) + '"'; }
+
+// A DOT label of several lines: each line escaped on its own, then joined by DOT's own "\n" escape. Escaping
+// the joined text instead would double the backslash, and Graphviz would print a literal "\n".
+std::string quoted_lines(const std::vector<std::string>& lines) {
+  std::string out = "\"";
+  for (std::size_t i = 0; i < lines.size(); ++i) out += (i == 0 ? "" : "\\n") + escaped(lines[i]);
   return out + '"';
 }
 
@@ -48,18 +60,17 @@ void write_policy_graph(std::ostream& out, const Model& model, const Policy& pol
     const std::size_t action = vectors.action(vector_of_node[node]);
     dynamics.successors(belief, action, successors);
     // Observations leading to the same node share one edge, labelled with all of them.
-    std::map<std::size_t, std::string> labels;
+    std::map<std::size_t, std::vector<std::string>> labels;
     for (std::size_t o = 0; o < successors.size(); ++o) {
       detail::SparseBelief& next = successors[o];
       const double probability = next.sum();
       if (probability < options.min_probability) continue;
       next.scale(1.0 / probability);
       const std::size_t target = node_for(next);
-      std::string& label = labels[target];
-      label += (label.empty() ? "" : "\\n") + model.observations[o];
+      labels[target].push_back(model.observations[o]);
     }
-    for (const auto& [target, label] : labels)
-      edges.push_back(fmt::format("  n{} -> n{} [label={}];", node, target, quoted(label)));
+    for (const auto& [target, observations] : labels)
+      edges.push_back(fmt::format("  n{} -> n{} [label={}];", node, target, quoted_lines(observations)));
   }
   out << "digraph policy {\n  rankdir=LR;\n  node [shape=box, style=rounded];\n";
   const std::size_t shown = std::min(vector_of_node.size(), options.max_nodes);

@@ -166,5 +166,15 @@ TEST(PolicyGraph, ListensUntilSureThenOpensTheOtherDoor) {
   EXPECT_NE(dot.find("n0 -> n"), std::string::npos) << dot;
 }
 
+// After an open, both observations lead back to listening: one edge carries both, one per line of its label.
+// In a quoted DOT string \n is a line break; \\n (the backslash escaped) is drawn as the characters \ and n.
+TEST(PolicyGraph, LabelsAMergedEdgeWithOneObservationPerLine) {
+  std::ostringstream out;
+  write_policy_graph(out, tiger(), solved_tiger(), {});
+  const std::string dot = out.str();
+  EXPECT_NE(dot.find(" [label=\"tiger-left\\ntiger-right\"];"), std::string::npos) << dot;
+  EXPECT_EQ(dot.find("\\\\"), std::string::npos) << "no escaped backslash in the labels:\n" << dot;
+}
+
 }  // namespace
 }  // namespace saphari::pomdp
