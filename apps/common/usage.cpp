@@ -57,15 +57,42 @@ void collect_names(const CLI::App& app, std::vector<std::string>& names) {
   for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) collect_names(*sub, names);
 }
 
-// The closest name within a third of the word's length, as " (did you mean 'X'?)", or "".
+// The closest other name within a third of the word's length, as " (did you mean 'X'?)", or "". The word itself
+// is never suggested: when it is a name, it was refused where it was given, and the caller says why.
 std::string nearest(const std::string& word, const std::vector<std::string>& names) {
   std::string best;
   std::size_t best_distance = word.size() / 3 + 1;
   for (const std::string& name : names) {
     const std::size_t d = core::edit_distance(word, name);
-    if (d < best_distance) best = name, best_distance = d;
+    if (d > 0 && d < best_distance) best = name, best_distance = d;
   }
   return best.empty() ? "" : fmt::format(" (did you mean '{}'?)", best);
+}
+
+bool has_option(const CLI::App& app, const std::string& name) {
+  std::vector<std::string> names;
+  for (const CLI::Option* option : app.get_options()) {
+    for (const std::string& long_name : option->get_lnames()) names.push_back("--" + long_name);
+    for (const std::string& short_name : option->get_snames()) names.push_back("-" + short_name);
+  }
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+// An option that exists, given where it is not taken: before the subcommand that takes it, or to a subcommand
+// that does not. Empty when no subcommand takes it.
+std::string misplaced_option(const std::string& option, const CLI::App& app) {
+  std::vector<std::string> owners;
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+    if (has_option(*sub, option)) owners.push_back(sub->get_name());
+  if (owners.empty()) return {};
+  const std::vector<CLI::App*> given = app.get_subcommands();
+  if (given.empty()) return fmt::format("option '{}' of {} without its subcommand", option, fmt::join(owners, ", "));
+  const std::string& subcommand = given.front()->get_name();
+  if (std::find(owners.begin(), owners.end(), subcommand) != owners.end()) {
+    return fmt::format("option '{}' before the subcommand: write it after '{}'", option, subcommand);
+  }
+  return fmt::format("{} takes no option '{}' (only {} {})", subcommand, option, fmt::join(owners, ", "),
+                     owners.size() == 1 ? "does" : "do");
 }
 
 std::vector<std::string> subcommand_names(const CLI::App& app) {
@@ -85,11 +112,25 @@ std::string describe(const CLI::ParseError& error, const CLI::App& app, int argc
   if (dynamic_cast<const CLI::ExtrasError*>(&error)) {
     std::string words = after(message, "The following argument was not expected: ");
     if (words.empty()) words = after(message, "The following arguments were not expected: ");
-    const std::string first = words.substr(0, words.find(' '));
+    // CLI11 lists the extras last given first, and an option's value as an extra of its own: the mistake to
+    // name is the option given first, else the first word.
+    std::vector<std::string> extras;
+    for (std::size_t start = 0; start < words.size();) {
+      const std::size_t space = std::min(words.find(' ', start), words.size());
+      extras.push_back(words.substr(start, space - start));
+      start = space + 1;
+    }
+    std::string first = extras.empty() ? std::string() : extras.back();
+    for (int i = argc - 1; i >= 1; --i) {
+      const std::string word = argv[i];
+      if (word.size() > 1 && word.front() == '-' && std::find(extras.begin(), extras.end(), word) != extras.end())
+        first = word;
+    }
     if (!first.empty() && first.front() == '-') {
       std::vector<std::string> names;
       collect_names(app, names);
       const std::string bare = first.substr(0, first.find('='));
+      if (std::string misplaced = misplaced_option(bare, app); !misplaced.empty()) return misplaced;
       return fmt::format("unknown option '{}'{}", bare, nearest(bare, names));
     }
     return fmt::format("unexpected argument '{}'", first);

@@ -23,44 +23,53 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   bool quiet = false, verbose = false;
   std::string format = "policy";
-  const auto common = [&](CLI::App* command, bool reads_policy) {
+  // -q is honoured by every subcommand, so it is also a global flag (before the subcommand). Every other flag
+  // is given only to the subcommands that use it: one that would be ignored is refused.
+  app.add_flag("-q,--quiet", quiet, "print errors only");
+  const auto add_model = [&](CLI::App* command, bool reads_policy) {
     command->add_option("model", options.model_path, "dialogue graph (.toml) or Cassandra POMDP (.pomdp)")->required();
     if (reads_policy) command->add_option("policy", options.policy_path, "policy file (from solve)")->required();
     command->add_option("-o,--output", options.output_path, "file to write ('-': standard output)");
+    command->add_option("--domain", options.domain_path, "HDDL domain whose tasks the execute moves must name");
+    command->add_flag("-q,--quiet", quiet, "print errors only");
+  };
+  const auto add_horizon = [&](CLI::App* command) {
     command->add_option("--horizon", options.horizon, "finite horizon in steps (needed for discount 1)")
         ->check(usage::positive_whole_number());
-    command->add_option("--domain", options.domain_path, "HDDL domain whose tasks the execute moves must name");
-    command->add_option("--seed", options.seed, "seed (recorded in headers; simulate draws from it)")
+  };
+  const auto add_limits = [&](CLI::App* command) {
+    command->add_option("--timeout", options.timeout_seconds, "stop after this many seconds (0: none)")
+        ->check(usage::non_negative_number());
+    command->add_option("--memory", options.memory_megabytes, "stop at this resident memory in MiB (0: none)")
         ->check(usage::whole_number());
-    command->add_flag("-q,--quiet", quiet, "print errors only");
-    command->add_flag("-v,--verbose", verbose, "print a progress line every second");
   };
   CLI::App* solve = app.add_subcommand("solve", "solves the model into a policy (alpha vectors with bounds)");
-  common(solve, false);
+  add_model(solve, false);
+  add_horizon(solve);
+  solve->add_option("--seed", options.seed, "seed (recorded in the policy's header)")->check(usage::whole_number());
+  solve->add_flag("-v,--verbose", verbose, "print a progress line every second");
   solve->add_option("--format", format, "policy format")->check(CLI::IsMember({"policy", "alpha"}));
   solve->add_option("--precision", options.precision, "stop when upper - lower at b0 is at most this")
       ->check(usage::non_negative_number());
-  solve->add_option("--timeout", options.timeout_seconds, "stop after this many seconds (0: none)")
-      ->check(usage::non_negative_number());
-  solve->add_option("--memory", options.memory_megabytes, "stop at this resident memory in MiB (0: none)")
-      ->check(usage::whole_number());
+  add_limits(solve);
   solve->add_option("--max-vectors", options.max_vectors, "stop before the policy holds more vectors (0: none)")
       ->check(usage::whole_number());
   solve->add_option("--max-trials", options.max_trials, "stop after this many trials (0: none)")
       ->check(usage::whole_number());
   CLI::App* compile = app.add_subcommand("compile", "compiles a dialogue graph into a Cassandra .pomdp file");
-  common(compile, false);
+  add_model(compile, false);
   CLI::App* simulate = app.add_subcommand("simulate", "mean discounted reward of a policy, with a 95% interval");
-  common(simulate, true);
-  simulate->add_option("--timeout", options.timeout_seconds, "stop after this many seconds (0: none)")
-      ->check(usage::non_negative_number());
-  simulate->add_option("--memory", options.memory_megabytes, "stop at this resident memory in MiB (0: none)")
+  add_model(simulate, true);
+  add_horizon(simulate);
+  simulate->add_option("--seed", options.seed, "seed the runs are drawn from (recorded in the header)")
       ->check(usage::whole_number());
+  add_limits(simulate);
   simulate->add_option("--runs", options.runs, "runs to average")->check(usage::positive_whole_number());
   simulate->add_option("--steps", options.steps, "steps per run (0: until discount^t < 1e-6)")
       ->check(usage::whole_number());
   CLI::App* graph = app.add_subcommand("graph", "the policy graph from b0 as Graphviz DOT");
-  common(graph, true);
+  add_model(graph, true);
+  add_horizon(graph);
   graph->add_option("--max-nodes", options.max_nodes, "expand at most this many nodes")
       ->check(usage::positive_whole_number());
   if (std::optional<int> status = usage::parse(app, argc, argv, "dialogue-solve", std::cerr)) return *status;

@@ -167,6 +167,26 @@ TEST_F(DialogueSolveCli, RefusesUnknownFlagsAndBadValuesWith31) {
   EXPECT_EQ(dialogue_solve("").status, 31);
 }
 
+// compile writes the model as it is, graph draws without drawing anything at random, and only solve reports
+// progress: the flags they would ignore are neither listed nor taken.
+TEST_F(DialogueSolveCli, EachSubcommandTakesOnlyTheFlagsItUses) {
+  const std::string policy = " " + scratch("p.policy");
+  const std::vector<std::pair<std::string, std::string>> ignored{
+      {"compile " + airbus_dialogue, "--horizon 3"}, {"compile " + airbus_dialogue, "--seed 1"},
+      {"compile " + airbus_dialogue, "-v"},          {"simulate " + airbus_dialogue + policy, "-v"},
+      {"graph " + airbus_dialogue + policy, "-v"},   {"graph " + airbus_dialogue + policy, "--seed 1"}};
+  for (const auto& [command, flag] : ignored) {
+    ToolRun run = dialogue_solve(command + " " + flag);
+    EXPECT_EQ(run.status, 31) << command << " " << flag << "\n" << run.err;
+    const std::string subcommand = command.substr(0, command.find(' '));
+    const std::string name = flag.substr(0, flag.find(' '));
+    ToolRun help = dialogue_solve(subcommand + " --help");
+    EXPECT_EQ(help.out.find("  " + name + " "), std::string::npos) << subcommand << " lists " << name << help.out;
+    EXPECT_EQ(help.out.find("  " + name + ","), std::string::npos) << subcommand << " lists " << name << help.out;
+  }
+  EXPECT_EQ(scratch_files(), 3u) << "nothing written";
+}
+
 TEST_F(DialogueSolveCli, RefusesAnOutputItCannotWriteWith31) {
   ToolRun run = dialogue_solve("solve " + airbus_dialogue + airbus_budget + " -o /nonexistent/dir/p.policy");
   EXPECT_EQ(run.status, 31);

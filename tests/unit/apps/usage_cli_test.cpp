@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -160,6 +161,58 @@ TEST_F(UsageCli, AMisspeltOptionOrSubcommandIsGivenTheNearestName) {
   EXPECT_EQ(subcommand.err,
             "trace-replay: error: unknown subcommand 'chek' (did you mean 'check'?): one of metrics, check, summary, "
             "tree, diff, replay, plot; see trace-replay --help\n");
+}
+
+// An option one subcommand takes, given to another, is named as what it is, never "did you mean" itself.
+TEST_F(UsageCli, EveryCommandRefusesAnotherCommandsOptionSayingWhichTakeIt) {
+  std::size_t tried = 0;
+  const std::vector<Command> all = commands();
+  for (const Command& command : all) {
+    if (command.subcommand.empty()) continue;
+    for (const Command& other : all) {
+      if (other.tool != command.tool || other.subcommand == command.subcommand) continue;
+      for (const ListedOption& option : other.listing.options) {
+        const auto& own = command.listing.options;
+        if (std::any_of(own.begin(), own.end(), [&](const ListedOption& o) { return o.name == option.name; })) continue;
+        const std::string arguments = command.prefix() + option.name + required_arguments(command, "");
+        const test::ToolRun result = run(command.tool->executable, arguments);
+        expect_one_line_usage_error(result, command, command.subcommand + " takes no option '" + option.name + "'",
+                                    command.tool->name + " " + arguments);
+        EXPECT_EQ(result.err.find("did you mean '" + option.name + "'"), std::string::npos) << result.err;
+        ++tried;
+      }
+    }
+  }
+  EXPECT_GE(tried, 20u) << "the --help listings were not read";
+}
+
+TEST_F(UsageCli, ASubcommandsOptionGivenBeforeItIsToldToGoAfter) {
+  const test::ToolRun before = run(DIALOGUE_SOLVE_EXECUTABLE, "-v solve domains/airbus/dialogue.toml");
+  EXPECT_EQ(before.status, 31);
+  EXPECT_EQ(before.err,
+            "dialogue-solve: error: option '-v' before the subcommand: write it after 'solve'; see dialogue-solve "
+            "solve --help\n");
+  const test::ToolRun elsewhere = run(DIALOGUE_SOLVE_EXECUTABLE, "compile domains/airbus/dialogue.toml --horizon 3");
+  EXPECT_EQ(elsewhere.status, 31);
+  EXPECT_EQ(elsewhere.err,
+            "dialogue-solve: error: compile takes no option '--horizon' (only solve, simulate, graph do); see "
+            "dialogue-solve compile --help\n");
+}
+
+TEST_F(UsageCli, AGlobalFlagIsTakenBeforeTheSubcommand) {
+  const std::string out = "-o " + scratch("airbus.pomdp");
+  const test::ToolRun loud = run(DIALOGUE_SOLVE_EXECUTABLE, "compile domains/airbus/dialogue.toml " + out);
+  EXPECT_EQ(loud.status, 0) << loud.err;
+  EXPECT_NE(loud.err, "") << "compile says what it wrote unless -q";
+  for (const std::string& arguments :
+       {"-q compile domains/airbus/dialogue.toml " + out, "compile -q domains/airbus/dialogue.toml " + out}) {
+    const test::ToolRun quiet = run(DIALOGUE_SOLVE_EXECUTABLE, arguments);
+    EXPECT_EQ(quiet.status, 0) << arguments << "\n" << quiet.err;
+    EXPECT_EQ(quiet.err, "") << arguments;
+  }
+  const test::ToolRun trace = run(TRACE_REPLAY_EXECUTABLE, "-q check traces/airbus/p1-nominal.trace");
+  EXPECT_EQ(trace.status, 0) << trace.err;
+  EXPECT_EQ(trace.err, "");
 }
 
 TEST_F(UsageCli, AMissingArgumentIsNamedWithWhatItIs) {
