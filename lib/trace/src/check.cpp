@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 #include <set>
@@ -211,8 +212,8 @@ class Checker {
 
   void on(const TrialEnd& e) {
     time(e.t);
-    if (e.outcome != "achieved" && e.outcome != "stuck" && e.outcome != "time-limit" && e.outcome != "failed") {
-      error(fmt::format("unknown trial outcome \"{}\" (achieved, stuck, time-limit, failed)", e.outcome));
+    if (std::find(trial_outcomes.begin(), trial_outcomes.end(), e.outcome) == trial_outcomes.end()) {
+      error(fmt::format("unknown trial outcome \"{}\" ({})", e.outcome, fmt::join(trial_outcomes, ", ")));
     }
     if (e.outcome != "achieved") return;
     for (const auto& [name, plan] : plans_) {

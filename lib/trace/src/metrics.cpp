@@ -158,15 +158,19 @@ Metrics metrics_of_files(const std::vector<std::string>& paths) {
 
 namespace {
 
-// The outcomes in the order people read them: the three of the format first, then any other by name.
+bool is_known_outcome(const std::string& outcome) {
+  return std::find(trial_outcomes.begin(), trial_outcomes.end(), outcome) != trial_outcomes.end();
+}
+
+// The outcomes in the order people read them: those of the format first, then any other by name.
 std::string outcome_summary(const Metrics& m) {
   std::vector<std::string> parts;
-  for (const char* known : {"achieved", "stuck", "time-limit"}) {
-    if (auto it = m.outcomes.find(known); it != m.outcomes.end())
+  for (std::string_view known : trial_outcomes) {
+    if (auto it = m.outcomes.find(std::string(known)); it != m.outcomes.end())
       parts.push_back(fmt::format("{} {}", known, it->second));
   }
   for (const auto& [outcome, count] : m.outcomes) {
-    if (outcome != "achieved" && outcome != "stuck" && outcome != "time-limit") {
+    if (!is_known_outcome(outcome)) {
       parts.push_back(fmt::format("{} {}", outcome.empty() ? "no outcome" : outcome, count));
     }
   }
@@ -225,10 +229,16 @@ void write_text(std::ostream& out, const Metrics& m) {
 void write_tsv(std::ostream& out, const Metrics& m) {
   out << "metric\tvalue\n";
   out << "trials\t" << m.trials.size() << '\n';
-  for (const char* known : {"achieved", "stuck", "time-limit"}) {
-    auto it = m.outcomes.find(known);
+  std::uint64_t other = 0;
+  for (const auto& [outcome, count] : m.outcomes)
+    if (!is_known_outcome(outcome)) other += count;
+  for (std::string_view known : trial_outcomes) {
+    auto it = m.outcomes.find(std::string(known));
     out << known << '\t' << (it == m.outcomes.end() ? 0 : it->second) << '\n';
   }
+  // One row for the outcomes the format does not know (check refuses them; metrics reads on): a script that adds
+  // up the outcome rows finds every trial, and the rows stay the same whatever the traces hold.
+  out << "other-outcomes\t" << other << '\n';
   out << "decisions\t" << m.decisions << '\n';
   const std::pair<const char*, const CountStatistics*> counts[] = {{"true-positives", &m.true_positives},
                                                                    {"true-negatives", &m.true_negatives},

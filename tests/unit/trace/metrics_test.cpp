@@ -115,7 +115,11 @@ TEST(TraceMetrics, PrintsOneTsvRowPerValue) {
   std::ostringstream out;
   write_metrics(out, metrics({figure6_trace(0, 10, "batch.trace")}), TableFormat::Tsv);
   std::string text = out.str();
-  EXPECT_EQ(text.rfind("metric\tvalue\ntrials\t10\nachieved\t10\nstuck\t0\ntime-limit\t0\ndecisions\t80\n", 0), 0u);
+  EXPECT_EQ(
+      text.rfind("metric\tvalue\ntrials\t10\nachieved\t10\nstuck\t0\ntime-limit\t0\nfailed\t0\nother-outcomes\t0\n"
+                 "decisions\t80\n",
+                 0),
+      0u);
   EXPECT_NE(text.find("\ntrue-negatives.avg\t2.6\n"), std::string::npos);
   EXPECT_NE(text.find("\ntrue-negatives.std\t0.489898\n"), std::string::npos);
   EXPECT_NE(text.find("\nfalse-negatives.total\t1\n"), std::string::npos);
@@ -191,6 +195,27 @@ TEST(TraceMetrics, CountsTrialsByOutcome) {
   std::ostringstream out;
   write_metrics(out, m, TableFormat::Text);
   EXPECT_EQ(out.str().substr(0, out.str().find('\n')), "trials 3 (achieved 1, stuck 1, time-limit 1), decisions 24");
+}
+
+// Every trial is counted under its outcome in both formats: the four of the format, and one it does not know.
+TEST(TraceMetrics, CountsEveryOutcomeInEveryFormat) {
+  Trace trace = figure6_trace(0, 5, "a.trace");
+  std::get<TrialEnd>(trace.events[9]).outcome = "failed";
+  std::get<TrialEnd>(trace.events[19]).outcome = "stuck";
+  std::get<TrialEnd>(trace.events[29]).outcome = "time-limit";
+  std::get<TrialEnd>(trace.events[39]).outcome = "aborted";
+  Metrics m = metrics({trace});
+  std::ostringstream text;
+  write_metrics(text, m, TableFormat::Text);
+  EXPECT_EQ(text.str().substr(0, text.str().find('\n')),
+            "trials 5 (achieved 1, stuck 1, time-limit 1, failed 1, aborted 1), decisions 40");
+  std::ostringstream tsv;
+  write_metrics(tsv, m, TableFormat::Tsv);
+  EXPECT_EQ(tsv.str().rfind("metric\tvalue\ntrials\t5\nachieved\t1\nstuck\t1\ntime-limit\t1\nfailed\t1\n"
+                            "other-outcomes\t1\ndecisions\t40\n",
+                            0),
+            0u)
+      << tsv.str();
 }
 
 TEST(TraceMetrics, RefusesTheSameTrialInTwoInputsNamingBoth) {

@@ -58,8 +58,27 @@ TEST_F(TraceReplayCli, MetricsOfTheTrialsInSeparateFilesInAnyOrderIsTheSameTable
 TEST_F(TraceReplayCli, MetricsReadsStandardInputAndWritesTsv) {
   ToolRun run = trace_replay("metrics --format tsv -", SAPHARI_SOURCE_DIR "/tests/data/trace/two-trials.trace");
   EXPECT_EQ(run.status, 0) << run.err;
-  EXPECT_EQ(run.out.rfind("metric\tvalue\ntrials\t2\nachieved\t1\nstuck\t0\ntime-limit\t1\ndecisions\t3\n", 0), 0u);
+  EXPECT_EQ(run.out.rfind("metric\tvalue\ntrials\t2\nachieved\t1\nstuck\t0\ntime-limit\t1\nfailed\t0\n"
+                          "other-outcomes\t0\ndecisions\t3\n",
+                          0),
+            0u);
   EXPECT_NE(run.out.find("\nprecision\t0.666667\n"), std::string::npos);
+}
+
+// The golden hostile run ends "failed" (plan repair gives up): its one trial is counted in the table and in the
+// TSV rows, which add up to the trials.
+TEST_F(TraceReplayCli, MetricsCountsTheFailedTrialOfTheHostileRunInEveryFormat) {
+  const std::string trace = "traces/airbus/p1-hostile.trace";
+  ToolRun text = trace_replay("metrics " + trace);
+  ASSERT_EQ(text.status, 0) << text.err;
+  EXPECT_EQ(text.out.rfind("trials 1 (failed 1), decisions ", 0), 0u) << text.out;
+  ToolRun tsv = trace_replay("metrics --format tsv " + trace);
+  ASSERT_EQ(tsv.status, 0) << tsv.err;
+  EXPECT_EQ(tsv.out.rfind("metric\tvalue\ntrials\t1\nachieved\t0\nstuck\t0\ntime-limit\t0\nfailed\t1\n"
+                          "other-outcomes\t0\ndecisions\t",
+                          0),
+            0u)
+      << tsv.out;
 }
 
 TEST_F(TraceReplayCli, NamesStandardInputStdinInDiagnostics) {

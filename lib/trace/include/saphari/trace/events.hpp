@@ -17,9 +17,11 @@
 /// Every event compares with == member by member (the reader's round trip gives equal events). Every member has
 /// a default, so that a designated initializer may leave any out (-Wmissing-field-initializers stays quiet).
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -241,6 +243,9 @@ struct TrialEnd {
 
   bool operator==(const TrialEnd&) const = default;
 };
+
+/// Every TrialEnd.outcome the format knows, in the order the tables of trace-replay list them.
+inline constexpr std::array<std::string_view, 4> trial_outcomes{"achieved", "stuck", "time-limit", "failed"};
 
 using Event = std::variant<Header, TrialBegin, Placement, NodeEvent, Activation, Contention, Dispatch, Completion,
                            WmvChange, WorldEvent, Supervision, Decision, DialogueMove, TrialEnd>;

@@ -33,7 +33,7 @@ namespace saphari::trace {
 /// The counts of one trial.
 struct TrialCounts {
   std::uint64_t trial = 0;
-  std::string outcome;  ///< TrialEnd.outcome: "achieved", "stuck", "time-limit"
+  std::string outcome;  ///< TrialEnd.outcome: one of trial_outcomes, or another the reader let through
   std::uint64_t decisions = 0;
   std::uint64_t true_positives = 0;
   std::uint64_t true_negatives = 0;
@@ -112,8 +112,11 @@ enum class TableFormat {
   Tsv,   ///< "metric<TAB>value" rows under one header row, for scripts
 };
 
-/// Writes the table. Text: the trials line, the count table (avg, std with 2 decimals; min, max, TOTALS as
-/// integers) and the ratios with 4 decimals. Tsv: one row per value, numbers as the trace writer writes them.
+/// Writes the table. Text: the trials line (the trials of each outcome that occurs: those of trial_outcomes in
+/// their order, then any other by name), the count table (avg, std with 2 decimals; min, max, TOTALS as integers)
+/// and the ratios with 4 decimals. Tsv: one row per value, numbers as the trace writer writes them; one row per
+/// outcome of trial_outcomes, 0 included, then `other-outcomes` (trials whose outcome the format does not know),
+/// so that the outcome rows always add up to `trials`.
 void write_metrics(std::ostream& out, const Metrics& metrics, TableFormat format);
 
 }  // namespace saphari::trace
