@@ -21,6 +21,9 @@ constexpr double x_labels_height = 44;
 constexpr double legend_line = 18;
 constexpr double margin_bottom = 12;
 constexpr int coordinate_decimals = 2;
+// A dot's radius: at 2.5 px a dot is seen at a glance beside the 1.5 px line without hiding where it goes; dots
+// 5 px apart (a node activated every cycle, as in docs/figures/handover-to-place.svg) touch along their line.
+constexpr double dot_radius = 2.5;
 
 constexpr std::array<std::string_view, 8> palette{"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e",
                                                   "#9467bd", "#8c564b", "#e377c2", "#17becf"};
@@ -214,6 +217,14 @@ void write_svg(std::ostream& out, const Chart& chart) {
         out << (k == 0 ? "" : " ") << px(x_scale(p.x)) << ',' << px(y_scale(p.y));
       }
       out << "\"/>\n";
+      if (series.dots) {
+        out << fmt::format("<g class=\"dots\" data-series=\"{}\" fill=\"{}\">", index, palette_colour(index));
+        for (const Point& p : series.points) {
+          out << fmt::format("<circle cx=\"{}\" cy=\"{}\" r=\"{}\"/>", px(x_scale(p.x)), px(y_scale(p.y)),
+                             px(dot_radius));
+        }
+        out << "</g>\n";
+      }
     }
     out << "</g>\n";
   }

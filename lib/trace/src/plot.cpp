@@ -184,7 +184,9 @@ class PlotBuilder {
   plot::Panel panel(const std::vector<std::uint64_t>& chosen, const char* y_label, double Sample::*value) const {
     plot::Panel panel{.y_label = y_label};
     for (std::uint64_t node : chosen) {
-      plot::Series series{.name = label(chosen, node)};
+      // trace-replay(1) promises a point at each activation: a node activated once, or twice a cycle apart, has
+      // a line too short to see.
+      plot::Series series{.name = label(chosen, node), .dots = true};
       for (const Sample& sample : nodes_.at(node).samples) series.points.push_back({sample.t, sample.*value});
       panel.series.push_back(std::move(series));
     }

@@ -155,6 +155,22 @@ TEST(WriteSvg, KeepsAnEmptySeriesInTheLegendOnly) {
   EXPECT_EQ(count(svg, "class=\"legend-entry\""), 2u);
 }
 
+// A series of one point has a polyline of no length: only its dot shows it.
+TEST(WriteSvg, DrawsADotAtEachPointOfADottedSeriesWhereItsLineGoes) {
+  Chart chart{.title = "t", .x_label = "x"};
+  chart.panels.push_back(
+      {.y_label = "y",
+       .series = {{.name = "once", .points = {{2, 1}}, .dots = true}, {.name = "line", .points = {{0, 0}, {4, 2}}}}});
+  std::string svg = svg_of(chart);
+  EXPECT_EQ(count(svg, "<circle "), 1u) << "no dots for the series that did not ask for them";
+  std::smatch line;
+  ASSERT_TRUE(std::regex_search(svg, line, std::regex("data-series=\"0\"[^>]* points=\"([0-9.]+),([0-9.]+)\"")));
+  EXPECT_NE(svg.find("<g class=\"dots\" data-series=\"0\" fill=\"#1f77b4\"><circle cx=\"" + line[1].str() + "\" cy=\"" +
+                     line[2].str() + "\" r=\"2.50\"/></g>\n"),
+            std::string::npos)
+      << svg;
+}
+
 TEST(WriteSvg, RefusesAChartWithoutPanelsOrWithANonFinitePoint) {
   std::ostringstream out;
   EXPECT_THROW(write_svg(out, Chart{}), std::invalid_argument);

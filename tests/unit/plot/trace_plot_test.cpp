@@ -120,6 +120,24 @@ TEST(PlotTrace, GivesTheSameBytesTwiceAndTheCommittedFigure) {
       << handover_to_place << " --match 'handover*' --match 'place*' -o docs/figures/handover-to-place.svg";
 }
 
+// In the hostile run, take(bracket1) (node 23) is activated once, at 22.02 s, and take(glue-bottle) (node 14)
+// twice, 0.02 s apart over a 22 s axis: less than a pixel. trace-replay(1) promises a point at each activation.
+TEST(PlotTrace, DrawsADotAtEachActivationSoThatANodeActivatedOnceShows) {
+  TracePlot p = plot_trace_file(test::source_path("traces/airbus/p1-hostile.trace"),
+                                {.nodes = {23, 14}, .value = PlotValue::Emphasis});
+  ASSERT_EQ(p.chart.panels.size(), 1u);
+  ASSERT_EQ(p.chart.panels[0].series.size(), 2u);
+  EXPECT_EQ(p.chart.panels[0].series[0].points.size(), 1u);
+  EXPECT_EQ(p.chart.panels[0].series[1].points.size(), 2u);
+  const std::string svg = svg_of(p.chart);
+  for (const auto& [series, dots] : {std::pair{"0", 1u}, std::pair{"1", 2u}}) {
+    const std::string open = std::string("<g class=\"dots\" data-series=\"") + series + "\"";
+    const std::size_t at = svg.find(open);
+    ASSERT_NE(at, std::string::npos) << "series " << series << " has no dots:\n" << svg;
+    EXPECT_EQ(count(svg.substr(at, svg.find("</g>", at) - at), "<circle "), dots) << "series " << series;
+  }
+}
+
 TEST(PlotTrace, PlotsTheNodesGivenByIdInTheirOrderNamingSharedTextsById) {
   TracePlot p = plot_of({.nodes = {35, 23, 25}, .value = PlotValue::Emphasis});
   ASSERT_EQ(p.chart.panels.size(), 1u);

@@ -2,9 +2,9 @@
 /// Deterministic SVG line charts (DESIGN §2, §7): what `trace-replay plot` draws, the seed's Figure 15.
 ///
 /// A Chart is a title, a shared x axis and one or more Panels stacked top to bottom; each panel has its own y
-/// axis and a list of Series, each a named polyline of (x, y) points. Vertical Markers (an x and a label) cross
-/// every panel. The legend lists every distinct series name once, in order of first appearance; a name has the
-/// same colour in every panel (palette_colour of its legend index).
+/// axis and a list of Series, each a named polyline of (x, y) points, with a dot at each point when asked. Vertical
+/// Markers (an x and a label) cross every panel. The legend lists every distinct series name once, in order of first
+/// appearance; a name has the same colour in every panel (palette_colour of its legend index).
 ///
 ///     plot::Chart chart{.title = "handover to place", .x_label = "time (s)"};
 ///     chart.panels.push_back({.y_label = "1/e", .series = {{.name = "give(a)", .points = {{0, 0.1}, {1, 0.2}}}}});
@@ -37,6 +37,9 @@ struct Point {
 struct Series {
   std::string name{};
   std::vector<Point> points{};
+  /// A dot at each point too, of a fixed size: a series of one point, or of points closer than a pixel, is
+  /// still seen (its polyline alone would be nothing, or a sliver).
+  bool dots = false;
 };
 
 /// One of the stacked plots; its y range covers its series (and 0 when include_zero).
