@@ -10,6 +10,7 @@ packages=(
   swi-prolog-core swi-prolog-core-packages
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  man-db groff-base
 )
 if [ "${1:-}" = "--fuzz" ]; then packages+=(clang libclang-rt-14-dev); fi
 

@@ -1,5 +1,7 @@
 # The executables as a user runs them: exit statuses, diagnostics on stderr, files written or not.
-saphari_unit_test(apps SOURCES hatp_plan_cli_test.cpp dialogue_solve_cli_test.cpp usage_cli_test.cpp stop_signal_test.cpp DEPENDS saphari::core)
+saphari_unit_test(apps SOURCES hatp_plan_cli_test.cpp dialogue_solve_cli_test.cpp usage_cli_test.cpp stop_signal_test.cpp
+                        man_page_rendering_test.cpp
+                  DEPENDS saphari::core)
 target_compile_definitions(apps_test PRIVATE HATP_PLAN_EXECUTABLE="$<TARGET_FILE:hatp-plan>"
                                              DIALOGUE_SOLVE_EXECUTABLE="$<TARGET_FILE:dialogue-solve>"
                                              WM_RUN_EXECUTABLE="$<TARGET_FILE:wm-run>"
