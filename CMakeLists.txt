@@ -21,11 +21,20 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(GNUInstallDirs)
 include(SaphariDependencies)
 include(SaphariModule)
 
 add_subdirectory(lib)
 add_subdirectory(apps)
+
+# `cmake --install BUILD --prefix P`: the four tools in P/bin (apps/), the manual pages in P/share/man,
+# each in the section its suffix names, so that `MANPATH=P/share/man man hatp-plan` finds what --help points at.
+set(SAPHARI_MAN_PAGES dialogue-solve.1 hatp-plan.1 trace-replay.1 wm-run.1 saphari-formats.5)
+foreach(page IN LISTS SAPHARI_MAN_PAGES)
+  string(REGEX REPLACE "^.*[.]([1-9])$" "\\1" section "${page}")
+  install(FILES man/${page} DESTINATION ${CMAKE_INSTALL_MANDIR}/man${section})
+endforeach()
 
 if(SAPHARI_BUILD_TESTS)
   enable_testing()

@@ -8,3 +8,6 @@ foreach(app hatp-plan dialogue-solve trace-replay wm-run)
     add_subdirectory(${app})
   endif()
 endforeach()
+
+# `cmake --install`: the four tools in CMAKE_INSTALL_BINDIR (bench/ builds tools of its own that stay in the tree).
+install(TARGETS hatp-plan wm-run dialogue-solve trace-replay RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

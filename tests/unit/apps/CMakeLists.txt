@@ -7,3 +7,9 @@ target_compile_definitions(apps_test PRIVATE HATP_PLAN_EXECUTABLE="$<TARGET_FILE
                                              WM_RUN_EXECUTABLE="$<TARGET_FILE:wm-run>"
                                              TRACE_REPLAY_EXECUTABLE="$<TARGET_FILE:trace-replay>")
 add_dependencies(apps_test hatp-plan dialogue-solve wm-run trace-replay)
+
+# `cmake --install` into a prefix of the build tree: the tools in bin, the manual pages where man finds them.
+add_test(NAME install/tools-and-man-pages
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install-prefix
+                 -DSOURCE=${CMAKE_SOURCE_DIR} -DBINDIR=${CMAKE_INSTALL_BINDIR} -DMANDIR=${CMAKE_INSTALL_MANDIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)

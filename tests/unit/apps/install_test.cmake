@@ -1,0 +1,83 @@
+# The install as a user does it: `cmake --install BUILD --prefix PREFIX`, then every tool and manual page looked
+# for where GNUInstallDirs puts them, the installed tools run, and each tool's --help promise ("see man TOOL")
+# kept by man(1) reading the installed pages.
+# cmake -DBUILD=... -DPREFIX=... -DSOURCE=... -DBINDIR=bin -DMANDIR=share/man -P install_test.cmake
+cmake_minimum_required(VERSION 3.25)
+
+set(tools hatp-plan wm-run dialogue-solve trace-replay)
+set(failures "")
+macro(fail message)
+  string(APPEND failures "  ${message}\n")
+endmacro()
+
+file(REMOVE_RECURSE "${PREFIX}")
+execute_process(COMMAND "${CMAKE_COMMAND}" --install "${BUILD}" --prefix "${PREFIX}"
+                RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "cmake --install ${BUILD} --prefix ${PREFIX} failed (${status}):\n${out}${err}")
+endif()
+
+foreach(tool IN LISTS tools)
+  set(executable "${PREFIX}/${BINDIR}/${tool}")
+  if(NOT EXISTS "${executable}")
+    fail("${tool} is not installed in ${PREFIX}/${BINDIR}")
+    continue()
+  endif()
+  execute_process(COMMAND "${executable}" --version RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT status EQUAL 0 OR NOT out MATCHES "^${tool} [0-9]")
+    fail("the installed ${tool} --version gave status ${status}: ${out}${err}")
+  endif()
+endforeach()
+
+# Every page of man/, not a list kept beside the install rules: a new page that is not installed fails here.
+file(GLOB pages RELATIVE "${SOURCE}/man" "${SOURCE}/man/*")
+list(LENGTH pages page_count)
+if(page_count LESS 5)
+  fail("only ${page_count} pages found in ${SOURCE}/man")
+endif()
+foreach(page IN LISTS pages)
+  string(REGEX REPLACE "^.*[.]([1-9])$" "\\1" section "${page}")
+  set(installed "${PREFIX}/${MANDIR}/man${section}/${page}")
+  if(NOT EXISTS "${installed}")
+    fail("man/${page} is not installed as ${installed}")
+    continue()
+  endif()
+  execute_process(COMMAND "${CMAKE_COMMAND}" -E compare_files "${SOURCE}/man/${page}" "${installed}"
+                  RESULT_VARIABLE differ)
+  if(NOT differ EQUAL 0)
+    fail("${installed} differs from man/${page}")
+  endif()
+endforeach()
+
+find_program(MAN man)
+if(NOT MAN)
+  message(STATUS "man is not installed: skipping the look-ups by man -M (scripts/install-deps.sh installs man-db)")
+else()
+  foreach(page IN LISTS pages)
+    string(REGEX REPLACE "^(.*)[.]([1-9])$" "\\1;\\2" name_and_section "${page}")
+    list(GET name_and_section 0 name)
+    list(GET name_and_section 1 section)
+    execute_process(COMMAND "${MAN}" -M "${PREFIX}/${MANDIR}" -w ${section} ${name}
+                    RESULT_VARIABLE status OUTPUT_VARIABLE found ERROR_VARIABLE err OUTPUT_STRIP_TRAILING_WHITESPACE)
+    if(NOT status EQUAL 0 OR NOT found STREQUAL "${PREFIX}/${MANDIR}/man${section}/${page}")
+      fail("man -M ${PREFIX}/${MANDIR} -w ${section} ${name} gave status ${status}: '${found}' ${err}")
+    endif()
+  endforeach()
+  # What --help says: "(see man TOOL)", true of the installed pages.
+  foreach(tool IN LISTS tools)
+    execute_process(COMMAND "${PREFIX}/${BINDIR}/${tool}" --help OUTPUT_VARIABLE help ERROR_QUIET)
+    if(NOT help MATCHES "see man ${tool}[)]")
+      fail("${tool} --help does not say 'see man ${tool}': ${help}")
+    endif()
+    execute_process(COMMAND "${MAN}" -M "${PREFIX}/${MANDIR}" -w ${tool}
+                    RESULT_VARIABLE status OUTPUT_VARIABLE found ERROR_VARIABLE err OUTPUT_STRIP_TRAILING_WHITESPACE)
+    if(NOT status EQUAL 0 OR NOT found STREQUAL "${PREFIX}/${MANDIR}/man1/${tool}.1")
+      fail("${tool} --help says 'see man ${tool}', but man -M ${PREFIX}/${MANDIR} -w ${tool} gave '${found}' ${err}")
+    endif()
+  endforeach()
+endif()
+
+if(failures)
+  message(FATAL_ERROR "the install into ${PREFIX} is not what it should be:\n${failures}")
+endif()
+message(STATUS "installed into ${PREFIX}: ${tools}, and ${page_count} manual pages")
