@@ -20,8 +20,10 @@ struct SExpr {
   bool is_atom() const { return !is_list; }
 };
 
-// Parses all top-level expressions of `text`. Throws InputError for unbalanced parentheses, an empty
-// file, or nesting deeper than max_nesting (so that hostile input cannot exhaust the stack later).
+// Parses all top-level expressions of `text`, after a UTF-8 byte-order mark if it starts with one. Throws
+// InputError for unbalanced parentheses (a missing ')' at the list that the indentation shows unclosed, with
+// notes), an empty file, or nesting deeper than max_nesting (so that hostile input cannot exhaust the stack
+// later).
 std::vector<SExpr> parse_sexprs(std::string_view text, const std::string& file);
 
 inline constexpr std::size_t max_nesting = 512;

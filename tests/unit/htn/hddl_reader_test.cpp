@@ -17,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "saphari/core/atomic_file.hpp"
 #include "saphari/core/diagnostic.hpp"
 #include "saphari/htn/hddl.hpp"
 #include "test_paths.hpp"
@@ -923,6 +924,116 @@ TEST(HddlReader, ReadsEveryBenchmarkDomainWithItsProblems) {
                                                                      {"Transport", 40},
                                                                      {"Woodworking", 40},
                                                                      {"feature-tests", 9}}));
+}
+
+// ---- byte-order mark and unbalanced parentheses ---------------------------------------------------------------
+
+constexpr std::string_view byte_order_mark = "\xEF\xBB\xBF";
+
+std::string reported(const std::string& text, const std::string& file) {
+  try {
+    read_domain(text, file);
+  } catch (const core::InputError& error) {
+    return core::format(error.diagnostic());
+  }
+  return "";
+}
+
+TEST(HddlReader, ReadsADomainAndAProblemThatStartWithAByteOrderMark) {
+  std::string domain_text = core::read_text_file(test::source_path("domains/transport-mini/domain.hddl"));
+  std::string problem_text = core::read_text_file(test::source_path("problems/transport-mini/p01.hddl"));
+  Domain domain = read_domain(std::string(byte_order_mark) + domain_text, "domain.hddl");
+  Problem problem = read_problem(std::string(byte_order_mark) + problem_text, "p01.hddl", domain);
+  Domain plain = read_domain(domain_text, "domain.hddl");
+  EXPECT_EQ(domain.name, plain.name);
+  EXPECT_EQ(domain.actions.size(), plain.actions.size());
+  EXPECT_EQ(problem.name, read_problem(problem_text, "p01.hddl", plain).name);
+}
+
+TEST(HddlReader, CountsColumnsOfTheFirstLineAfterTheByteOrderMark) {
+  // The mark is not text: an editor shows the line without it, so columns are counted as if it were absent.
+  std::string text = "(define (domain d) (:requirements :typing) (:nonsense))\n";
+  EXPECT_EQ(reported(std::string(byte_order_mark) + text, "d.hddl"), reported(text, "d.hddl"));
+  EXPECT_NE(reported(text, "d.hddl"), "");
+}
+
+// domains/airbus/domain.hddl with the ')' that closes the precondition of install-bracket-steps deleted (line 70,
+// `:precondition (not (installed ?b ?s))`): matching alone leaves `(define` open, the indentation of line 71
+// shows which list lacks its ')'.
+TEST(HddlReader, BlamesTheListThatIndentationShowsUnclosedInARealDomain) {
+  std::string text = core::read_text_file(test::source_path("domains/airbus/domain.hddl"));
+  const std::string line = "    :precondition (not (installed ?b ?s))\n    :ordered-subtasks (and\n";
+  std::size_t at = text.find(line);
+  ASSERT_NE(at, std::string::npos);
+  text.erase(at + line.find('\n') - 1, 1);
+  EXPECT_EQ(reported(text, "domain.hddl"),
+            "domain.hddl:70:19: error: unbalanced parenthesis: '(' is never closed\n"
+            "domain.hddl:71:5: note: judging by the indentation, its ')' is missing before this line\n"
+            "domain.hddl:17:1: note: matching the parentheses as written leaves this '(' open at the end of the file");
+}
+
+// Every ')' of the Airbus domain deleted in turn: the list blamed opens at or before the deleted ')' and the line
+// that shows it comes after, so the place to mend lies between the two; only the ')' of `(define` itself and of
+// its `(domain NAME)` leave nothing to judge by, and then `(define` is blamed, as matching alone does.
+TEST(HddlReader, BlamesAListAroundEveryDeletedParenthesisOfTheAirbusDomain) {
+  const std::string text = core::read_text_file(test::source_path("domains/airbus/domain.hddl"));
+  std::size_t judged = 0;
+  std::size_t deleted = 0;
+  std::uint32_t line = 1;
+  bool comment = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      comment = false;
+    }
+    if (comment || text[i] != ')') {
+      comment = comment || text[i] == ';';
+      continue;
+    }
+    ++deleted;
+    std::string broken = text;
+    broken.erase(i, 1);
+    try {
+      read_domain(broken, "domain.hddl");
+      ADD_FAILURE() << "read with the ')' of line " << line << " deleted";
+    } catch (const core::InputError& error) {
+      const core::Diagnostic& d = error.diagnostic();
+      if (d.notes.empty()) {
+        EXPECT_EQ(d.location.line, 17u) << "the ')' of line " << line;  // `(define (domain airbus)`
+        EXPECT_TRUE(line == 17 || i == text.rfind(')')) << "the ')' of line " << line << " left unjudged";
+        continue;
+      }
+      ++judged;
+      EXPECT_LE(d.location.line, line) << core::format(d);
+      EXPECT_GE(d.notes[0].location.line, line) << core::format(d);
+    }
+  }
+  EXPECT_GT(deleted, 300u);
+  EXPECT_EQ(judged, deleted - 2);
+}
+
+// Judging by indentation must never blame anything in a file whose only fault is one '(' too many at its end,
+// which leaves nothing to judge: no balanced file, of the project or of the competition, has a line that looks
+// like a missing ')' that would also mend it.
+TEST(HddlReader, JudgesNothingInBalancedFiles) {
+  std::vector<std::string> files;
+  for (const char* folder : {"domains", "problems", "tests/data"}) {
+    for (const auto& entry : fs::recursive_directory_iterator(test::source_path(folder))) {
+      if (entry.path().extension() == ".hddl") files.push_back(entry.path().string());
+    }
+  }
+  if (std::string root = test::benchmark_path("hddl"); !root.empty() && fs::exists(root)) {
+    for (const auto& entry : fs::recursive_directory_iterator(root)) {
+      if (entry.path().extension() == ".hddl") files.push_back(entry.path().string());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  EXPECT_GT(files.size(), 30u);
+  for (const std::string& file : files) {
+    std::string text = core::read_text_file(file) + "\n(";
+    std::string message = reported(text, "f.hddl");
+    EXPECT_EQ(message.find("note:"), std::string::npos) << file << ":\n" << message;
+  }
 }
 
 }  // namespace

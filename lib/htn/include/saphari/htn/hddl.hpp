@@ -12,7 +12,10 @@
 /// as an action's cost, `:duration EXPR`, and `(:social-rule ...)` sections.
 ///
 /// Every error throws core::InputError with the file, line and column of the offending token, e.g.
-/// `p01.hddl:12:5: error: unknown object 'truck9'`. The text must be UTF-8 without NUL bytes (core::check_text).
+/// `p01.hddl:12:5: error: unknown object 'truck9'`. The text must be UTF-8 without NUL bytes (core::check_text); a
+/// byte-order mark at its start is skipped, taking no column. A missing ')' is reported at the '(' of the list
+/// that the indentation of the following lines shows unclosed, with a note at the first such line, when the
+/// indentation tells; otherwise at the outermost list left open, as matching alone gives.
 
 #include <string>
 #include <string_view>
