@@ -6,6 +6,7 @@
 #include <charconv>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <tuple>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -296,12 +297,16 @@ class LineReader {
       }
     } else if (key == "cost") {
       action.cost = number(line, word, value);
+      action.cost_location = where(line, word);
     } else if (key == "duration") {
       action.duration = number(line, word, value);
+      action.duration_location = where(line, word);
     } else if (key == "start") {
       action.start = number(line, word, value);
+      action.start_location = where(line, word);
     } else if (key == "end") {
       action.end = number(line, word, value);
+      action.end_location = where(line, word);
     } else {
       fail(where(line, word), fmt::format("unknown action attribute '{}' (expected actors, cost, duration, start, "
                                           "end or after)",
@@ -314,21 +319,23 @@ class LineReader {
   bool read_annotation(const Line& line, const std::vector<Word>& words) {
     std::string_view keyword = words[0].text;
     if (version_ < 2) return false;
-    auto one_number = [&](double& into) {
+    auto one_number = [&](double& into, core::SourceLocation& location) {
       if (words.size() != 2)
         fail(words.size() < 2 ? end_of(line) : where(line, words[2]), fmt::format("expected '{} NUMBER'", keyword));
       into = number(line, words[1], words[1].text);
+      location = where(line, words[0]);
     };
     if (keyword == "cost") {
-      one_number(plan_.cost);
+      one_number(plan_.cost, plan_.cost_location);
     } else if (keyword == "action-cost") {
-      one_number(plan_.action_cost);
+      one_number(plan_.action_cost, plan_.action_cost_location);
     } else if (keyword == "makespan") {
-      one_number(plan_.makespan);
+      one_number(plan_.makespan, plan_.makespan_location);
     } else if (keyword == "penalty") {
       if (words.size() != 3)
         fail(words.size() < 3 ? end_of(line) : where(line, words[3]), "expected 'penalty RULE NUMBER'");
-      plan_.penalties.push_back({name(line, words[1], "penalty"), number(line, words[2], words[2].text)});
+      plan_.penalties.push_back(
+          {name(line, words[1], "penalty"), number(line, words[2], words[2].text), where(line, words[0])});
     } else if (keyword == "optimality") {
       if (words.size() < 2) fail(end_of(line), "expected 'optimality proven' or why it is not");
       std::string_view text = trim(line.text);
@@ -685,9 +692,13 @@ class JsonReader {
       action.name = name(entry.get("name"), entry.place("name"));
       action.arguments = names(entry.get("arguments"), entry.place_of("arguments"));
       if (entry.has("actors")) action.actors = names(entry.get("actors"), entry.place_of("actors"));
-      for (auto [key, field] : {std::pair{"cost", &Action::cost}, std::pair{"duration", &Action::duration},
-                                std::pair{"start", &Action::start}, std::pair{"end", &Action::end}}) {
-        if (entry.has(key)) action.*field = number(entry.get(key), entry.place(key));
+      for (auto [key, field, location] : {std::tuple{"cost", &Action::cost, &Action::cost_location},
+                                          std::tuple{"duration", &Action::duration, &Action::duration_location},
+                                          std::tuple{"start", &Action::start, &Action::start_location},
+                                          std::tuple{"end", &Action::end, &Action::end_location}}) {
+        if (!entry.has(key)) continue;
+        action.*field = number(entry.get(key), entry.place(key));
+        action.*location = where(entry.place(key));
       }
       if (entry.has("after")) action.after = plain_ids(entry.get("after"), entry.place_of("after"));
       action.location = where(place.value);
@@ -744,10 +755,12 @@ class JsonReader {
   template <typename Object>
   void read_annotations(const Object& top, Plan& plan) const {
     bool any = false;
-    for (auto [key, field] : {std::pair{"cost", &Plan::cost}, std::pair{"action_cost", &Plan::action_cost},
-                              std::pair{"makespan", &Plan::makespan}}) {
+    for (auto [key, field, location] : {std::tuple{"cost", &Plan::cost, &Plan::cost_location},
+                                        std::tuple{"action_cost", &Plan::action_cost, &Plan::action_cost_location},
+                                        std::tuple{"makespan", &Plan::makespan, &Plan::makespan_location}}) {
       if (!top.has(key)) continue;
       plan.*field = number(top.get(key), top.place(key));
+      plan.*location = where(top.place(key));
       any = true;
     }
     if (top.has("optimality")) {
@@ -764,8 +777,8 @@ class JsonReader {
         Object entry(*this, list[i], item(place, i));
         entry.check_keys({"rule", "penalty"});
         entry.check_unknown_keys();
-        plan.penalties.push_back(
-            {name(entry.get("rule"), entry.place("rule")), number(entry.get("penalty"), entry.place("penalty"))});
+        plan.penalties.push_back({name(entry.get("rule"), entry.place("rule")),
+                                  number(entry.get("penalty"), entry.place("penalty")), where(entry.place("penalty"))});
       }
       any = true;
     }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <memory>
 #include <numeric>
 #include <optional>
@@ -11,6 +12,8 @@
 #include <unordered_set>
 
 #include "beliefs.hpp"
+#include "saphari/plan/streams.hpp"
+#include "saphari/plan/writer.hpp"
 #include "state.hpp"
 
 namespace saphari::plan {
@@ -26,6 +29,11 @@ using NodeIndex = std::uint32_t;
 constexpr NodeIndex no_node = htn::none;
 constexpr std::uint32_t nowhere = htn::none;  // no position in the action sequence
 constexpr std::size_t npos = static_cast<std::size_t>(-1);
+
+// How far a number the plan states may be from the one recomputed: the writers round to 6 decimals
+// (plan::format_number, at most 5e-7 off) and JSON keeps the double, so 1e-6 takes any plan we write; beyond
+// 1,000 it grows in proportion (1e-9 of the number), for the rounding of long sums in doubles.
+constexpr double annotation_tolerance = 1e-6;
 
 std::string lowercase(std::string_view text) {
   std::string result(text);
@@ -493,6 +501,7 @@ class Validator {
                                      core::Severity::Warning});
     }
     execute(htn);
+    check_annotations();
     if (report_.error_count > options_.max_errors) {
       std::size_t more = report_.error_count - options_.max_errors;
       report_.diagnostics.push_back(
@@ -541,6 +550,76 @@ class Validator {
   void root_error(const std::string& message, std::vector<core::DiagnosticNote> notes = {}) {
     error(plan_.root_location.file.empty() ? plan_location() : plan_.root_location, "root: " + message,
           std::move(notes));
+  }
+
+  // ---- the annotations: costs, penalties and the schedule ---------------------------------------------
+
+  // The costs, penalties and schedule a plan states are recomputed from its actions alone, as the planner
+  // annotates the plan it writes (plan::annotate_streams: nothing of the search), and must agree within
+  // annotation_tolerance. Only a plan whose actions are all the domain's, with objects of the right types, can
+  // be annotated; the errors that say why not are reported already.
+  void check_annotations() {
+    if (!plan_.annotated) return;
+    for (std::size_t i = 0; i < plan_.actions.size(); ++i) {
+      if (!nodes_[i].ok || nodes_[i].duplicate) return;
+    }
+    Plan recomputed;
+    recomputed.actions = plan_.actions;
+    try {
+      annotate_streams(domain_, problem_, recomputed);
+    } catch (const core::InputError& bad) {
+      // A cost the problem gives no value for, or a negative one: the inputs' fault, reported as they are.
+      const core::Diagnostic& d = bad.diagnostic();
+      error(d.location, d.message, d.notes);
+      return;
+    }
+    auto where = [&](const core::SourceLocation& at) { return at.file.empty() ? plan_location() : at; };
+    auto differs = [](double stated, double actual) {
+      return std::abs(stated - actual) > annotation_tolerance * (1 + std::abs(actual) * 1e-3);
+    };
+    auto check = [&](const core::SourceLocation& at, double stated, double actual, const std::string& message) {
+      if (plan_.states(at) && differs(stated, actual)) error(where(at), message);
+    };
+    check(plan_.cost_location, plan_.cost, recomputed.cost,
+          fmt::format("the plan states cost {} but its actions{} cost {}", format_number(plan_.cost),
+                      domain_.rules.empty() ? "" : " and penalties", format_number(recomputed.cost)));
+    check(plan_.action_cost_location, plan_.action_cost, recomputed.action_cost,
+          fmt::format("the plan states action-cost {} but its actions cost {}", format_number(plan_.action_cost),
+                      format_number(recomputed.action_cost)));
+    for (const RulePenalty& stated : plan_.penalties) {
+      auto rule = std::find_if(recomputed.penalties.begin(), recomputed.penalties.end(),
+                               [&](const RulePenalty& p) { return p.rule == stated.rule; });
+      if (rule == recomputed.penalties.end()) {
+        if (plan_.states(stated.location)) {
+          error(where(stated.location), fmt::format("the plan states a penalty for '{}', which is not a social "
+                                                    "rule of domain {}",
+                                                    stated.rule, domain_.name));
+        }
+        continue;
+      }
+      check(stated.location, stated.penalty, rule->penalty,
+            fmt::format("the plan states penalty {} for social rule {} but its actions incur {}",
+                        format_number(stated.penalty), stated.rule, format_number(rule->penalty)));
+    }
+    check(plan_.makespan_location, plan_.makespan, recomputed.makespan,
+          fmt::format("the plan states makespan {} but its earliest schedule ends at {}", format_number(plan_.makespan),
+                      format_number(recomputed.makespan)));
+    for (std::size_t i = 0; i < plan_.actions.size(); ++i) {
+      const Action& stated = plan_.actions[i];
+      const Action& actual = recomputed.actions[i];
+      auto n_i = static_cast<NodeIndex>(i);
+      auto number = [&](const core::SourceLocation& at, std::string_view key, double stated_value, double actual_value,
+                        std::string_view truth) {
+        if (!plan_.states(at) || !differs(stated_value, actual_value)) return;
+        error(at.file.empty() ? location(n_i) : at,
+              fmt::format("{}: the plan states {}={} but {} {}", describe(n_i), key, format_number(stated_value), truth,
+                          format_number(actual_value)));
+      };
+      number(stated.cost_location, "cost", stated.cost, actual.cost, "the action costs");
+      number(stated.duration_location, "duration", stated.duration, actual.duration, "the action lasts");
+      number(stated.start_location, "start", stated.start, actual.start, "the earliest schedule starts it at");
+      number(stated.end_location, "end", stated.end, actual.end, "the earliest schedule ends it at");
+    }
   }
 
   // ---- names, ids and signatures ----------------------------------------------------------------------

@@ -87,6 +87,20 @@ TEST_F(HatpPlanCli, ValidatesItsOwnPlanAndRefusesATamperedOneWith30) {
   EXPECT_NE(invalid.err.find("the plan is not valid"), std::string::npos) << invalid.err;
 }
 
+TEST_F(HatpPlanCli, RefusesAPlanWhoseStatedCostItsActionsDoNotAddUpToWith30) {
+  ASSERT_EQ(hatp_plan(std::string(airbus) + " --mode optimal -o " + scratch("p1.plan")).status, 0);
+  std::string plan = read_file(scratch("p1.plan"));
+  std::size_t cost = plan.find("\ncost 23.6\n");
+  ASSERT_NE(cost, std::string::npos) << plan;
+  std::ofstream(scratch("edited.plan")) << plan.replace(cost, 11, "\ncost 1\n");
+  ToolRun run = hatp_plan(std::string(airbus) + " --validate " + scratch("edited.plan"));
+  EXPECT_EQ(run.status, 30);
+  EXPECT_EQ(run.err, scratch("edited.plan") +
+                         ":5:1: error: the plan states cost 1 but its actions and penalties cost 23.6\n"
+                         "hatp-plan: " +
+                         scratch("edited.plan") + ": the plan is not valid (1 error)\n");
+}
+
 TEST_F(HatpPlanCli, ExitsWith10WhenReachabilityProvesThereIsNoPlan) {
   ToolRun run =
       hatp_plan("domains/transport-mini/domain.hddl tests/data/hatp/island.hddl -o " + scratch("island.plan"));

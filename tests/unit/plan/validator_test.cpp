@@ -759,5 +759,101 @@ TEST(ValidatorBenchmarks, AcceptsAHandWrittenTransportPlanAndRejectsItsVariants)
                                      "type location"});
 }
 
+// ---- the annotations a plan states: costs, penalties and the schedule --------------------------------------
+
+struct Airbus {
+  htn::Domain domain = htn::read_domain_file(test::source_path("domains/airbus/domain.hddl"));
+
+  htn::Problem problem(const std::string& name) const {
+    return htn::read_problem_file(test::source_path("problems/airbus/" + name + ".hddl"), domain);
+  }
+  static std::string golden(const std::string& name) {
+    return core::read_text_file(test::source_path("tests/golden/plans/" + name + ".plan"));
+  }
+  ValidationReport check(const std::string& problem_name, const std::string& plan_text) const {
+    return validate(domain, problem(problem_name), read_plan(plan_text, "p.plan"));
+  }
+};
+
+TEST(ValidatorAnnotations, AcceptsTheCostsAndScheduleOfEveryAirbusGoldenPlanAsWritten) {
+  Airbus airbus;
+  for (auto [problem, plan] : {std::pair{"p1", "airbus-p1-optimal"}, std::pair{"p2", "airbus-p2-optimal"},
+                               std::pair{"p3", "airbus-p3-optimal"}, std::pair{"p3", "airbus-p3-first"},
+                               std::pair{"p3", "airbus-p3-optimal-json"}, std::pair{"p4", "airbus-p4-optimal"},
+                               std::pair{"p1-beliefs", "airbus-p1-beliefs-optimal"}}) {
+    ValidationReport report = airbus.check(problem, Airbus::golden(plan));
+    EXPECT_TRUE(report.diagnostics.empty()) << plan << ": " << testing::PrintToString(printed(report));
+  }
+}
+
+TEST(ValidatorAnnotations, RefusesAStatedCostThatTheActionsAndPenaltiesDoNotAddUpTo) {
+  Airbus airbus;
+  std::string plan = replaced(Airbus::golden("airbus-p1-optimal"), "cost 23.6\n", "cost 1\n");
+  EXPECT_EQ(printed(airbus.check("p1", plan)),
+            std::vector<std::string>{"p.plan:5:1: error: the plan states cost 1 but its actions and penalties cost "
+                                     "23.6"});
+}
+
+TEST(ValidatorAnnotations, RefusesEveryStatedNumberThatDiffersAtTheLineThatStatesIt) {
+  Airbus airbus;
+  std::string plan = Airbus::golden("airbus-p1-optimal");
+  plan = replaced(plan, "action-cost 20\n", "action-cost 19\n");
+  plan = replaced(plan, "penalty balance-effort 3.5\n", "penalty balance-effort 0\n");
+  plan = replaced(plan, "makespan 28\n", "makespan 27.5\n");
+  plan = replaced(plan, "cost=3 duration=6 start=1 end=7", "cost=3 duration=6 start=1 end=7.5");
+  plan = replaced(plan, "cost=1 duration=1 start=17 end=18", "cost=0.5 duration=2 start=16 end=18");
+  EXPECT_EQ(printed(airbus.check("p1", plan)),
+            (std::vector<std::string>{
+                "p.plan:6:1: error: the plan states action-cost 19 but its actions cost 20",
+                "p.plan:9:1: error: the plan states penalty 0 for social rule balance-effort but its actions incur "
+                "3.5",
+                "p.plan:11:1: error: the plan states makespan 27.5 but its earliest schedule ends at 28",
+                "p.plan:17:74: error: action 2 (move robot1 table work1): the plan states end=7.5 but the earliest "
+                "schedule ends it at 7",
+                "p.plan:21:51: error: action 6 (take robot1 bracket1 table): the plan states cost=0.5 but the action "
+                "costs 1",
+                "p.plan:21:60: error: action 6 (take robot1 bracket1 table): the plan states duration=2 but the "
+                "action lasts 1",
+                "p.plan:21:71: error: action 6 (take robot1 bracket1 table): the plan states start=16 but the "
+                "earliest schedule starts it at 17"}));
+}
+
+TEST(ValidatorAnnotations, AcceptsNumbersWithinTheRoundingOfTheirSixDecimals) {
+  Airbus airbus;
+  std::string plan = replaced(Airbus::golden("airbus-p1-optimal"), "cost 23.6\n", "cost 23.6000004\n");
+  EXPECT_TRUE(airbus.check("p1", plan).diagnostics.empty());
+  plan = replaced(plan, "cost 23.6000004\n", "cost 23.600002\n");
+  EXPECT_EQ(messages(airbus.check("p1", plan)),
+            std::vector<std::string>{"the plan states cost 23.600002 but its actions and penalties cost 23.6"});
+}
+
+TEST(ValidatorAnnotations, LocatesAJsonPlansNumbersAtTheirValues) {
+  Airbus airbus;
+  std::string plan = replaced(Airbus::golden("airbus-p3-optimal-json"), "\"cost\": 65.175,", "\"cost\": 65,");
+  EXPECT_EQ(printed(airbus.check("p3", plan)),
+            std::vector<std::string>{"p.plan:9:11: error: the plan states cost 65 but its actions and penalties "
+                                     "cost 65.175"});
+}
+
+TEST(ValidatorAnnotations, ComparesOnlyWhatThePlanStates) {
+  Airbus airbus;
+  // An IPC plan states no annotation; a native plan without its cost line states the others.
+  Plan plan = read_plan(Airbus::golden("airbus-p1-optimal"), "p.plan");
+  EXPECT_TRUE(airbus.check("p1", plan_to_string(plan, PlanFormat::Ipc)).diagnostics.empty());
+  std::string without_cost = replaced(Airbus::golden("airbus-p1-optimal"), "cost 23.6\n", "");
+  EXPECT_TRUE(airbus.check("p1", without_cost).diagnostics.empty());
+  EXPECT_EQ(messages(airbus.check("p1", replaced(without_cost, "makespan 28\n", "makespan 2\n"))),
+            std::vector<std::string>{"the plan states makespan 2 but its earliest schedule ends at 28"});
+}
+
+TEST(ValidatorAnnotations, RefusesAPenaltyForARuleTheDomainDoesNotHave) {
+  Airbus airbus;
+  std::string plan =
+      replaced(Airbus::golden("airbus-p1-optimal"), "penalty human-waits 0\n", "penalty human-rests 0\n");
+  EXPECT_EQ(printed(airbus.check("p1", plan)),
+            std::vector<std::string>{"p.plan:8:1: error: the plan states a penalty for 'human-rests', which is not a "
+                                     "social rule of domain airbus"});
+}
+
 }  // namespace
 }  // namespace saphari::plan

@@ -37,12 +37,15 @@ struct Action {
   double end = 1;
   std::vector<StepId> after{};      ///< cross-stream links: the other agents' actions it waits for, by id, ascending
   core::SourceLocation location{};  ///< where the reader found it; empty for a plan built in memory
+  /// Where the reader found each number above; line 0 when the file does not state it (see Plan::states).
+  core::SourceLocation cost_location{}, duration_location{}, start_location{}, end_location{};
 };
 
 /// What one social rule costs the plan.
 struct RulePenalty {
   std::string rule;
   double penalty = 0;  ///< the rule's penalty times its measure (violations, waiting time, imbalance, links)
+  core::SourceLocation location{};  ///< where the reader found it; empty for a plan built in memory
 };
 
 /// One agent's action stream: the ids of the actions it takes part in, in execution order.
@@ -82,6 +85,12 @@ struct Plan {
 
   std::string file;                    ///< the file it was read from; empty for a plan built in memory
   core::SourceLocation root_location;  ///< where the reader found `root`
+  /// Where the reader found `cost`, `action_cost` and `makespan`; line 0 when the file does not state them.
+  core::SourceLocation cost_location, action_cost_location, makespan_location;
+
+  /// Whether the plan states the number found at `location` (one of the locations above): a plan read from a
+  /// file states what the file writes, a plan built in memory all of its annotations when it is annotated.
+  bool states(const core::SourceLocation& location) const { return annotated && (file.empty() || location.line != 0); }
 };
 
 }  // namespace saphari::plan

@@ -23,7 +23,13 @@
 ///    rules, its own actions and the communication actions (beliefs.hpp); a believer that decides a method
 ///    (`:decided-by`) believes the method's precondition in the state where its truth is checked, for a binding
 ///    that makes it true too (a parameter only the precondition binds may take any value both true and
-///    believed); communication actions may stand outside the decomposition, where the planner inserts them.
+///    believed); communication actions may stand outside the decomposition, where the planner inserts them;
+///  - the annotations the plan states (a native or JSON plan of a domain with HATP extensions; an IPC plan
+///    states none): its cost, action cost, each social rule's penalty and its makespan, and each action's cost,
+///    duration, start and end, against those recomputed from its actions alone (plan/streams.hpp, as the
+///    planner annotates what it writes), within 1e-6 (the writers round to 6 decimals) plus 1e-9 of the number.
+///    A stated number that differs is an error at the line that states it, e.g.
+///    `p.plan:5:1: error: the plan states cost 1 but its actions and penalties cost 23.6`.
 ///
 /// Execution stops at the first action that cannot be executed; later preconditions and the goal are then
 /// not checked, and the decomposition is still checked without them. Diagnostics name the plan's ids and
@@ -37,8 +43,9 @@
 ///     for (const core::Diagnostic& d : report.diagnostics) core::report(std::cerr, d);
 ///     return report.valid() ? 0 : 1;
 ///
-/// Not checked: costs, durations and agents (the HATP extensions); plans of partially ordered methods are
-/// judged by the positions of the actions below each subtask, not by interleavings with other tasks.
+/// Not checked: the stated agents, streams and cross-stream links (they are not numbers a plan could be judged
+/// cheaper by); plans of partially ordered methods are judged by the positions of the actions below each
+/// subtask, not by interleavings with other tasks.
 
 #include <cstddef>
 #include <cstdint>
@@ -64,7 +71,7 @@ struct ValidationOptions {
 struct ValidationReport {
   /// Errors, warnings and notes in the order found: first the plan's names and signatures, then the
   /// decomposition's structure, then everything that needs a state, in execution order, then the goal, then
-  /// the tasks without actions that no parent could place (checked without a state).
+  /// the tasks without actions that no parent could place (checked without a state), then the annotations.
   std::vector<core::Diagnostic> diagnostics;
   std::size_t error_count = 0;       ///< all errors, also those beyond max_errors
   std::size_t executed_actions = 0;  ///< actions applied before the first one that could not be
