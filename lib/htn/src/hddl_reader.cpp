@@ -1542,11 +1542,17 @@ class ProblemReader : public Reader {
   }
 
   // `(f a b)` as written, for messages.
+  // Appended piece by piece: GCC 12 at -O3 takes `" " + std::string&&` (the operator that inserts into the
+  // temporary) for an overlapping copy and warns -Wrestrict (GCC bug 105329).
   static std::string text_of(const SExpr& e) {
     if (e.is_atom()) return std::string(e.text);
-    std::string text = "(";
-    for (std::size_t i = 0; i < e.items.size(); ++i) text += (i == 0 ? "" : " ") + text_of(e.items[i]);
-    return text + ")";
+    std::string text(1, '(');
+    for (std::size_t i = 0; i < e.items.size(); ++i) {
+      if (i > 0) text += ' ';
+      text += text_of(e.items[i]);
+    }
+    text += ')';
+    return text;
   }
 
   void read_htn(const SExpr& section) {

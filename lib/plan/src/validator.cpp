@@ -273,7 +273,12 @@ class Search {
       if (!matched) {
         const htn::Subtask& subtask = schema_.network->subtasks[s];
         shown = "(" + domain_.tasks[subtask.task].name;
-        for (const htn::Term& t : subtask.arguments) shown += " " + evaluator_.show(t, *schema_.variables, binding_);
+        // Appended, not `" " + show(...)`: GCC 12 at -O3 takes that operator (which inserts into the temporary)
+        // for an overlapping copy and warns -Wrestrict (GCC bug 105329).
+        for (const htn::Term& t : subtask.arguments) {
+          shown += ' ';
+          shown += evaluator_.show(t, *schema_.variables, binding_);
+        }
         shown += ")";
         return s;
       }
@@ -504,8 +509,7 @@ class Validator {
     check_annotations();
     if (report_.error_count > options_.max_errors) {
       std::size_t more = report_.error_count - options_.max_errors;
-      report_.diagnostics.push_back(
-          {{}, fmt::format("{} more error{} not listed", more, more == 1 ? "" : "s"), {}, core::Severity::Note});
+      report_.diagnostics.push_back(unplaced(fmt::format("{} more error{} not listed", more, more == 1 ? "" : "s")));
     }
     return std::move(report_);
   }
@@ -514,6 +518,23 @@ class Validator {
   // ---- diagnostics ------------------------------------------------------------------------------------
 
   core::SourceLocation plan_location() const { return {plan_.file, 0, 0}; }
+
+  // A note at no place in particular, set field by field: as a braced temporary (`{{}, text, {}, Note}`) GCC
+  // 12.2 at -O3 warns that destroying the file name of its empty location may read it uninitialised
+  // (-Wmaybe-uninitialized inside std::string, a false positive: the name is a value-initialised string).
+  static core::Diagnostic unplaced(std::string message) {
+    core::Diagnostic note;
+    note.message = std::move(message);
+    note.severity = core::Severity::Note;
+    return note;
+  }
+
+  // The note of the action that stops the execution, built as unplaced() is, for the same warning.
+  static std::vector<core::DiagnosticNote> not_executed_further() {
+    std::vector<core::DiagnosticNote> notes(1);
+    notes[0].message = "the plan is not executed further: the actions after it and the goal are not checked";
+    return notes;
+  }
 
   core::SourceLocation location(NodeIndex n) const {
     const Node& node = nodes_[n];
@@ -861,14 +882,13 @@ class Validator {
         error(p,
               fmt::format("precondition {} does not hold",
                           evaluator_.culprit(action.precondition, action.variables, binding, state)),
-              {{{}, "the plan is not executed further: the actions after it and the goal are not checked"}});
+              not_executed_further());
         known = false;
         continue;
       }
       if (beliefs.active() && options_.beliefs) {
         if (std::string why = beliefs.unbelieved(action, binding); !why.empty()) {
-          error(p, fmt::format("its actor does not believe its precondition: {}", why),
-                {{{}, "the plan is not executed further: the actions after it and the goal are not checked"}});
+          error(p, fmt::format("its actor does not believe its precondition: {}", why), not_executed_further());
           known = false;
           continue;
         }

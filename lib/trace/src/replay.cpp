@@ -390,25 +390,36 @@ class Replayer {
 
   // ---- reading names ----
 
+  // A fact set field by field: returned as a braced temporary (`Fact{{kind, name}, detail}`) into the optional,
+  // GCC 12.2 at -O3 warns that destroying the temporary's name may read it uninitialised (-Wmaybe-uninitialized
+  // inside std::string, a false positive).
+  static Fact fact(Subject::Kind kind, std::string name, std::string detail) {
+    Fact made;
+    made.subject.kind = kind;
+    made.subject.name = std::move(name);
+    made.detail = std::move(detail);
+    return made;
+  }
+
   std::optional<Fact> read_fact(const std::string& name) const {
     if (name.rfind("hand.", 0) == 0) {
       const std::string object = unquote(name.substr(5));
-      if (objects_.count(object)) return Fact{{Subject::Object, object}, robot_};
+      if (objects_.count(object)) return fact(Subject::Object, object, robot_);
       return std::nullopt;
     }
     const std::string at_prefix = quote(robot_) + ".at(";
     if (!robot_.empty() && name.rfind(at_prefix, 0) == 0 && name.back() == ')') {
       const std::string location = unquote(name.substr(at_prefix.size(), name.size() - at_prefix.size() - 1));
-      if (locations_.count(location)) return Fact{{Subject::RobotPlace, ""}, location};
+      if (locations_.count(location)) return fact(Subject::RobotPlace, "", location);
       return std::nullopt;
     }
     const std::size_t dot = name.rfind('.');
     if (dot == std::string::npos) return std::nullopt;
     const std::string owner = unquote(name.substr(0, dot));
     const std::string what = unquote(name.substr(dot + 1));
-    if (objects_.count(owner) && agents_.count(what)) return Fact{{Subject::Object, owner}, what};
+    if (objects_.count(owner) && agents_.count(what)) return fact(Subject::Object, owner, what);
     if (slots_.count(owner) && (what == "cleaned" || what == "pasted" || what == "installed")) {
-      return Fact{{Subject::Slot, owner}, what};
+      return fact(Subject::Slot, owner, what);
     }
     return std::nullopt;
   }
@@ -438,8 +449,14 @@ class Replayer {
 
   void error(std::uint32_t line, std::string message, std::uint32_t action_line) {
     if (report_.errors.size() >= max_errors_) return;
-    core::Diagnostic d{{file_, line, 1}, std::move(message), {}, core::Severity::Error};
-    if (action_line != 0) d.notes.push_back({{file_, action_line, 1}, "the last action that changed it"});
+    core::Diagnostic d;  // set field by field, as fact() is, for the same warning
+    d.location = {file_, line, 1};
+    d.message = std::move(message);
+    if (action_line != 0) {
+      d.notes.emplace_back();
+      d.notes.back().location = {file_, action_line, 1};
+      d.notes.back().message = "the last action that changed it";
+    }
     report_.errors.push_back(std::move(d));
   }
 
