@@ -9,6 +9,7 @@
 #include "lifted_search.hpp"
 #include "portfolio.hpp"
 #include "saphari/core/memory.hpp"
+#include "saphari/htn/expression.hpp"
 #include "saphari/htn/factoring.hpp"
 #include "saphari/htn/grounding.hpp"
 #include "saphari/plan/streams.hpp"
@@ -267,6 +268,26 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
     return optimize(*model, domain, problem, options, budget, result, finish);
   }
 
+  // A cost or duration that reads the problem's function values must have them for every ground action that
+  // reachability keeps, whatever search finds the plan: the grounder evaluates them all and refuses a missing
+  // one (core::InputError), as --mode optimal always did. So such a domain is ground before the lifted probe,
+  // which would otherwise return a plan whose own actions have their values, the problem unchecked. Only the
+  // HATP domains read function values, and their ground models are small; none of the competition's does.
+  // The plans found are the same: the searches do not depend on when the ground model was built.
+  std::optional<Grounded> grounded_first;
+  if (htn::reads_function_values(domain)) {
+    if (options.strategy == SearchStrategy::Lifted) {
+      try {
+        htn::ground(factored.domain, factored.problem, &budget, max_ground_instances);  // to check, then dropped
+      } catch (const htn::GroundingStopped& stopped) {
+        if (stopped.reason() != htn::GroundingStopped::Reason::TooLarge) return limit_reached(" while grounding");
+      }
+    } else {
+      grounded_first = try_grounding(max_ground_instances);
+      if (auto done = after_grounding(*grounded_first)) return std::move(*done);
+    }
+  }
+
   // The lifted search, created first: a short probe before any grounding solves at once the problems it
   // finds quickly, for which grounding would cost more than their whole search.
   std::unique_ptr<LiftedEngine> lifted;
@@ -298,7 +319,9 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
 
   bool grounded_small = false;
   if (options.strategy != SearchStrategy::Lifted) {
-    Grounded grounded = try_grounding(portfolio_with_lifted ? small_ground_instances : max_ground_instances);
+    Grounded grounded = grounded_first
+                            ? *grounded_first
+                            : try_grounding(portfolio_with_lifted ? small_ground_instances : max_ground_instances);
     if (auto done = after_grounding(grounded)) return std::move(*done);
     grounded_small = grounded == Grounded::Yes;
     if (grounded == Grounded::TooLarge && !portfolio_with_lifted) {
@@ -315,7 +338,8 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
     if (!lifted_exhausted) {
       if (auto done = probe(lifted_probe, least_probe_turn)) return std::move(*done);
     }
-    Grounded grounded = try_grounding(max_ground_instances);
+    // Ground in full, unless that was tried already (a model too large then is too large now).
+    Grounded grounded = grounded_first ? *grounded_first : try_grounding(max_ground_instances);
     if (auto done = after_grounding(grounded)) return std::move(*done);
     statistics.grounding_abandoned = grounded == Grounded::TooLarge;
   }

@@ -1397,6 +1397,7 @@ class ProblemReader : public Reader {
     if (!has_domain) fail(define.items[1], "the problem does not name its domain: expected '(:domain NAME)'");
     terms_.problem_objects_ = &problem_.object_index;
     terms_.object_list_ = &problem_.objects;
+    problem_.init_location = init != nullptr ? where(*init) : problem_.location;
     if (init != nullptr) read_init(*init);
     if (htn != nullptr) read_htn(*htn);
     if (goal != nullptr) {

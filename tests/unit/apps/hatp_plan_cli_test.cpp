@@ -162,6 +162,25 @@ TEST_F(HatpPlanCli, RefusesACostThatTheProblemsValuesMakeNegativeWith30) {
   EXPECT_FALSE(fs::exists(scratch("p.plan")));
 }
 
+TEST_F(HatpPlanCli, RefusesAMissingFunctionValueWith30AsModeOptimalDoes) {
+  // The human's moves need its speed; the first plan found has none of them.
+  std::string problem = read_file(fs::path(SAPHARI_SOURCE_DIR) / "problems/airbus/p1.hddl");
+  const std::string speed = " (= (speed human1) 1)";
+  ASSERT_NE(problem.find(speed), std::string::npos);
+  std::ofstream(scratch("p1.hddl")) << problem.erase(problem.find(speed), speed.size());
+  const std::string expected = scratch("p1.hddl") +
+                               ":17:3: error: ':init' gives no value for (speed human1), which the duration of "
+                               "(move human1 table work1) needs\n"
+                               "domains/airbus/domain.hddl:221:39: note: the domain uses (speed ?a) here\n";
+  for (const char* mode : {"first", "optimal"}) {
+    ToolRun run =
+        hatp_plan("domains/airbus/domain.hddl " + scratch("p1.hddl") + " --mode " + mode + " -o " + scratch("p1.plan"));
+    EXPECT_EQ(run.status, 30) << mode;
+    EXPECT_EQ(run.err, expected) << mode;
+    EXPECT_FALSE(fs::exists(scratch("p1.plan"))) << mode;
+  }
+}
+
 TEST_F(HatpPlanCli, RefusesUnknownFlagsAndBadValuesWith31) {
   EXPECT_EQ(hatp_plan(std::string(airbus) + " --colour red").status, 31);
   EXPECT_EQ(hatp_plan(std::string(airbus) + " --format xml").status, 31);

@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cctype>
+#include <stdexcept>
 
 #include "instance.hpp"
+#include "saphari/core/atomic_file.hpp"
+#include "saphari/core/diagnostic.hpp"
 #include "saphari/htn/hddl.hpp"
 #include "saphari/plan/validator.hpp"
 #include "saphari/plan/writer.hpp"
@@ -74,6 +77,36 @@ INSTANTIATE_TEST_SUITE_P(
         ::testing::Values(SearchStrategy::Portfolio, SearchStrategy::DepthFirst, SearchStrategy::BestFirst,
                           SearchStrategy::Lifted)),
     project_test_name);
+
+// problems/airbus/p1.hddl without the human's speed: the human's moves need it for their duration, although the
+// first plan the lifted search finds has none of them.
+TEST(Planner, RefusesAMissingFunctionValueThatAReachableActionNeedsWhateverTheSearchAndMode) {
+  htn::Domain domain = htn::read_domain(core::read_text_file(test::source_path("domains/airbus/domain.hddl")),
+                                        "domains/airbus/domain.hddl");
+  std::string text = core::read_text_file(test::source_path("problems/airbus/p1.hddl"));
+  const std::string speed = " (= (speed human1) 1)";
+  ASSERT_NE(text.find(speed), std::string::npos);
+  text.erase(text.find(speed), speed.size());
+  htn::Problem problem = htn::read_problem(text, "p1.hddl", domain);
+  for (SearchStrategy strategy :
+       {SearchStrategy::Portfolio, SearchStrategy::DepthFirst, SearchStrategy::BestFirst, SearchStrategy::Lifted}) {
+    for (SearchMode mode : {SearchMode::First, SearchMode::Optimal}) {
+      if (strategy == SearchStrategy::Lifted && mode == SearchMode::Optimal) continue;  // refused as misuse
+      PlannerOptions options;
+      options.strategy = strategy;
+      options.mode = mode;
+      try {
+        plan(domain, problem, options);
+        ADD_FAILURE() << "planned without (speed human1), strategy " << int(strategy) << ", mode " << int(mode);
+      } catch (const core::InputError& error) {
+        EXPECT_EQ(core::format(error.diagnostic()),
+                  "p1.hddl:17:3: error: ':init' gives no value for (speed human1), which the duration of (move "
+                  "human1 table work1) needs\n"
+                  "domains/airbus/domain.hddl:221:39: note: the domain uses (speed ?a) here");
+      }
+    }
+  }
+}
 
 TEST(Planner, GivesTheSamePlanBytesOnEveryRun) {
   Instance instance = load("domains/airbus/domain.hddl", "problems/airbus/p3.hddl");

@@ -101,8 +101,10 @@ struct PlanningResult {
   SearchStatistics statistics;
 };
 
-/// Plans for `problem`. Throws core::InputError for a problem the planner cannot take (no :htn), and
-/// std::invalid_argument for SearchStrategy::Lifted on a problem with belief states (unless beliefs is false).
+/// Plans for `problem`. Throws core::InputError for a problem the planner cannot take (no :htn, or a cost or
+/// duration of a reachable ground action that reads a function value the problem does not give: checked before
+/// any search, whatever the strategy and mode), and std::invalid_argument for SearchStrategy::Lifted on a problem
+/// with belief states (unless beliefs is false).
 PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, const PlannerOptions& options);
 
 }  // namespace saphari::hatp

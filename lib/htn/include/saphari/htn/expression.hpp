@@ -7,8 +7,10 @@
 ///     htn::FunctionTable functions(domain, problem);
 ///     double cost = htn::action_cost(domain, functions, action, arguments);
 ///
-/// An expression whose function value the problem does not give, a division by zero, or a cost or duration
-/// below zero is bad input: core::InputError at the expression, naming the ground action.
+/// An expression whose function value the problem does not give is bad input: core::InputError at the
+/// problem's `:init`, naming the missing value and the ground action that needs it, with a note at the term in
+/// the domain. A division by zero, or a cost or duration below zero, is bad input at the expression, naming the
+/// ground action.
 
 #include <unordered_map>
 #include <vector>
@@ -34,10 +36,13 @@ class FunctionTable {
   std::unordered_map<std::vector<std::uint32_t>, double, KeyHash> values_;  // key: function, then arguments
 };
 
-/// The value of `expression` with the schema's variables bound by `binding` (VariableIndex -> object).
-/// `what` names the instance in diagnostics, e.g. "the cost of (move r1 a b)".
-double evaluate(const Expression& expression, const std::vector<ObjectId>& binding, const FunctionTable& functions,
-                const std::string& what);
+/// The value of `expression` with the schema's variables (`variables`) bound by `binding` (VariableIndex ->
+/// object). `what` names the instance in diagnostics, e.g. "the cost of (move r1 a b)".
+double evaluate(const Expression& expression, const std::vector<Variable>& variables,
+                const std::vector<ObjectId>& binding, const FunctionTable& functions, const std::string& what);
+
+/// Whether some action's cost or duration reads a function value of the problem.
+bool reads_function_values(const Domain& domain);
 
 /// An action's cost for its arguments: its `increase (total-cost)` expression, or the default (0 in a domain
 /// with `:action-costs`, 1 otherwise). Never negative.

@@ -304,6 +304,7 @@ struct Problem {
   std::vector<Variable> goal_variables;        ///< variables bound by quantifiers in the goal
   std::vector<BeliefState> beliefs;            ///< in the order written; at most one per agent
   core::SourceLocation location;
+  core::SourceLocation init_location;  ///< the `(:init` section, where values are missed; `location` without one
 
   std::optional<ObjectId> find_object(std::string_view wanted) const;
   std::unordered_map<std::string, ObjectId> object_index;
