@@ -81,6 +81,17 @@ core::ExitCode run_command(const CommandOptions& options, std::ostream& err) {
   if (options.emit_ltm && !options.validate_path.empty()) {
     throw std::invalid_argument("hatp::run_command: emit_ltm and validate_path exclude each other");
   }
+  // The cost-bounded search of --mode optimal and anytime is a branch and bound over the ground model: the lifted
+  // search, which never grounds, has no bound to prune by and no exhausted space to prove optimality from.
+  // Refused before any file is read, as a flag that contradicts another.
+  if (options.planner.strategy == SearchStrategy::Lifted && options.planner.mode != SearchMode::First &&
+      options.validate_path.empty() && !options.emit_ltm) {
+    err << fmt::format(
+        "hatp-plan: error: --search lifted cannot seek the least costly plan: --mode {} runs a branch and bound over "
+        "the ground model; leave out --search (or give depth-first), or use --mode first with the lifted search\n",
+        options.planner.mode == SearchMode::Optimal ? "optimal" : "anytime");
+    return core::ExitCode::BadUsage;
+  }
   try {
     htn::Domain domain = htn::read_domain_file(options.domain_path);
     htn::Problem problem = htn::read_problem_file(options.problem_path, domain);

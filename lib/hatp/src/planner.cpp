@@ -164,6 +164,10 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
         "the lifted search does not plan with beliefs: choose another search, or ignore the "
         "problem's belief states");
   }
+  if (options.strategy == SearchStrategy::Lifted && options.mode != SearchMode::First) {
+    throw std::invalid_argument(
+        "the lifted search cannot seek the least costly plan: modes optimal and anytime search the ground model");
+  }
   core::Budget budget({options.timeout_seconds, options.memory_bytes});
   PlanningResult result;
   SearchStatistics& statistics = result.statistics;

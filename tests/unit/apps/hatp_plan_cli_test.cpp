@@ -181,6 +181,19 @@ TEST_F(HatpPlanCli, RefusesAMissingFunctionValueWith30AsModeOptimalDoes) {
   }
 }
 
+TEST_F(HatpPlanCli, RefusesTheLiftedSearchInModeOptimalOrAnytimeWith31) {
+  for (const char* mode : {"optimal", "anytime"}) {
+    ToolRun run = hatp_plan(std::string(airbus) + " --search lifted --mode " + mode + " -o " + scratch("p1.plan"));
+    EXPECT_EQ(run.status, 31) << mode;
+    EXPECT_EQ(run.err, "hatp-plan: error: --search lifted cannot seek the least costly plan: --mode " +
+                           std::string(mode) +
+                           " runs a branch and bound over the ground model; leave out --search (or give "
+                           "depth-first), or use --mode first with the lifted search\n");
+    EXPECT_FALSE(fs::exists(scratch("p1.plan"))) << mode;
+  }
+  EXPECT_EQ(hatp_plan(std::string(airbus) + " --search lifted --mode first -o " + scratch("p1.plan")).status, 0);
+}
+
 TEST_F(HatpPlanCli, RefusesUnknownFlagsAndBadValuesWith31) {
   EXPECT_EQ(hatp_plan(std::string(airbus) + " --colour red").status, 31);
   EXPECT_EQ(hatp_plan(std::string(airbus) + " --format xml").status, 31);

@@ -108,6 +108,16 @@ TEST(Planner, RefusesAMissingFunctionValueThatAReachableActionNeedsWhateverTheSe
   }
 }
 
+TEST(Planner, RefusesTheLiftedSearchInTheModesThatSeekTheLeastCost) {
+  Instance instance = load("domains/airbus/domain.hddl", "problems/airbus/p1.hddl");
+  for (SearchMode mode : {SearchMode::Optimal, SearchMode::Anytime}) {
+    PlannerOptions options;
+    options.strategy = SearchStrategy::Lifted;
+    options.mode = mode;
+    EXPECT_THROW(plan(instance.domain, instance.problem, options), std::invalid_argument);
+  }
+}
+
 TEST(Planner, GivesTheSamePlanBytesOnEveryRun) {
   Instance instance = load("domains/airbus/domain.hddl", "problems/airbus/p3.hddl");
   PlannerOptions options;

@@ -40,7 +40,9 @@ enum class SearchStrategy {
 };
 
 /// What the search looks for: the first plan (the portfolio, fastest), or the least costly one by branch and
-/// bound over the ground model, proven (Optimal) or the best found within the limits (Anytime).
+/// bound over the ground model, proven (Optimal) or the best found within the limits (Anytime). The branch and
+/// bound is depth first whatever the strategy, except SearchStrategy::Lifted, which grounds nothing and so
+/// cannot bound: Optimal or Anytime with it throws std::invalid_argument.
 enum class SearchMode { First, Optimal, Anytime };
 
 struct PlannerOptions {
@@ -104,7 +106,7 @@ struct PlanningResult {
 /// Plans for `problem`. Throws core::InputError for a problem the planner cannot take (no :htn, or a cost or
 /// duration of a reachable ground action that reads a function value the problem does not give: checked before
 /// any search, whatever the strategy and mode), and std::invalid_argument for SearchStrategy::Lifted on a problem
-/// with belief states (unless beliefs is false).
+/// with belief states (unless beliefs is false) or with SearchMode::Optimal or Anytime.
 PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, const PlannerOptions& options);
 
 }  // namespace saphari::hatp
