@@ -1,5 +1,7 @@
 // hatp-plan: the human-aware HTN planner. Parses flags and calls hatp::run_command (see man/hatp-plan.1).
 
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <optional>
@@ -62,6 +64,7 @@ int main(int argc, char** argv) {
   options.planner.memory_bytes = static_cast<std::size_t>(memory_mib * 1024 * 1024);
   options.planner.beliefs = !no_beliefs;
   options.verbosity = quiet ? -1 : verbose ? 1 : 0;
+  options.progress_on_terminal = isatty(STDERR_FILENO) != 0;
   core::install_stop_signal_handlers();
   try {
     return core::to_int(hatp::run_command(options, std::cerr));

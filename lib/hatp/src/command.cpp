@@ -8,6 +8,7 @@
 #include "saphari/core/atomic_file.hpp"
 #include "saphari/core/diagnostic.hpp"
 #include "saphari/hatp/ltm_export.hpp"
+#include "saphari/hatp/progress.hpp"
 #include "saphari/htn/hddl.hpp"
 #include "saphari/plan/reader.hpp"
 #include "saphari/plan/validator.hpp"
@@ -108,13 +109,19 @@ core::ExitCode run_command(const CommandOptions& options, std::ostream& err) {
     // Opened before planning, so that an output that cannot be written fails at once, not after the search.
     core::AtomicOutput output(options.output_path);
     PlannerOptions planner = options.planner;
+    ProgressLine progress(err);  // cleared before anything else is written, and when an error unwinds
+    if (options.progress_on_terminal && options.verbosity >= 0) {
+      planner.on_progress = [&](const SearchProgress& p) { progress.update(progress_text(p)); };
+    }
     if (planner.mode == SearchMode::Anytime && options.verbosity >= 0) {
       planner.on_better_plan = [&](const plan::Plan& better) {
+        progress.clear();
         err << fmt::format("hatp-plan: plan of cost {} ({} actions)\n", plan::format_number(better.cost),
                            better.actions.size());
       };
     }
     PlanningResult result = plan(domain, problem, planner);
+    progress.clear();
     if (options.verbosity > 0) report_statistics(err, result.statistics);
     const SearchStatistics& s = result.statistics;
     switch (result.status) {

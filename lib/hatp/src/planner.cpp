@@ -108,9 +108,10 @@ std::string stop_explanation(core::StopReason reason, const char* while_doing) {
 
 // Branch and bound: depth first over the ground model, each plan's full cost (its actions' and its social
 // rules' penalties) lowering the bound, until the space is exhausted (proven) or a limit stops it.
-template <typename Finish>
+template <typename Finish, typename Progress>
 PlanningResult optimize(detail::SearchModel& model, const htn::Domain& domain, const htn::Problem& problem,
-                        const PlannerOptions& options, core::Budget& budget, PlanningResult& result, Finish& finish) {
+                        const PlannerOptions& options, core::Budget& budget, PlanningResult& result, Finish& finish,
+                        Progress& progress) {
   SearchStatistics& statistics = result.statistics;
   model.compute_min_cost();
   // Social rules look at the whole plan: two ways to the same state and task list may then differ in what
@@ -119,6 +120,7 @@ PlanningResult optimize(detail::SearchModel& model, const htn::Domain& domain, c
   std::optional<plan::Plan> best;
   auto out_of_nodes = [&] { return options.max_nodes > 0 && statistics.expanded >= options.max_nodes; };
   for (;;) {
+    progress(best ? std::optional<double>(best->cost) : std::nullopt);
     if (budget.exhausted_now() || out_of_nodes()) {
       result.node_limit = out_of_nodes();
       result.stop_reason = budget.stop_reason();
@@ -184,6 +186,15 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
     if (plan::uses_hatp_extensions(domain)) plan::annotate_streams(domain, problem, *result.plan);
     statistics.solved_by = engine.name();
     return finish(PlanningStatus::Solved);
+  };
+  // Between turns: a report at most once per interval, the first after one interval.
+  double last_progress = 0;
+  auto progress = [&](std::optional<double> best_cost) {
+    if (!options.on_progress) return;
+    double now = budget.elapsed_seconds();
+    if (now - last_progress < options.progress_interval_seconds) return;
+    last_progress = now;
+    options.on_progress({now, statistics.expanded, statistics.generated, best_cost});
   };
   auto out_of_nodes = [&] { return options.max_nodes > 0 && statistics.expanded >= options.max_nodes; };
   // Each turn is cut to what the node limit leaves, so that the limit is never overshot.
@@ -269,7 +280,7 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
       return finish(PlanningStatus::LimitReached);
     }
     engines.clear();  // the portfolio's searches are not used: one branch and bound
-    return optimize(*model, domain, problem, options, budget, result, finish);
+    return optimize(*model, domain, problem, options, budget, result, finish, progress);
   }
 
   // A cost or duration that reads the problem's function values must have them for every ground action that
@@ -305,6 +316,7 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
   // of children (bindings of free variables) must not keep the probe from ever ending.
   auto probe = [&](std::uint64_t nodes, std::uint64_t least_turn) -> std::optional<PlanningResult> {
     for (std::uint64_t probed = 0; probed < nodes;) {
+      progress(std::nullopt);
       if (budget.exhausted_now() || out_of_nodes()) return limit_reached("");
       std::uint64_t before = statistics.expanded + statistics.generated;
       detail::StepResult step = lifted->run(turn(std::min(slice, nodes - probed)));
@@ -362,6 +374,7 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
       return finish(PlanningStatus::LimitReached);
     }
     for (std::size_t i = 0; i < engines.size();) {
+      progress(std::nullopt);
       if (budget.exhausted_now() || out_of_nodes()) return limit_reached("");
       detail::StepResult step = engines[i]->run(turn(slice));
       if (step == detail::StepResult::Solved) return solved(*engines[i]);

@@ -4,7 +4,8 @@
 /// apps/hatp-plan only parses flags into CommandOptions and calls run_command(), which owns everything a user
 /// sees: the plan written atomically, diagnostics and the search report on stderr, and the exit status of
 /// DESIGN §1 (0 plan written, 10 no plan exists, 20 a limit stopped the search, 30 bad input or an invalid
-/// plan given to --validate, 31 an output that cannot be written). With --emit-ltm it writes the domain's LTM
+/// plan given to --validate, 31 an output that cannot be written, or flags that exclude each other), and a
+/// progress line on a terminal (CommandOptions::progress_on_terminal). With --emit-ltm it writes the domain's LTM
 /// schemata instead (0 written, 30 bad input, 31 an output that cannot be written).
 
 #include <ostream>
@@ -27,6 +28,9 @@ struct CommandOptions {
   plan::PlanFormat format = plan::PlanFormat::Native;
   PlannerOptions planner;
   int verbosity = 0;  ///< -1 quiet (errors only), 0 normal, 1 verbose (search statistics)
+  /// stderr is a terminal: draw a progress line while planning (hatp/progress.hpp; not when quiet). The app sets
+  /// it; with it false, `err` receives exactly the same bytes however long the search takes.
+  bool progress_on_terminal = false;
 };
 
 core::ExitCode run_command(const CommandOptions& options, std::ostream& err);

@@ -45,6 +45,14 @@ enum class SearchStrategy {
 /// cannot bound: Optimal or Anytime with it throws std::invalid_argument.
 enum class SearchMode { First, Optimal, Anytime };
 
+/// What the search has done so far, reported to PlannerOptions::on_progress.
+struct SearchProgress {
+  double seconds = 0;               ///< since planning started, grounding included
+  std::uint64_t expanded = 0;       ///< nodes expanded, by every search together
+  std::uint64_t generated = 0;      ///< successor nodes created
+  std::optional<double> best_cost;  ///< the least cost of the plans found (modes Optimal and Anytime)
+};
+
 struct PlannerOptions {
   double timeout_seconds = 0;    ///< 0: none
   std::uint64_t max_nodes = 0;   ///< expanded search nodes; 0: none
@@ -59,6 +67,11 @@ struct PlannerOptions {
   bool beliefs = true;
   /// Called with each plan that costs less than every earlier one (modes Optimal and Anytime).
   std::function<void(const plan::Plan&)> on_better_plan;
+  /// Called between turns of the search (every few hundred nodes), at most once per progress_interval_seconds
+  /// and never before that much time has passed: a search that ends sooner reports nothing. Grounding is one
+  /// step, not reported within. Timing decides only when it is called, never what the search does.
+  std::function<void(const SearchProgress&)> on_progress;
+  double progress_interval_seconds = 1;
 };
 
 enum class PlanningStatus {
