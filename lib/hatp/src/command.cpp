@@ -8,6 +8,7 @@
 #include "saphari/core/atomic_file.hpp"
 #include "saphari/core/diagnostic.hpp"
 #include "saphari/hatp/ltm_export.hpp"
+#include "saphari/hatp/progress.hpp"
 #include "saphari/htn/hddl.hpp"
 #include "saphari/plan/reader.hpp"
 #include "saphari/plan/validator.hpp"
@@ -81,6 +82,17 @@ core::ExitCode run_command(const CommandOptions& options, std::ostream& err) {
   if (options.emit_ltm && !options.validate_path.empty()) {
     throw std::invalid_argument("hatp::run_command: emit_ltm and validate_path exclude each other");
   }
+  // The cost-bounded search of --mode optimal and anytime is a branch and bound over the ground model: the lifted
+  // search, which never grounds, has no bound to prune by and no exhausted space to prove optimality from.
+  // Refused before any file is read, as a flag that contradicts another.
+  if (options.planner.strategy == SearchStrategy::Lifted && options.planner.mode != SearchMode::First &&
+      options.validate_path.empty() && !options.emit_ltm) {
+    err << fmt::format(
+        "hatp-plan: error: --search lifted cannot seek the least costly plan: --mode {} runs a branch and bound over "
+        "the ground model; leave out --search (or give depth-first), or use --mode first with the lifted search\n",
+        options.planner.mode == SearchMode::Optimal ? "optimal" : "anytime");
+    return core::ExitCode::BadUsage;
+  }
   try {
     htn::Domain domain = htn::read_domain_file(options.domain_path);
     htn::Problem problem = htn::read_problem_file(options.problem_path, domain);
@@ -97,13 +109,19 @@ core::ExitCode run_command(const CommandOptions& options, std::ostream& err) {
     // Opened before planning, so that an output that cannot be written fails at once, not after the search.
     core::AtomicOutput output(options.output_path);
     PlannerOptions planner = options.planner;
+    ProgressLine progress(err);  // cleared before anything else is written, and when an error unwinds
+    if (options.progress_on_terminal && options.verbosity >= 0) {
+      planner.on_progress = [&](const SearchProgress& p) { progress.update(progress_text(p)); };
+    }
     if (planner.mode == SearchMode::Anytime && options.verbosity >= 0) {
       planner.on_better_plan = [&](const plan::Plan& better) {
+        progress.clear();
         err << fmt::format("hatp-plan: plan of cost {} ({} actions)\n", plan::format_number(better.cost),
                            better.actions.size());
       };
     }
     PlanningResult result = plan(domain, problem, planner);
+    progress.clear();
     if (options.verbosity > 0) report_statistics(err, result.statistics);
     const SearchStatistics& s = result.statistics;
     switch (result.status) {

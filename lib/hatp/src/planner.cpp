@@ -9,6 +9,7 @@
 #include "lifted_search.hpp"
 #include "portfolio.hpp"
 #include "saphari/core/memory.hpp"
+#include "saphari/htn/expression.hpp"
 #include "saphari/htn/factoring.hpp"
 #include "saphari/htn/grounding.hpp"
 #include "saphari/plan/streams.hpp"
@@ -107,9 +108,10 @@ std::string stop_explanation(core::StopReason reason, const char* while_doing) {
 
 // Branch and bound: depth first over the ground model, each plan's full cost (its actions' and its social
 // rules' penalties) lowering the bound, until the space is exhausted (proven) or a limit stops it.
-template <typename Finish>
+template <typename Finish, typename Progress>
 PlanningResult optimize(detail::SearchModel& model, const htn::Domain& domain, const htn::Problem& problem,
-                        const PlannerOptions& options, core::Budget& budget, PlanningResult& result, Finish& finish) {
+                        const PlannerOptions& options, core::Budget& budget, PlanningResult& result, Finish& finish,
+                        Progress& progress) {
   SearchStatistics& statistics = result.statistics;
   model.compute_min_cost();
   // Social rules look at the whole plan: two ways to the same state and task list may then differ in what
@@ -118,6 +120,7 @@ PlanningResult optimize(detail::SearchModel& model, const htn::Domain& domain, c
   std::optional<plan::Plan> best;
   auto out_of_nodes = [&] { return options.max_nodes > 0 && statistics.expanded >= options.max_nodes; };
   for (;;) {
+    progress(best ? std::optional<double>(best->cost) : std::nullopt);
     if (budget.exhausted_now() || out_of_nodes()) {
       result.node_limit = out_of_nodes();
       result.stop_reason = budget.stop_reason();
@@ -163,6 +166,10 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
         "the lifted search does not plan with beliefs: choose another search, or ignore the "
         "problem's belief states");
   }
+  if (options.strategy == SearchStrategy::Lifted && options.mode != SearchMode::First) {
+    throw std::invalid_argument(
+        "the lifted search cannot seek the least costly plan: modes optimal and anytime search the ground model");
+  }
   core::Budget budget({options.timeout_seconds, options.memory_bytes});
   PlanningResult result;
   SearchStatistics& statistics = result.statistics;
@@ -179,6 +186,15 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
     if (plan::uses_hatp_extensions(domain)) plan::annotate_streams(domain, problem, *result.plan);
     statistics.solved_by = engine.name();
     return finish(PlanningStatus::Solved);
+  };
+  // Between turns: a report at most once per interval, the first after one interval.
+  double last_progress = 0;
+  auto progress = [&](std::optional<double> best_cost) {
+    if (!options.on_progress) return;
+    double now = budget.elapsed_seconds();
+    if (now - last_progress < options.progress_interval_seconds) return;
+    last_progress = now;
+    options.on_progress({now, statistics.expanded, statistics.generated, best_cost});
   };
   auto out_of_nodes = [&] { return options.max_nodes > 0 && statistics.expanded >= options.max_nodes; };
   // Each turn is cut to what the node limit leaves, so that the limit is never overshot.
@@ -264,7 +280,27 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
       return finish(PlanningStatus::LimitReached);
     }
     engines.clear();  // the portfolio's searches are not used: one branch and bound
-    return optimize(*model, domain, problem, options, budget, result, finish);
+    return optimize(*model, domain, problem, options, budget, result, finish, progress);
+  }
+
+  // A cost or duration that reads the problem's function values must have them for every ground action that
+  // reachability keeps, whatever search finds the plan: the grounder evaluates them all and refuses a missing
+  // one (core::InputError), as --mode optimal always did. So such a domain is ground before the lifted probe,
+  // which would otherwise return a plan whose own actions have their values, the problem unchecked. Only the
+  // HATP domains read function values, and their ground models are small; none of the competition's does.
+  // The plans found are the same: the searches do not depend on when the ground model was built.
+  std::optional<Grounded> grounded_first;
+  if (htn::reads_function_values(domain)) {
+    if (options.strategy == SearchStrategy::Lifted) {
+      try {
+        htn::ground(factored.domain, factored.problem, &budget, max_ground_instances);  // to check, then dropped
+      } catch (const htn::GroundingStopped& stopped) {
+        if (stopped.reason() != htn::GroundingStopped::Reason::TooLarge) return limit_reached(" while grounding");
+      }
+    } else {
+      grounded_first = try_grounding(max_ground_instances);
+      if (auto done = after_grounding(*grounded_first)) return std::move(*done);
+    }
   }
 
   // The lifted search, created first: a short probe before any grounding solves at once the problems it
@@ -280,6 +316,7 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
   // of children (bindings of free variables) must not keep the probe from ever ending.
   auto probe = [&](std::uint64_t nodes, std::uint64_t least_turn) -> std::optional<PlanningResult> {
     for (std::uint64_t probed = 0; probed < nodes;) {
+      progress(std::nullopt);
       if (budget.exhausted_now() || out_of_nodes()) return limit_reached("");
       std::uint64_t before = statistics.expanded + statistics.generated;
       detail::StepResult step = lifted->run(turn(std::min(slice, nodes - probed)));
@@ -298,7 +335,9 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
 
   bool grounded_small = false;
   if (options.strategy != SearchStrategy::Lifted) {
-    Grounded grounded = try_grounding(portfolio_with_lifted ? small_ground_instances : max_ground_instances);
+    Grounded grounded = grounded_first
+                            ? *grounded_first
+                            : try_grounding(portfolio_with_lifted ? small_ground_instances : max_ground_instances);
     if (auto done = after_grounding(grounded)) return std::move(*done);
     grounded_small = grounded == Grounded::Yes;
     if (grounded == Grounded::TooLarge && !portfolio_with_lifted) {
@@ -315,7 +354,8 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
     if (!lifted_exhausted) {
       if (auto done = probe(lifted_probe, least_probe_turn)) return std::move(*done);
     }
-    Grounded grounded = try_grounding(max_ground_instances);
+    // Ground in full, unless that was tried already (a model too large then is too large now).
+    Grounded grounded = grounded_first ? *grounded_first : try_grounding(max_ground_instances);
     if (auto done = after_grounding(grounded)) return std::move(*done);
     statistics.grounding_abandoned = grounded == Grounded::TooLarge;
   }
@@ -334,6 +374,7 @@ PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, cons
       return finish(PlanningStatus::LimitReached);
     }
     for (std::size_t i = 0; i < engines.size();) {
+      progress(std::nullopt);
       if (budget.exhausted_now() || out_of_nodes()) return limit_reached("");
       detail::StepResult step = engines[i]->run(turn(slice));
       if (step == detail::StepResult::Solved) return solved(*engines[i]);

@@ -1397,6 +1397,7 @@ class ProblemReader : public Reader {
     if (!has_domain) fail(define.items[1], "the problem does not name its domain: expected '(:domain NAME)'");
     terms_.problem_objects_ = &problem_.object_index;
     terms_.object_list_ = &problem_.objects;
+    problem_.init_location = init != nullptr ? where(*init) : problem_.location;
     if (init != nullptr) read_init(*init);
     if (htn != nullptr) read_htn(*htn);
     if (goal != nullptr) {
@@ -1542,11 +1543,17 @@ class ProblemReader : public Reader {
   }
 
   // `(f a b)` as written, for messages.
+  // Appended piece by piece: GCC 12 at -O3 takes `" " + std::string&&` (the operator that inserts into the
+  // temporary) for an overlapping copy and warns -Wrestrict (GCC bug 105329).
   static std::string text_of(const SExpr& e) {
     if (e.is_atom()) return std::string(e.text);
-    std::string text = "(";
-    for (std::size_t i = 0; i < e.items.size(); ++i) text += (i == 0 ? "" : " ") + text_of(e.items[i]);
-    return text + ")";
+    std::string text(1, '(');
+    for (std::size_t i = 0; i < e.items.size(); ++i) {
+      if (i > 0) text += ' ';
+      text += text_of(e.items[i]);
+    }
+    text += ')';
+    return text;
   }
 
   void read_htn(const SExpr& section) {

@@ -87,6 +87,20 @@ TEST_F(HatpPlanCli, ValidatesItsOwnPlanAndRefusesATamperedOneWith30) {
   EXPECT_NE(invalid.err.find("the plan is not valid"), std::string::npos) << invalid.err;
 }
 
+TEST_F(HatpPlanCli, RefusesAPlanWhoseStatedCostItsActionsDoNotAddUpToWith30) {
+  ASSERT_EQ(hatp_plan(std::string(airbus) + " --mode optimal -o " + scratch("p1.plan")).status, 0);
+  std::string plan = read_file(scratch("p1.plan"));
+  std::size_t cost = plan.find("\ncost 23.6\n");
+  ASSERT_NE(cost, std::string::npos) << plan;
+  std::ofstream(scratch("edited.plan")) << plan.replace(cost, 11, "\ncost 1\n");
+  ToolRun run = hatp_plan(std::string(airbus) + " --validate " + scratch("edited.plan"));
+  EXPECT_EQ(run.status, 30);
+  EXPECT_EQ(run.err, scratch("edited.plan") +
+                         ":5:1: error: the plan states cost 1 but its actions and penalties cost 23.6\n"
+                         "hatp-plan: " +
+                         scratch("edited.plan") + ": the plan is not valid (1 error)\n");
+}
+
 TEST_F(HatpPlanCli, ExitsWith10WhenReachabilityProvesThereIsNoPlan) {
   ToolRun run =
       hatp_plan("domains/transport-mini/domain.hddl tests/data/hatp/island.hddl -o " + scratch("island.plan"));
@@ -146,6 +160,38 @@ TEST_F(HatpPlanCli, RefusesACostThatTheProblemsValuesMakeNegativeWith30) {
             "tests/data/hatp/refund-domain.hddl:15:73: error: the cost of (drive r1 a b) is -0.5: it must not be "
             "negative\n");
   EXPECT_FALSE(fs::exists(scratch("p.plan")));
+}
+
+TEST_F(HatpPlanCli, RefusesAMissingFunctionValueWith30AsModeOptimalDoes) {
+  // The human's moves need its speed; the first plan found has none of them.
+  std::string problem = read_file(fs::path(SAPHARI_SOURCE_DIR) / "problems/airbus/p1.hddl");
+  const std::string speed = " (= (speed human1) 1)";
+  ASSERT_NE(problem.find(speed), std::string::npos);
+  std::ofstream(scratch("p1.hddl")) << problem.erase(problem.find(speed), speed.size());
+  const std::string expected = scratch("p1.hddl") +
+                               ":17:3: error: ':init' gives no value for (speed human1), which the duration of "
+                               "(move human1 table work1) needs\n"
+                               "domains/airbus/domain.hddl:221:39: note: the domain uses (speed ?a) here\n";
+  for (const char* mode : {"first", "optimal"}) {
+    ToolRun run =
+        hatp_plan("domains/airbus/domain.hddl " + scratch("p1.hddl") + " --mode " + mode + " -o " + scratch("p1.plan"));
+    EXPECT_EQ(run.status, 30) << mode;
+    EXPECT_EQ(run.err, expected) << mode;
+    EXPECT_FALSE(fs::exists(scratch("p1.plan"))) << mode;
+  }
+}
+
+TEST_F(HatpPlanCli, RefusesTheLiftedSearchInModeOptimalOrAnytimeWith31) {
+  for (const char* mode : {"optimal", "anytime"}) {
+    ToolRun run = hatp_plan(std::string(airbus) + " --search lifted --mode " + mode + " -o " + scratch("p1.plan"));
+    EXPECT_EQ(run.status, 31) << mode;
+    EXPECT_EQ(run.err, "hatp-plan: error: --search lifted cannot seek the least costly plan: --mode " +
+                           std::string(mode) +
+                           " runs a branch and bound over the ground model; leave out --search (or give "
+                           "depth-first), or use --mode first with the lifted search\n");
+    EXPECT_FALSE(fs::exists(scratch("p1.plan"))) << mode;
+  }
+  EXPECT_EQ(hatp_plan(std::string(airbus) + " --search lifted --mode first -o " + scratch("p1.plan")).status, 0);
 }
 
 TEST_F(HatpPlanCli, RefusesUnknownFlagsAndBadValuesWith31) {

@@ -40,8 +40,18 @@ enum class SearchStrategy {
 };
 
 /// What the search looks for: the first plan (the portfolio, fastest), or the least costly one by branch and
-/// bound over the ground model, proven (Optimal) or the best found within the limits (Anytime).
+/// bound over the ground model, proven (Optimal) or the best found within the limits (Anytime). The branch and
+/// bound is depth first whatever the strategy, except SearchStrategy::Lifted, which grounds nothing and so
+/// cannot bound: Optimal or Anytime with it throws std::invalid_argument.
 enum class SearchMode { First, Optimal, Anytime };
+
+/// What the search has done so far, reported to PlannerOptions::on_progress.
+struct SearchProgress {
+  double seconds = 0;               ///< since planning started, grounding included
+  std::uint64_t expanded = 0;       ///< nodes expanded, by every search together
+  std::uint64_t generated = 0;      ///< successor nodes created
+  std::optional<double> best_cost;  ///< the least cost of the plans found (modes Optimal and Anytime)
+};
 
 struct PlannerOptions {
   double timeout_seconds = 0;    ///< 0: none
@@ -57,6 +67,11 @@ struct PlannerOptions {
   bool beliefs = true;
   /// Called with each plan that costs less than every earlier one (modes Optimal and Anytime).
   std::function<void(const plan::Plan&)> on_better_plan;
+  /// Called between turns of the search (every few hundred nodes), at most once per progress_interval_seconds
+  /// and never before that much time has passed: a search that ends sooner reports nothing. Grounding is one
+  /// step, not reported within. Timing decides only when it is called, never what the search does.
+  std::function<void(const SearchProgress&)> on_progress;
+  double progress_interval_seconds = 1;
 };
 
 enum class PlanningStatus {
@@ -101,8 +116,10 @@ struct PlanningResult {
   SearchStatistics statistics;
 };
 
-/// Plans for `problem`. Throws core::InputError for a problem the planner cannot take (no :htn), and
-/// std::invalid_argument for SearchStrategy::Lifted on a problem with belief states (unless beliefs is false).
+/// Plans for `problem`. Throws core::InputError for a problem the planner cannot take (no :htn, or a cost or
+/// duration of a reachable ground action that reads a function value the problem does not give: checked before
+/// any search, whatever the strategy and mode), and std::invalid_argument for SearchStrategy::Lifted on a problem
+/// with belief states (unless beliefs is false) or with SearchMode::Optimal or Anytime.
 PlanningResult plan(const htn::Domain& domain, const htn::Problem& problem, const PlannerOptions& options);
 
 }  // namespace saphari::hatp
