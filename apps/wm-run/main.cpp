@@ -49,6 +49,12 @@ int main(int argc, char** argv) {
                "no perspective taking: the humans' beliefs stay out of the WM and replans (--set beliefs=0)");
   app.add_flag("--metrics", options.metrics, "print the decision metrics table (stderr when the trace is stdout)");
   app.add_flag("--list-behaviours", options.list_behaviours, "print the behaviours and exit");
+  app.add_flag("--list-variables", options.list_variables,
+               "print every working-memory variable situation assessment writes for --world (and the facts of "
+               "--domain), and exit");
+  app.add_flag("--check", options.check,
+               "read and cross-check every file, check that releasers and goals name variables something writes, "
+               "run nothing");
   app.add_flag("--trust-ltm", options.trust_ltm, "run the LTM files' code unchecked, without the sandbox");
   bool quiet = false;
   bool verbose = false;
@@ -59,8 +65,10 @@ int main(int argc, char** argv) {
     std::cerr << "wm-run: error: " << message << "; see wm-run --help\n";
     return core::to_int(core::ExitCode::BadUsage);
   };
-  if (!options.list_behaviours && (options.files.world.empty() || options.files.ltm.empty())) {
-    return bad_usage("--ltm and --world are required (unless --list-behaviours)");
+  if (options.list_variables && options.files.world.empty()) return bad_usage("--list-variables needs --world");
+  if (!options.list_behaviours && !options.list_variables &&
+      (options.files.world.empty() || options.files.ltm.empty())) {
+    return bad_usage("--ltm and --world are required (unless --list-behaviours or --list-variables)");
   }
   try {
     if (!range.empty()) {

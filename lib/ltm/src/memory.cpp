@@ -426,11 +426,14 @@ namespace {
 struct Solution {
   Term list;
   core::SourceLocation location;
+  Term instance;  // the query's instance as the solution bound it
 };
 
 // Every solution of Module:Name(Instance, List, Names, Pos), the strings of List with their names substituted.
+// `clause_names`: the clause's own variables get their names as written (for messages about a clause as written;
+// a query's answers keep fresh names, which cannot clash with the instance's).
 std::vector<Solution> solve(const std::string& module, const char* name, const Term& instance,
-                            const std::string& query_text, bool first_only) {
+                            const std::string& query_text, bool first_only, bool clause_names = false) {
   ensure_engine();
   Frame frame;
   term_t args = PL_new_term_refs(4);
@@ -441,7 +444,15 @@ std::vector<Solution> solve(const std::string& module, const char* name, const T
   while (query.next()) {
     Naming naming;
     for (const auto& [variable_name, term] : variables) naming.add(term, variable_name);
-    Solution solution{to_term(args + 1, naming), location_of(args + 3)};
+    if (clause_names) {
+      term_t list = PL_copy_term_ref(args + 2);
+      term_t head = PL_new_term_ref();
+      term_t value = PL_new_term_ref();
+      while (PL_get_list(list, head, list)) {
+        if (PL_get_arg(2, head, value) && PL_is_variable(value)) naming.add(PL_copy_term_ref(value), get_text(head, 1));
+      }
+    }
+    Solution solution{to_term(args + 1, naming), location_of(args + 3), to_term(args, naming)};
     std::map<std::string, Term> names;
     term_t list = PL_copy_term_ref(args + 2);
     term_t head = PL_new_term_ref();
@@ -516,6 +527,34 @@ std::vector<std::vector<SubSchema>> Memory::method_schemata(const std::string& m
   const std::string query_text = "method(" + name.to_text() + "," + instance.to_text() + ",_)";
   return sub_schemata(
       solve(state_->module, "$ltm_method_head", Term::compound("-", {name, instance}), query_text, false), query_text);
+}
+
+std::vector<ClauseHead> Memory::clause_heads() const {
+  const Term pattern = Term::compound("-", {Term::variable("Kind"), Term::variable("Instance")});
+  std::vector<ClauseHead> heads;
+  for (const Solution& solution : solve(state_->module, "$ltm_head", pattern, "the LTM's clauses", false, true)) {
+    const std::string& kind = solution.instance.args[0].name;
+    ClauseHead head;
+    head.kind = kind == "goal"     ? ClauseHead::Kind::Goal
+                : kind == "method" ? ClauseHead::Kind::Method
+                                   : ClauseHead::Kind::Schema;
+    head.instance = solution.instance.args[1];
+    head.location = solution.location;
+    auto elements = solution.list.list_elements();
+    if (!elements) continue;  // not a list: the query that reads it says so
+    if (head.kind == ClauseHead::Kind::Goal) {
+      head.goal = std::move(*elements);
+    } else {
+      for (const Term& element : *elements) {
+        auto parts = element.list_elements();
+        head.releasers.push_back(parts && parts->size() == 3 ? (*parts)[2].list_elements().value_or(std::vector<Term>{})
+                                                             : std::vector<Term>{});
+        head.subschemata.push_back(parts && !parts->empty() ? (*parts)[0] : element);
+      }
+    }
+    heads.push_back(std::move(head));
+  }
+  return heads;
 }
 
 std::optional<std::vector<Term>> Memory::goal(const Term& instance) const {

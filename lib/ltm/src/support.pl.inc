@@ -40,6 +40,11 @@ ltm_new_module(M, Trust) :-
     assertz(M:('$ltm_schema'(I, L, Names, Pos) :- '$ltm_method'(_, I, L, Names, Pos))),
     % (Not N, which holds the module's number here.)
     assertz(M:('$ltm_method_head'(Name-I, L, Names, Pos) :- clause('$ltm_method'(Name, I, L, Names, Pos), _))),
+    % Every schema/2, method/3 and goal/2 clause as written, its body not run, for wm-run --check.
+    assertz(M:('$ltm_head'(schema-I, L, Names, Pos) :-
+                   clause('$ltm_schema'(I, L, Names, Pos), B), B \= '$ltm_method'(_, _, _, _, _))),
+    assertz(M:('$ltm_head'(method-I, L, Names, Pos) :- clause('$ltm_method'(_, I, L, Names, Pos), _))),
+    assertz(M:('$ltm_head'(goal-I, L, Names, Pos) :- clause('$ltm_goal'(I, L, Names, Pos), _))),
     assertz(M:(schema(I, L) :- '$ltm_schema'(I, L, _, _))),
     assertz(M:(method(Name, I, L) :- '$ltm_method'(Name, I, L, _, _))),
     assertz(M:(goal(I, L) :- '$ltm_goal'(I, L, _, _))).

@@ -15,6 +15,7 @@
 #include "saphari/core/sha256.hpp"
 #include "saphari/trace/metrics.hpp"
 #include "saphari/trace/writer.hpp"
+#include "saphari/wm/check.hpp"
 
 namespace saphari::wm {
 using behaviour::write_behaviour_list;
@@ -159,6 +160,22 @@ core::ExitCode run_command(const CommandOptions& options, std::ostream& out, std
       if (f == "-") throw core::InputError({"-", 0, 0}, "inputs must be files (their hashes go in the trace)");
     }
     Scenario scenario = load_scenario(options.files, options.trust_ltm ? ltm::Trust::Trusted : ltm::Trust::Sandboxed);
+    if (options.list_variables) {
+      write_variables(out, scenario, options.seed);
+      return core::ExitCode::Success;
+    }
+    if (options.check) {
+      const std::vector<core::Diagnostic> found = check_variables(scenario);
+      for (const core::Diagnostic& d : found) core::report(err, d);
+      if (!found.empty()) return core::ExitCode::BadInput;
+      if (options.verbosity >= 0) {
+        err << fmt::format("wm-run: the files read and agree: {} LTM file{}, {} plan{}, world {}{}\n",
+                           options.files.ltm.size(), options.files.ltm.size() == 1 ? "" : "s",
+                           options.files.plans.size(), options.files.plans.size() == 1 ? "" : "s", options.files.world,
+                           scenario.domain ? ", domain " + scenario.domain->name : "");
+      }
+      return core::ExitCode::Success;
+    }
     trace::Header header = header_of(options, parameters);
     core::AtomicOutput output(options.output_path);
     trace::Writer(output.stream()).write(header);
@@ -182,6 +199,12 @@ core::ExitCode run_command(const CommandOptions& options, std::ostream& out, std
         status = core::ExitCode::LimitReached;
       } else if (r.outcome != "achieved" && status == core::ExitCode::Success) {
         status = core::ExitCode::NoResult;
+      }
+      // Without -v too: a trial that did not achieve says what it waited for, which the trace holds only in bulk.
+      if (r.outcome != "achieved" && options.verbosity >= 0) {
+        if (options.progress) err << '\n';
+        err << fmt::format("wm-run: trial {} ended {} at t={:.2f} s{}\n", trial, r.outcome, r.time,
+                           r.waiting_for.empty() ? std::string() : "; it waited for " + r.waiting_for);
       }
       if (options.verbosity > 0) {
         err << fmt::format(

@@ -218,6 +218,7 @@ class Executive {
         break;
       }
     }
+    if (result_.outcome != "achieved") result_.waiting_for = waiting_for();
     result_.time = now_;
     result_.cycles = cycle_;
     result_.path = sim_.distance_driven();
@@ -1253,6 +1254,61 @@ class Executive {
   }
 
   bool root_done() const { return nodes_[root_].counted_children == 0; }
+
+  // --- what a trial that did not achieve waited for ---
+
+  // The false literals of a releaser or goal, with their values: "free(robot1) = 0, cup1.at(shelf) unknown".
+  std::string false_literals(const Releaser& releaser) const {
+    std::vector<std::string> out;
+    for (const Literal& l : releaser.literals()) {
+      if (l.holds(wmv_)) continue;
+      const std::optional<double> value = wmv_.get(l.variable);
+      out.push_back(fmt::format("{} ({})", l.text(),
+                                value ? fmt::format("{} = {:g}", l.variable, *value) : l.variable + " unknown"));
+    }
+    return fmt::format("{}", fmt::join(out, ", "));
+  }
+
+  // The plan step a trial that ends without achieving waited for, and what held it: for `wm-run` to say without
+  // -v. Empty when no plan step is left.
+  std::string waiting_for() {
+    for (std::size_t p = 0; p < plans_.size(); ++p) {
+      const PlanState& state = plans_[p];
+      if (state.retired) continue;
+      for (std::size_t k = 0; k < state.steps.size(); ++k) {
+        const PlanStep& step = state.steps[k];
+        if (step.done) continue;
+        const plan::Action& a = *step.action;
+        const std::string name =
+            fmt::format("plan step {}:{} {}", state.input->name, k + 1, action_term(a.name, a.arguments).to_text());
+        if (step.node == none || !nodes_[step.node].alive) return name + ", which is not in the working memory";
+        const Node& node = nodes_[step.node];
+        if (!its_turn(node)) continue;  // an earlier step holds it: that one is named first
+        for (plan::StepId id : a.after) {
+          auto found = state.step_of_action.find(id);
+          if (found == state.step_of_action.end() || state.steps[found->second].done) continue;
+          const plan::Action& before = *state.steps[found->second].action;
+          return fmt::format("{}: its link waits for step {}:{} {}", name, state.input->name, found->second + 1,
+                             action_term(before.name, before.arguments).to_text());
+        }
+        if (node.watching) {
+          return fmt::format("{}: another agent's, watched until its goal holds: {}", name,
+                             node.goal ? false_literals(*node.goal) : std::string("it has no goal"));
+        }
+        if (!node.releaser.holds(wmv_)) {
+          return fmt::format("{}: its releaser does not hold: {}", name, false_literals(node.releaser));
+        }
+        for (std::uint32_t up = node.parent; up != none; up = nodes_[up].parent) {
+          if (!nodes_[up].releaser.holds(wmv_)) {
+            return fmt::format("{}: the releaser of its task {} does not hold: {}", name, nodes_[up].text,
+                               false_literals(nodes_[up].releaser));
+          }
+        }
+        return name + ": released, it never held the robot for " + fmt::format("{:g}", p_.hold_cycles) + " cycles";
+      }
+    }
+    return "";
+  }
 
   // --- plan guidance ---
 

@@ -286,6 +286,59 @@ TEST_F(WmRunCli, RefusesAnIntentWhoseTaskTheLtmCannotDoAtTheIntent) {
       << read_file(scratch("stderr"));
 }
 
+// The Airbus run whose human keeps the bracket, as the golden trace has it (three replans, then failed).
+const std::string hostile =
+    "--ltm domains/airbus/ltm.pl --domain domains/airbus/domain.hddl --problem problems/airbus/p1.hddl --plan "
+    "tests/golden/plans/airbus-p1-optimal.plan --world problems/airbus/p1-hostile.world.toml --config "
+    "domains/airbus/executive.toml";
+
+TEST_F(WmRunCli, CheckReadsEveryFileRunsNothingAndExits0) {
+  ToolRun result = wm_run(scenario() + " --check -o " + scratch("run.trace"));
+  EXPECT_EQ(result.status, 0) << result.err;
+  EXPECT_EQ(result.err,
+            "wm-run: the files read and agree: 1 LTM file, 2 plans, world domains/pick-carry-place/world.toml\n");
+  EXPECT_FALSE(fs::exists(scratch("run.trace"))) << "nothing runs";
+  EXPECT_EQ(wm_run(hostile + " --check").status, 0);
+}
+
+TEST_F(WmRunCli, CheckNamesEachReleaserVariableNothingWritesAtItsClauseWithTheNearestName) {
+  const std::string file = data + "misspelt-variables.ltm.pl";
+  ToolRun result = wm_run(scenario(file) + " --check");
+  EXPECT_EQ(result.status, 30);
+  EXPECT_EQ(result.err,
+            file +
+                ":19:1: error: the releaser of pick(R,C,From) in the schema of carry(C,To) names C.ta(From), which "
+                "nothing writes: no situation assessment and no behaviour writes a variable with 'ta' (did you "
+                "mean 'at'?)\n" +
+                file +
+                ":19:1: error: the releaser of place(R,C,To) in the schema of carry(C,To) names hnad.C, which "
+                "nothing writes: no situation assessment and no behaviour writes a variable with 'hnad' (did "
+                "you mean 'hand'?)\n");
+}
+
+TEST_F(WmRunCli, ListVariablesPrintsWhatSituationAssessmentWritesAndTheDomainsFacts) {
+  ToolRun result = wm_run(
+      "--list-variables --world problems/airbus/p1-nominal.world.toml --domain domains/airbus/domain.hddl "
+      "--problem problems/airbus/p1.hddl");
+  EXPECT_EQ(result.status, 0) << result.err;
+  for (const char* line : {"\nrobot1.at(table) 1\n", "\n'glue-bottle'.robot1 0\n", "\nhuman1.at(work1) 1\n",
+                           "\nreachable(robot1,work1) 1\n", "\ncleaned(?a-slot)    ; (cleaned ?a-slot)\n",
+                           "\n?b-item.?a-agent    ; (holding ?a-agent ?b-item)\n", "\nwork1.searched\n"}) {
+    EXPECT_NE(result.out.find(line), std::string::npos) << line << " in\n" << result.out;
+  }
+  EXPECT_EQ(wm_run("--list-variables").status, 31) << "it needs the world";
+}
+
+TEST_F(WmRunCli, ATrialThatFailsSaysWhatItWaitedForWithoutVerbose) {
+  ToolRun result = wm_run(hostile + " -o " + scratch("run.trace"));
+  EXPECT_EQ(result.status, 10);
+  EXPECT_NE(result.err.find("wm-run: trial 0 ended failed at t="), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("; it waited for plan step replan3:1 attach(human1,bracket1,slot1,work1)"),
+            std::string::npos)
+      << result.err;
+  EXPECT_EQ(wm_run(hostile + " -q -o " + scratch("quiet.trace")).err, "") << "-q: errors only";
+}
+
 TEST_F(WmRunCli, ADialogueWithoutItsPolicyIsBadUsage31) {
   ToolRun result = wm_run(
       "--ltm domains/airbus/ltm.pl --dialogue domains/airbus/dialogue.toml --world "

@@ -75,6 +75,17 @@ enum class Trust {
   Trusted,    ///< an LTM of one's own: any body, any directive
 };
 
+/// A schema/2, method/3 or goal/2 clause as written, its body not run: what `wm-run --check` reads.
+struct ClauseHead {
+  enum class Kind { Schema, Method, Goal };
+  Kind kind = Kind::Schema;
+  Term instance;                             ///< the schema's (method's) task, or the goal's instance
+  std::vector<Term> subschemata;             ///< Schema, Method: each sub-schema's instance
+  std::vector<std::vector<Term>> releasers;  ///< Schema, Method: each sub-schema's releaser list
+  std::vector<Term> goal;                    ///< Goal: its list
+  core::SourceLocation location;             ///< the clause
+};
+
 class Memory {
  public:
   /// An empty sandboxed memory in a fresh Prolog module. Starts the engine on first use; throws
@@ -101,6 +112,8 @@ class Memory {
   /// alternatives a plan that chose this method names (the plan's bindings stand in for the body's). Empty
   /// when there is none. Throws core::InputError when a list is not [[Name, Emphasis, Releaser], ...].
   std::vector<std::vector<SubSchema>> method_schemata(const std::string& method, const Term& instance) const;
+  /// Every schema/2, method/3 and goal/2 clause, in that order, each in clause order, without running a body.
+  std::vector<ClauseHead> clause_heads() const;
   /// The list of the first solution of goal(instance, List), nullopt when there is none. Throws
   /// core::InputError like schemata().
   std::optional<std::vector<Term>> goal(const Term& instance) const;

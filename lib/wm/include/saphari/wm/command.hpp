@@ -35,6 +35,11 @@ struct CommandOptions {
   bool details = true;           ///< activation, contention and WMV events (off: --events decisions)
   bool metrics = false;
   bool list_behaviours = false;
+  /// Read and cross-check every file, and check the LTM's releasers and goals name only variables something
+  /// writes (check.hpp); run nothing. Exit 0 when all is well, 30 otherwise.
+  bool check = false;
+  /// Print every variable situation assessment writes for the world (and the domain's facts), run nothing.
+  bool list_variables = false;
   /// Run the LTM files' code unchecked, without SWI-Prolog's sandbox (--trust-ltm).
   bool trust_ltm = false;
   bool progress = false;  ///< draw a progress line on `err` (the app sets it when stderr is a terminal)

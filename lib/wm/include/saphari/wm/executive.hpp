@@ -99,7 +99,11 @@ struct TrialSpec {
 };
 
 struct TrialResult {
-  std::string outcome;  ///< "achieved", "stuck", "time-limit"
+  std::string outcome;  ///< "achieved", "stuck", "time-limit", "failed"
+  /// For a trial that did not achieve: the plan step it waited for and what held it ("plan step p1:3
+  /// take(robot1,cup1,shelf): its releaser does not hold: free(robot1) (free(robot1) = 0)"); empty otherwise, or
+  /// when no plan step was left.
+  std::string waiting_for;
   double time = 0;
   std::uint64_t dispatches = 0;
   std::uint64_t cycles = 0;
