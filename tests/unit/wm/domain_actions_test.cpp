@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "recorder.hpp"
 #include "saphari/hatp/command.hpp"
 #include "saphari/htn/hddl.hpp"
 #include "saphari/wm/executive.hpp"
@@ -125,19 +126,7 @@ class OwnDomain : public ::testing::Test {
   fs::path scratch_;
 };
 
-class Recorder : public Observer {
- public:
-  void event(const trace::Event& e) override { events.push_back(e); }
-  template <typename E>
-  std::vector<E> all() const {
-    std::vector<E> out;
-    for (const trace::Event& e : events) {
-      if (const E* x = std::get_if<E>(&e)) out.push_back(*x);
-    }
-    return out;
-  }
-  std::vector<trace::Event> events;
-};
+using test::Recorder;
 
 TEST_F(OwnDomain, RunsFromTheEmittedLtmUneditedWithTheHumansPourADomainAction) {
   ScenarioFiles files{{hatp(true, "kitchen.pl")},

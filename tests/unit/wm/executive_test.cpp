@@ -7,6 +7,7 @@
 #include <fstream>
 #include <map>
 
+#include "recorder.hpp"
 #include "saphari/behaviour/table.hpp"
 #include "saphari/core/diagnostic.hpp"
 #include "saphari/ltm/memory.hpp"
@@ -19,23 +20,7 @@ namespace saphari::wm {
 using behaviour::find_behaviour;
 namespace {
 
-class Recorder : public Observer {
- public:
-  void event(const trace::Event& e) override {
-    events.push_back(e);
-    lines.push_back(trace::to_line(e));
-  }
-  template <typename E>
-  std::vector<E> all() const {
-    std::vector<E> out;
-    for (const trace::Event& e : events) {
-      if (const E* x = std::get_if<E>(&e)) out.push_back(*x);
-    }
-    return out;
-  }
-  std::vector<trace::Event> events;
-  std::vector<std::string> lines;
-};
+using test::Recorder;
 
 ScenarioFiles multiple_plans() {
   return {{test::source_path("domains/pick-carry-place/ltm.pl")},
