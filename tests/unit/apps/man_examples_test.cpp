@@ -12,8 +12,10 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -201,13 +203,13 @@ TEST_F(ManExamples, TheVariablesAreWhatSituationAssessmentWritesForTheWorld) {
 
 TEST_F(ManExamples, TheLtmDoesItsTaskInTheWorldWithTheExecutiveFile) {
   const std::string trace = scratch("run.trace");
-  const test::ToolRun run = this->run(WM_RUN_EXECUTABLE, files() + " --task 'fetch(cup)' -o '" + trace + "'");
-  ASSERT_EQ(run.status, 0) << run.err;
+  const test::ToolRun wm_run = run(WM_RUN_EXECUTABLE, files() + " --task 'fetch(cup)' -o '" + trace + "'");
+  ASSERT_EQ(wm_run.status, 0) << wm_run.err;
   const std::string text = test::read_file(trace);
   EXPECT_NE(end_event(text).find("\"outcome\":\"achieved\""), std::string::npos) << end_event(text);
   EXPECT_NE(text.find("{\"name\":\"hold_cycles\",\"value\":2}"), std::string::npos) << "the executive file's value";
   EXPECT_NE(text.find("\"behaviour\":\"pick(cup)\""), std::string::npos) << "the LTM's pick ran";
-  const test::ToolRun check = this->run(TRACE_REPLAY_EXECUTABLE, "check '" + trace + "'");
+  const test::ToolRun check = run(TRACE_REPLAY_EXECUTABLE, "check '" + trace + "'");
   EXPECT_EQ(check.status, 0) << check.out << check.err;
 }
 
@@ -220,9 +222,9 @@ TEST_F(ManExamples, TheDialogueCompilesAndItsPolicyAsksForTheTask) {
   const test::ToolRun solve = run(DIALOGUE_SOLVE_EXECUTABLE, "solve '" + dialogue + "' -o '" + policy + "'");
   ASSERT_EQ(solve.status, 0) << solve.err;
   const std::string trace = scratch("dialogue.trace");
-  const test::ToolRun wm =
+  const test::ToolRun executed =
       run(WM_RUN_EXECUTABLE, files() + " --dialogue '" + dialogue + "' --policy '" + policy + "' -o '" + trace + "'");
-  ASSERT_EQ(wm.status, 0) << wm.err;
+  ASSERT_EQ(executed.status, 0) << executed.err;
   const std::string text = test::read_file(trace);
   EXPECT_NE(text.find("\"move\":\"execute/fetch-cup\",\"task\":\"fetch(cup)\""), std::string::npos) << text;
   EXPECT_NE(end_event(text).find("\"outcome\":\"achieved\""), std::string::npos) << end_event(text);
