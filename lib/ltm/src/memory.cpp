@@ -529,6 +529,14 @@ std::vector<std::vector<SubSchema>> Memory::method_schemata(const std::string& m
       solve(state_->module, "$ltm_method_head", Term::compound("-", {name, instance}), query_text, false), query_text);
 }
 
+bool Memory::has_schema(const Term& instance) const {
+  for (const char* kind : {"schema", "method"}) {
+    const Term pattern = Term::compound("-", {Term::atom(kind), instance});
+    if (!solve(state_->module, "$ltm_head", pattern, "schema(" + instance.to_text() + ",_)", true).empty()) return true;
+  }
+  return false;
+}
+
 std::vector<ClauseHead> Memory::clause_heads() const {
   const Term pattern = Term::compound("-", {Term::variable("Kind"), Term::variable("Instance")});
   std::vector<ClauseHead> heads;

@@ -35,6 +35,11 @@ ltm_new_module(M, Trust) :-
     dynamic(M:('$ltm_method'/5)),
     dynamic(M:('$ltm_goal'/4)),
     dynamic(M:(primitive/1)),
+    % What the executive tells the LTM (set_facts): known before it first does, so that a body reading them
+    % fails instead of throwing.
+    dynamic(M:(wmv/1)),
+    dynamic(M:(object/2)),
+    dynamic(M:(init/1)),
     % A method(Name, Task, List) clause is a schema of Task too, ahead of the schema/2 clauses; its head alone
     % (without running its body) is what a plan that names the method asks for.
     assertz(M:('$ltm_schema'(I, L, Names, Pos) :- '$ltm_method'(_, I, L, Names, Pos))),

@@ -87,7 +87,7 @@ void check_world_against(const world::World& world, const htn::Problem& problem)
 
 bool has_schema(const Scenario& scenario, const ltm::Term& task) {
   const std::size_t arity = task.kind == ltm::Term::Kind::Compound ? task.args.size() : 0;
-  if (find_behaviour(task.name, arity) != nullptr || !scenario.ltm->schemata(task).empty()) return true;
+  if (find_behaviour(task.name, arity) != nullptr || scenario.ltm->has_schema(task)) return true;
   const htn::Action* action = scenario.actions ? scenario.actions->find(task.name) : nullptr;
   return action != nullptr && action->parameter_count == arity;
 }

@@ -1,29 +1,31 @@
 #pragma once
-/// The long-term memory (LTM) implied by an HTN domain: the Prolog schemata that wm-run loads (DESIGN §4,
-/// Figure 12 of the seed), written as a draft for a user to refine by hand.
+/// The long-term memory (LTM) implied by an HTN domain: the Prolog clauses that wm-run loads (DESIGN §4,
+/// Figure 12 of the seed), which it runs unchanged with the domain and a problem, and which a user may refine.
 ///
-/// One `schema(Task, SubList) :- Body.` clause per method, the methods of a task being its alternatives; one
-/// `[SubTask, 1, ["TRUE"]]` per subtask, in the method's order, with emphasis 1 and the always-true releaser
-/// for the user to tune; the body binds the variables the task does not, from the method's precondition.
-/// One `primitive(Action).` fact per action and one `goal(Action, Atoms).` per action, its unconditional adds:
+/// One `method(Name, Task, SubList) :- Body.` clause per method, the methods of a task being its alternatives
+/// (wm-run follows the one a plan names); one `[SubTask, 1, Releaser]` per subtask, in the method's order, a
+/// primitive subtask released by the fluent literals of its action's precondition, a compound one by
+/// ["TRUE"]; the body binds the variables the task does not, through holds/1 from the method's precondition,
+/// and by object/2 those no atom binds. One `primitive(Action).` per action, one `goal(Action, Variables).`
+/// per action (its unconditional additions, or its deletions negated), one holds/1 clause per predicate, and
+/// believes/2 for a domain with perspective taking. Atoms are working-memory variables by saphari/vocabulary:
 ///
-///     % method clean-slot-by
-///     schema('clean-slot'(S),[
-///         ['go-to'(A,L),1,["TRUE"]],
-///         [clean(A,S,L),1,["TRUE"]]]) :-
-///         at(S,L),
-///         reachable(A,L).
-///     primitive(clean(_A,_S,_L)).
-///     goal(clean(_A,S,_L),[cleaned(S)]).
+///     % method deliver-handover
+///     method('deliver-handover',deliver(C,H,L),[
+///         [go(R,From),1,["TRUE"]],
+///         [take(R,C,From),1,[R.at(From),C.at(From),free(R),-closed(From)]],
+///         [go(R,L),1,["TRUE"]],
+///         [handover(R,C,H),1,[C.R,free(H)]]]) :-
+///         holds(at(C,From)),
+///         object(R,robot).
+///     goal(take(A,T,_L),[T.A]).
+///     holds(holding(X1,X2)) :- wmv(X2.X1), object(X1,agent), object(X2,thing).
 ///
-/// The file opens with the header line `% saphari-ltm 1 hatp-plan VERSION seed=N` and is meant for SWI-Prolog
+/// The file opens with the header line `% saphari-ltm 2 hatp-plan VERSION seed=N` and is meant for SWI-Prolog
 /// in traditional mode, after its own `:- op(500, xfy, '.')` and `:- op(600, fx, '-')`. What a Prolog body
 /// cannot say (forall, exists, or, imply) and the conditional effects are left out, each named in a comment.
 ///
 ///     hatp::write_ltm(out, domain, {.seed = 0});
-///
-/// It does not check that the LTM is complete: the bodies call the domain's predicates, which the user
-/// defines (or maps to working-memory variables) when refining.
 
 #include <cstdint>
 #include <ostream>

@@ -112,6 +112,9 @@ class Memory {
   /// alternatives a plan that chose this method names (the plan's bindings stand in for the body's). Empty
   /// when there is none. Throws core::InputError when a list is not [[Name, Emphasis, Releaser], ...].
   std::vector<std::vector<SubSchema>> method_schemata(const std::string& method, const Term& instance) const;
+  /// Whether a schema/2 or method/3 clause's head matches `instance`, its body not run (what a task needs to be
+  /// allocated at all; which alternative applies is for its expansion, when the working memory is told).
+  bool has_schema(const Term& instance) const;
   /// Every schema/2, method/3 and goal/2 clause, in that order, each in clause order, without running a body.
   std::vector<ClauseHead> clause_heads() const;
   /// The list of the first solution of goal(instance, List), nullopt when there is none. Throws

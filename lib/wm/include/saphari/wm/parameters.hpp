@@ -64,7 +64,7 @@ struct ParameterInfo {
   double minimum;  ///< values below are refused
 };
 
-/// Every parameter, in the order of the struct: the names the flags, the config and the trace use.
+/// Every parameter, in the order the trace header lists them: the names the flags, the config and the trace use.
 const std::vector<ParameterInfo>& parameter_table();
 
 /// Sets one parameter by name. Throws std::invalid_argument naming the parameter when the name is unknown or

@@ -158,7 +158,8 @@ struct HumanEvent {
   /// The script action started (`idle`, `move`, `take`, `give`, `receive`, `place`, `leave`, `clean`, `glue`,
   /// `attach`, with the entry's arguments), or what came of it: `arrived` [L], `took` [O], `placed` [O, L], `gave`
   /// [O] (to the robot), `received` [O] (from the robot), `left`, `worked` (the work's arguments: [S] or [B, S]),
-  /// `blocked` (the action's arguments). With perspective taking, what the human came to believe (the class
+  /// `blocked` (the action's arguments), `performed` [ACTION, its arguments...] (a domain action of the script
+  /// done, its effects made true: actions.hpp); a domain action starts as its name with its arguments. With perspective taking, what the human came to believe (the class
   /// comment): `believes` [O, W], `diverges` [O], `agrees` [O].
   std::string what;
   std::vector<std::string> arguments;
@@ -243,7 +244,8 @@ class Simulation {
   std::string failure(ActionId action) const;
 
   /// Every fact, in a fixed order (robot, then objects, then humans, then locations, then slots, each in file
-  /// order; R is the robot's name):
+  /// order; then the facts the world keeps for a domain, actions.hpp, in the order they first appeared; R is the
+  /// robot's name):
   /// - `R.at(L)` for each location L, `R.moving` (a move is running);
   /// - for each object O: `O.present` (not held by a human), `O.at(L)` for each L, `O.near`, `dist(R,O)`,
   ///   `hand.O` and `O.R` (the robot R holds it), `O.H` for each human H (H holds it);

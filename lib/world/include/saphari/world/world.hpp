@@ -42,7 +42,7 @@
 ///     glued = true                # optional, default false: it starts glued (it must be cleaned too)
 ///
 ///     [robot]                     # required
-///     name = "robot"
+///     name = "robot"              # optional, default "robot"
 ///     speed = 0.5                 # m/s, > 0
 ///     radius = 0.25               # m, >= 0; obstacles are inflated by it
 ///     x = 1.0                     # start position
