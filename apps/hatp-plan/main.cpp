@@ -27,9 +27,14 @@ int main(int argc, char** argv) {
       app.add_option("--format", format, "plan format")->check(CLI::IsMember({"native", "json", "ipc"}));
   auto* validate = app.add_option("--validate", options.validate_path,
                                   "check this plan against the domain and problem instead of planning");
-  app.add_flag("--emit-ltm", options.emit_ltm,
-               "write the domain's LTM schemata (Prolog, for wm-run) instead of planning")
+  auto* emit_ltm = app.add_flag("--emit-ltm", options.emit_ltm,
+                                "write the domain's LTM schemata (Prolog, for wm-run) instead of planning")
+                       ->excludes(validate)
+                       ->excludes(format_option);
+  app.add_flag("--emit-world", options.emit_world,
+               "plan, then write the problem's world (TOML, for wm-run) with the humans' steps as a commented script")
       ->excludes(validate)
+      ->excludes(emit_ltm)
       ->excludes(format_option);
   std::string search = "portfolio";
   app.add_option("--search", search, "search: both interleaved, or one alone")

@@ -9,6 +9,7 @@
 #include "saphari/core/diagnostic.hpp"
 #include "saphari/hatp/ltm_export.hpp"
 #include "saphari/hatp/progress.hpp"
+#include "saphari/hatp/world_export.hpp"
 #include "saphari/htn/hddl.hpp"
 #include "saphari/plan/reader.hpp"
 #include "saphari/plan/validator.hpp"
@@ -76,11 +77,29 @@ core::ExitCode emit_ltm_command(const CommandOptions& options, const htn::Domain
   return core::ExitCode::Success;
 }
 
+// The world of the problem, with the humans' script from the plan when one was found; `no_plan` (the planner's
+// explanation) says why there is none otherwise. Written whatever the search gave, so that a problem the planner cannot
+// solve yet still has a world to edit.
+void write_world_output(core::AtomicOutput& output, const CommandOptions& options, const htn::Domain& domain,
+                        const htn::Problem& problem, const plan::Plan* plan, std::string no_plan, std::ostream& err) {
+  write_world(output.stream(), domain, problem, plan, {.seed = options.planner.seed, .no_plan = std::move(no_plan)});
+  output.commit();
+  if (options.verbosity > 0) {
+    const WorldThings things = world_things(domain, problem);
+    err << fmt::format("hatp-plan: world of {} written: {} locations, {} objects, {} agents ({} left out){}\n",
+                       problem.name, things.locations.size(), things.objects.size(), things.agents.size(),
+                       things.left_out.size(), plan != nullptr ? "" : ", no human script");
+  }
+}
+
 }  // namespace
 
 core::ExitCode run_command(const CommandOptions& options, std::ostream& err) {
   if (options.emit_ltm && !options.validate_path.empty()) {
     throw std::invalid_argument("hatp::run_command: emit_ltm and validate_path exclude each other");
+  }
+  if (options.emit_world && (options.emit_ltm || !options.validate_path.empty())) {
+    throw std::invalid_argument("hatp::run_command: emit_world excludes emit_ltm and validate_path");
   }
   // The cost-bounded search of --mode optimal and anytime is a branch and bound over the ground model: the lifted
   // search, which never grounds, has no bound to prune by and no exhausted space to prove optimality from.
@@ -126,8 +145,12 @@ core::ExitCode run_command(const CommandOptions& options, std::ostream& err) {
     const SearchStatistics& s = result.statistics;
     switch (result.status) {
       case PlanningStatus::Solved: {
-        plan::write_plan(output.stream(), *result.plan, options.format);
-        output.commit();
+        if (options.emit_world) {
+          write_world_output(output, options, domain, problem, &*result.plan, "", err);
+        } else {
+          plan::write_plan(output.stream(), *result.plan, options.format);
+          output.commit();
+        }
         if (options.verbosity > 0) {
           err << fmt::format("hatp-plan: plan of {} actions found by {} search\n", result.plan->actions.size(),
                              s.solved_by);
@@ -145,6 +168,9 @@ core::ExitCode run_command(const CommandOptions& options, std::ostream& err) {
       case PlanningStatus::Unsolvable:
         if (options.verbosity >= 0)
           err << fmt::format("hatp-plan: {}: no plan: {}\n", options.problem_path, result.explanation);
+        if (options.emit_world) {
+          write_world_output(output, options, domain, problem, nullptr, result.explanation, err);
+        }
         return core::ExitCode::NoResult;
       case PlanningStatus::LimitReached:
         if (options.verbosity >= 0) {
@@ -153,6 +179,9 @@ core::ExitCode run_command(const CommandOptions& options, std::ostream& err) {
               "no plan written\n",
               options.problem_path, result.explanation, s.grounding_seconds + s.search_seconds, s.expanded,
               s.duplicates, s.loops, s.max_depth);
+        }
+        if (options.emit_world) {
+          write_world_output(output, options, domain, problem, nullptr, result.explanation, err);
         }
         return core::ExitCode::LimitReached;
     }

@@ -6,7 +6,9 @@
 /// DESIGN §1 (0 plan written, 10 no plan exists, 20 a limit stopped the search, 30 bad input or an invalid
 /// plan given to --validate, 31 an output that cannot be written, or flags that exclude each other), and a
 /// progress line on a terminal (CommandOptions::progress_on_terminal). With --emit-ltm it writes the domain's LTM
-/// schemata instead (0 written, 30 bad input, 31 an output that cannot be written).
+/// schemata instead (0 written, 30 bad input, 31 an output that cannot be written). With --emit-world it plans as
+/// ever and writes the problem's world for wm-run instead of the plan (hatp/world_export.hpp), a world without a
+/// human script when no plan is found, and exits as planning would.
 
 #include <ostream>
 #include <string>
@@ -25,6 +27,10 @@ struct CommandOptions {
   /// Write the LTM schemata of the domain (hatp/ltm_export.hpp) instead of planning; the problem is read and
   /// checked, nothing is planned. Excludes validate_path (std::invalid_argument when both are given).
   bool emit_ltm = false;
+  /// Plan, then write the problem's world (hatp/world_export.hpp) with the humans' steps of the plan as its
+  /// commented script, instead of the plan; without a plan, the world all the same. Excludes validate_path and
+  /// emit_ltm (std::invalid_argument).
+  bool emit_world = false;
   plan::PlanFormat format = plan::PlanFormat::Native;
   PlannerOptions planner;
   int verbosity = 0;  ///< -1 quiet (errors only), 0 normal, 1 verbose (search statistics)
