@@ -18,13 +18,13 @@ namespace {
 
 using htn::ObjectId;
 
-// The grid the places are laid on: far enough apart that the robot (radius 0.25 m) passes between two things
-// and that the `at` tolerance of situation assessment never takes one place for its neighbour, with a margin so
-// that nothing lies on the map's edge.
+// The grid the places are laid on: far enough apart that what lies at one place is beyond the robot's reach and
+// `near` distance (0.6 m each, world::AssessmentSettings) from the next and that the robot (radius 0.25 m) passes
+// between two things, near enough to keep walks short; with a margin so that nothing lies on the map's edge.
 constexpr double grid_spacing = 2.0;  // m
 constexpr double grid_margin = 1.0;   // m
 
-// Comments are wrapped at this width, the repository's line length.
+// Comments are wrapped within the repository's 120 columns.
 constexpr std::size_t comment_width = 118;
 
 // The first predicate that the vocabulary spells by `rule` (at/2, holding/2), if the domain declares one.
