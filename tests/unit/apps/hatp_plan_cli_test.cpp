@@ -205,6 +205,20 @@ TEST_F(HatpPlanCli, RefusesUnknownFlagsAndBadValuesWith31) {
   EXPECT_NE(run.err.find("--search"), std::string::npos) << run.err;
 }
 
+TEST_F(HatpPlanCli, EmitsTheWorldInsteadOfThePlanAndRefusesItWithTheLtmTheFormatOrValidation) {
+  const std::string kitchen = "tests/data/kitchen/domain.hddl tests/data/kitchen/p1.hddl";
+  ToolRun run = hatp_plan(kitchen + " --emit-world -o " + scratch("k.toml"));
+  EXPECT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(run.err, "");
+  EXPECT_EQ(read_file(scratch("k.toml")).rfind("# saphari-world 1 hatp-plan ", 0), 0u);
+  for (const char* other : {" --emit-ltm", " --format json", " --validate p1.plan"}) {
+    run = hatp_plan(kitchen + " --emit-world" + other + " -o " + scratch("w.toml"));
+    EXPECT_EQ(run.status, 31) << other;
+    EXPECT_NE(run.err.find("excludes"), std::string::npos) << run.err;
+    EXPECT_FALSE(fs::exists(scratch("w.toml"))) << other;
+  }
+}
+
 TEST_F(HatpPlanCli, RefusesAnOutputItCannotWriteWith31BeforePlanning) {
   ToolRun run = hatp_plan(std::string(airbus) + " -o /nonexistent/dir/p1.plan");
   EXPECT_EQ(run.status, 31);
