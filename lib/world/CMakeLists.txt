@@ -2,4 +2,4 @@
 saphari_module(world
   SOURCES src/world.cpp src/reader.cpp src/geometry.cpp src/motion.cpp src/simulation.cpp
   DEPENDS saphari::core
-  PRIVATE_DEPENDS fmt::fmt tomlplusplus::tomlplusplus saphari::ompl)
+  PRIVATE_DEPENDS fmt::fmt saphari::ompl)

@@ -1,135 +1,70 @@
 // The world file reader: toml++ parses, this file checks the schema of world.hpp and the geometry of the places.
 #include <fmt/format.h>
-#include <toml++/toml.h>
 
 #include <algorithm>
-#include <cmath>
 #include <fstream>
-#include <initializer_list>
 #include <sstream>
 #include <stdexcept>
 
 #include "saphari/core/edit_distance.hpp"
-#include "saphari/core/toml_diagnostics.hpp"
+#include "saphari/core/toml_table.hpp"
 #include "saphari/world/world.hpp"
 
 namespace saphari::world {
 namespace {
 
-// One table of the file: its keys are checked against the schema when it is opened, its values when read.
-class TableReader {
- public:
-  TableReader(const std::string& file, const toml::table& table, std::string context,
-              std::initializer_list<std::string_view> allowed)
-      : file_(file), table_(table), context_(std::move(context)) {
-    for (auto&& [key, node] : table) {
-      if (std::find(allowed.begin(), allowed.end(), key.str()) == allowed.end()) {
-        toml::source_region region = key.source().begin.line != 0 ? key.source() : node.source();
-        throw core::InputError(core::toml_location(file_, region),
-                               fmt::format("unknown key '{}' in {}", key.str(), context_));
-      }
-    }
-  }
+using core::TomlTable;
 
-  core::SourceLocation where() const { return core::toml_location(file_, table_.source()); }
-  bool has(std::string_view key) const { return table_.contains(key); }
-  core::SourceLocation at(std::string_view key) const {
-    const toml::node* node = table_.get(key);
-    return node != nullptr ? core::toml_location(file_, node->source()) : where();
-  }
-
-  std::optional<double> optional_number(std::string_view key) const {
-    const toml::node* node = table_.get(key);
-    if (node == nullptr) return std::nullopt;
-    if (const auto* integer = node->as_integer()) return static_cast<double>(integer->get());
-    if (const auto* floating = node->as_floating_point()) {
-      if (!std::isfinite(floating->get())) fail(key, fmt::format("'{}' must be a finite number", key));
-      return floating->get();
-    }
-    throw_type(key, *node, "a number");
-  }
-  double number(std::string_view key) const {
-    std::optional<double> value = optional_number(key);
-    if (!value) missing(key);
-    return *value;
-  }
-  std::optional<std::string> optional_string(std::string_view key) const {
-    const toml::node* node = table_.get(key);
-    if (node == nullptr) return std::nullopt;
-    if (const auto* text = node->as_string()) return text->get();
-    throw_type(key, *node, "a string");
-  }
-  std::string string(std::string_view key) const {
-    std::optional<std::string> value = optional_string(key);
-    if (!value) missing(key);
-    if (value->empty()) fail(key, fmt::format("'{}' must not be empty", key));
-    return *value;
-  }
-  std::optional<bool> optional_boolean(std::string_view key) const {
-    const toml::node* node = table_.get(key);
-    if (node == nullptr) return std::nullopt;
-    if (const auto* flag = node->as_boolean()) return flag->get();
-    throw_type(key, *node, "a boolean");
-  }
-  /// The strings of an array; `where`, when given, receives each element's place.
-  std::vector<std::string> strings(std::string_view key, std::vector<core::SourceLocation>* where = nullptr) const {
-    std::vector<std::string> values;
-    const toml::node* node = table_.get(key);
-    if (node == nullptr) return values;
-    const toml::array* array = node->as_array();
-    if (array == nullptr) throw_type(key, *node, "an array of strings");
-    for (const toml::node& element : *array) {
-      const auto* text = element.as_string();
-      if (text == nullptr) {
-        throw core::InputError(core::toml_location(file_, element.source()),
-                               fmt::format("'{}' must hold strings, not {}", key, core::toml_kind(element)));
-      }
-      values.push_back(text->get());
-      if (where != nullptr) where->push_back(core::toml_location(file_, element.source()));
-    }
-    return values;
-  }
-
-  [[noreturn]] void fail(std::string_view key, std::string message) const {
-    throw core::InputError(at(key), std::move(message));
-  }
-
- private:
-  [[noreturn]] void missing(std::string_view key) const {
-    throw core::InputError(where(), fmt::format("missing key '{}' in {}", key, context_));
-  }
-  [[noreturn]] void throw_type(std::string_view key, const toml::node& node, std::string_view expected) const {
-    throw core::InputError(core::toml_location(file_, node.source()),
-                           fmt::format("'{}' must be {}, not {}", key, expected, core::toml_kind(node)));
-  }
-
-  const std::string& file_;
-  const toml::table& table_;
-  std::string context_;
-};
+// The names of `things`, for a "did you mean" among them.
+template <typename Named>
+std::vector<std::string_view> names_of(const std::vector<Named>& things) {
+  std::vector<std::string_view> names;
+  for (const Named& thing : things) names.push_back(thing.name);
+  return names;
+}
 
 class WorldReader {
  public:
-  WorldReader(const toml::table& root, const std::string& file, const DomainNames* domain)
-      : root_(root), file_(file), domain_(domain) {}
+  WorldReader(const core::TomlDocument& document, const DomainNames* domain)
+      : top_(document.root({"the world file",
+                            {"map", "obstacle", "location", "object", "slot", "robot", "human", "beliefs", "belief",
+                             "script", "observation"}})),
+        file_(document.file()),
+        domain_(domain) {}
 
   World read() {
-    TableReader top(file_, root_, "the world file",
-                    {"map", "obstacle", "location", "object", "slot", "robot", "human", "beliefs", "belief", "script",
-                     "observation"});
     world_.file = file_;
     read_map();
-    for (const toml::table* table : tables("obstacle")) read_obstacle(*table);
-    for (const toml::table* table : tables("location")) read_location(*table);
-    for (const toml::table* table : tables("object")) read_object(*table);
+    for (const TomlTable& table : top_.tables("obstacle", {"[[obstacle]]", {"name", "x", "y", "width", "height"}})) {
+      read_obstacle(table);
+    }
+    for (const TomlTable& table : top_.tables("location", {"[[location]]", {"name", "x", "y", "random"}})) {
+      read_location(table);
+    }
+    for (const TomlTable& table :
+         top_.tables("object", {"[[object]]", {"name", "colour", "location", "x", "y", "random"}})) {
+      read_object(table);
+    }
     read_robot();
-    for (const toml::table* table : tables("human")) read_human(*table);
+    for (const TomlTable& table : top_.tables("human", {"[[human]]", {"name", "x", "y", "speed"}})) read_human(table);
     // After the robot and the humans: a slot's name must differ from theirs too.
-    for (const toml::table* table : tables("slot")) read_slot(*table);
+    for (const TomlTable& table :
+         top_.tables("slot", {"[[slot]]", {"name", "location", "x", "y", "cleaned", "glued"}})) {
+      read_slot(table);
+    }
     read_beliefs();
-    for (const toml::table* table : tables("belief")) read_belief(*table);
-    for (const toml::table* table : tables("script")) read_script(*table);
-    for (const toml::table* table : tables("observation")) read_observation(*table);
+    for (const TomlTable& table :
+         top_.tables("belief", {"[[belief]]", {"human", "object", "location", "x", "y", "unknown"}})) {
+      read_belief(table);
+    }
+    for (const TomlTable& table :
+         top_.tables("script", {"[[script]]", {"time", "human", "action", "arguments", "when"}})) {
+      read_script(table);
+    }
+    for (const TomlTable& table :
+         top_.tables("observation", {"[[observation]]", {"time", "channel", "value", "confidence"}})) {
+      read_observation(table);
+    }
     std::stable_sort(world_.script.begin(), world_.script.end(),
                      [](const ScriptEntry& a, const ScriptEntry& b) { return a.time < b.time; });
     std::stable_sort(world_.observations.begin(), world_.observations.end(),
@@ -138,40 +73,8 @@ class WorldReader {
   }
 
  private:
-  const toml::table& required_table(std::string_view key) {
-    const toml::node* node = root_.get(key);
-    if (node == nullptr) {
-      throw core::InputError(core::SourceLocation{file_, 0, 0}, fmt::format("missing table [{}]", key));
-    }
-    const toml::table* table = node->as_table();
-    if (table == nullptr) {
-      throw core::InputError(core::toml_location(file_, node->source()),
-                             fmt::format("'{}' must be a table ([{}]), not {}", key, key, core::toml_kind(*node)));
-    }
-    return *table;
-  }
-
-  const toml::table* optional_table(std::string_view key) {
-    const toml::node* node = root_.get(key);
-    return node != nullptr ? &required_table(key) : nullptr;
-  }
-
-  std::vector<const toml::table*> tables(std::string_view key) {
-    std::vector<const toml::table*> result;
-    const toml::node* node = root_.get(key);
-    if (node == nullptr) return result;
-    const toml::array* array = node->as_array();
-    if (array == nullptr || !array->is_array_of_tables()) {
-      throw core::InputError(core::toml_location(file_, node->source()),
-                             fmt::format("'{}' must be an array of tables ([[{}]]), not {}", key, key,
-                                         array != nullptr ? "an array of values" : core::toml_kind(*node)));
-    }
-    for (const toml::node& element : *array) result.push_back(element.as_table());
-    return result;
-  }
-
   void read_map() {
-    TableReader map(file_, required_table("map"), "[map]", {"width", "height"});
+    const TomlTable map = top_.table("map", {"[map]", {"width", "height"}});
     world_.width = map.number("width");
     if (world_.width <= 0) map.fail("width", "the map's width must be positive");
     world_.height = map.number("height");
@@ -184,7 +87,7 @@ class WorldReader {
   }
 
   // A place given by the file must be on the map and outside every obstacle.
-  void check_place(const TableReader& table, std::string_view key, std::string_view what, Point p) const {
+  void check_place(const TomlTable& table, std::string_view key, std::string_view what, Point p) const {
     if (p.x < 0 || p.y < 0 || p.x > world_.width || p.y > world_.height) {
       table.fail(
           key, fmt::format("{} at ({}, {}) lies outside the {} x {} map", what, p.x, p.y, world_.width, world_.height));
@@ -196,18 +99,17 @@ class WorldReader {
     }
   }
 
-  Point point(const TableReader& table) const { return {table.number("x"), table.number("y")}; }
+  Point point(const TomlTable& table) const { return {table.number("x"), table.number("y")}; }
 
   template <typename Named>
-  void check_unique(const std::vector<Named>& existing, const TableReader& table, std::string_view kind,
+  void check_unique(const std::vector<Named>& existing, const TomlTable& table, std::string_view kind,
                     const std::string& name) {
     for (const Named& other : existing) {
       if (other.name == name) table.fail("name", fmt::format("duplicate {} '{}'", kind, name));
     }
   }
 
-  void read_obstacle(const toml::table& t) {
-    TableReader table(file_, t, "[[obstacle]]", {"name", "x", "y", "width", "height"});
+  void read_obstacle(const TomlTable& table) {
     Obstacle obstacle;
     obstacle.name = table.optional_string("name").value_or("");
     obstacle.box = {table.number("x"), table.number("y"), table.number("width"), table.number("height")};
@@ -216,8 +118,7 @@ class WorldReader {
     world_.obstacles.push_back(std::move(obstacle));
   }
 
-  void read_location(const toml::table& t) {
-    TableReader table(file_, t, "[[location]]", {"name", "x", "y", "random"});
+  void read_location(const TomlTable& table) {
     Location location;
     location.source = table.where();
     location.name = table.string("name");
@@ -238,10 +139,13 @@ class WorldReader {
 
   // Where a thing given by `location = NAME` or by `x`/`y` is: the location's position (a location that must
   // exist), or the point (which must be free).
-  Point placed(TableReader& table, const std::optional<std::string>& location_name, const std::string& what) {
+  Point placed(const TomlTable& table, const std::optional<std::string>& location_name, const std::string& what) {
     if (location_name) {
       const Location* location = world_.find_location(*location_name);
-      if (location == nullptr) table.fail("location", fmt::format("unknown location '{}'", *location_name));
+      if (location == nullptr) {
+        table.fail("location", fmt::format("unknown location '{}'{}", *location_name,
+                                           core::did_you_mean(*location_name, names_of(world_.locations))));
+      }
       return location->position;
     }
     Point position = point(table);
@@ -249,8 +153,7 @@ class WorldReader {
     return position;
   }
 
-  void read_object(const toml::table& t) {
-    TableReader table(file_, t, "[[object]]", {"name", "colour", "location", "x", "y", "random"});
+  void read_object(const TomlTable& table) {
     Object object;
     object.source = table.where();
     object.name = table.string("name");
@@ -271,8 +174,7 @@ class WorldReader {
     world_.objects.push_back(std::move(object));
   }
 
-  void read_slot(const toml::table& t) {
-    TableReader table(file_, t, "[[slot]]", {"name", "location", "x", "y", "cleaned", "glued"});
+  void read_slot(const TomlTable& table) {
     Slot slot;
     slot.source = table.where();
     slot.name = table.string("name");
@@ -300,10 +202,9 @@ class WorldReader {
   }
 
   void read_robot() {
-    TableReader table(file_, required_table("robot"), "[robot]", {"name", "speed", "radius", "x", "y"});
+    const TomlTable table = top_.table("robot", {"[robot]", {"name", "speed", "radius", "x", "y"}});
     Robot& robot = world_.robot;
     robot.name = table.optional_string("name").value_or("robot");
-    if (robot.name.empty()) table.fail("name", "'name' must not be empty");
     robot.speed = table.number("speed");
     if (robot.speed <= 0) table.fail("speed", "the robot's speed must be positive");
     robot.radius = table.number("radius");
@@ -319,8 +220,7 @@ class WorldReader {
     }
   }
 
-  void read_human(const toml::table& t) {
-    TableReader table(file_, t, "[[human]]", {"name", "x", "y", "speed"});
+  void read_human(const TomlTable& table) {
     Human human;
     human.name = table.string("name");
     check_unique(world_.humans, table, "human", human.name);
@@ -333,18 +233,21 @@ class WorldReader {
   }
 
   void read_beliefs() {
-    const toml::table* t = optional_table("beliefs");
-    if (t == nullptr) return;
-    TableReader table(file_, *t, "[beliefs]", {"view_range"});
+    const std::optional<TomlTable> beliefs = top_.optional_table("beliefs", {"[beliefs]", {"view_range"}});
+    if (!beliefs) return;
+    const TomlTable& table = *beliefs;
     world_.perspective_taking = true;
     world_.view_range = table.optional_number("view_range").value_or(0.0);
     if (world_.view_range < 0) table.fail("view_range", "the view range must not be negative");
   }
 
   // The human a table names by `human`, or the only human when it names none.
-  std::string human_of(const TableReader& table, std::string_view context) const {
+  std::string human_of(const TomlTable& table, std::string_view context) const {
     if (std::optional<std::string> human = table.optional_string("human")) {
-      if (world_.find_human(*human) == nullptr) table.fail("human", fmt::format("unknown human '{}'", *human));
+      if (world_.find_human(*human) == nullptr) {
+        table.fail("human",
+                   fmt::format("unknown human '{}'{}", *human, core::did_you_mean(*human, names_of(world_.humans))));
+      }
       return *human;
     }
     if (world_.humans.size() == 1) return world_.humans.front().name;
@@ -352,15 +255,15 @@ class WorldReader {
                                                       world_.humans.size()));
   }
 
-  void read_belief(const toml::table& t) {
-    TableReader table(file_, t, "[[belief]]", {"human", "object", "location", "x", "y", "unknown"});
+  void read_belief(const TomlTable& table) {
     world_.perspective_taking = true;
     Belief belief;
     belief.source = table.where();
     belief.human = human_of(table, "[[belief]]");
     belief.object = table.string("object");
     if (world_.find_object(belief.object) == nullptr) {
-      table.fail("object", fmt::format("unknown object '{}'", belief.object));
+      table.fail("object", fmt::format("unknown object '{}'{}", belief.object,
+                                       core::did_you_mean(belief.object, names_of(world_.objects))));
     }
     for (const Belief& other : world_.beliefs) {
       if (other.human == belief.human && other.object == belief.object) {
@@ -386,8 +289,7 @@ class WorldReader {
     world_.beliefs.push_back(std::move(belief));
   }
 
-  void read_script(const toml::table& t) {
-    TableReader table(file_, t, "[[script]]", {"time", "human", "action", "arguments", "when"});
+  void read_script(const TomlTable& table) {
     ScriptEntry entry;
     entry.source = table.where();
     entry.time = table.number("time");
@@ -396,7 +298,10 @@ class WorldReader {
     std::string action = table.string("action");
     entry.action_source = table.at("action");
     std::vector<core::SourceLocation> places;
-    entry.arguments = table.strings("arguments", &places);
+    for (core::TomlString& argument : table.optional_strings("arguments")) {
+      entry.arguments.push_back(std::move(argument.text));
+      places.push_back(argument.where);
+    }
     std::optional<HumanAction> parsed = parse_human_action(action);
     // The script's own action when it has the script's arguments; else an action of the domain, with all its
     // arguments (a domain's take(?a ?o ?l) takes three where the script's take takes one).
@@ -419,9 +324,9 @@ class WorldReader {
       table.fail("action",
                  fmt::format("unknown action '{}' ({}){}", action, known, core::did_you_mean(action, candidates)));
     }
-    std::vector<core::SourceLocation> condition_places;
-    entry.when = table.strings("when", &condition_places);
-    for (std::size_t i = 0; i < entry.when.size(); ++i) check_condition(entry.when[i], condition_places[i]);
+    const std::vector<core::TomlString> conditions = table.optional_strings("when");
+    for (const core::TomlString& condition : conditions) check_condition(condition.text, condition.where);
+    for (const core::TomlString& condition : conditions) entry.when.push_back(condition.text);
     world_.script.push_back(std::move(entry));
   }
 
@@ -430,7 +335,7 @@ class WorldReader {
            std::find(domain_->actions.begin(), domain_->actions.end(), name) != domain_->actions.end();
   }
 
-  void check_domain_action(const TableReader& table, const ScriptEntry& entry,
+  void check_domain_action(const TomlTable& table, const ScriptEntry& entry,
                            const std::vector<core::SourceLocation>& places) const {
     if (!domain_->check_action) return;
     std::optional<std::size_t> argument;
@@ -453,7 +358,7 @@ class WorldReader {
     }
   }
 
-  void check_arguments(const TableReader& table, const ScriptEntry& entry,
+  void check_arguments(const TomlTable& table, const ScriptEntry& entry,
                        const std::vector<core::SourceLocation>& places) const {
     const std::vector<ArgumentKind> kinds = argument_kinds(entry.action);
     if (entry.arguments.size() != kinds.size()) {
@@ -476,19 +381,21 @@ class WorldReader {
     for (std::size_t i = 0; i < kinds.size(); ++i) {
       const std::string& name = entry.arguments[i];
       if (kinds[i] == ArgumentKind::Location && world_.find_location(name) == nullptr) {
-        throw core::InputError(places[i], fmt::format("unknown location '{}'", name));
+        throw core::InputError(places[i], fmt::format("unknown location '{}'{}", name,
+                                                      core::did_you_mean(name, names_of(world_.locations))));
       }
       if (kinds[i] == ArgumentKind::Object && world_.find_object(name) == nullptr) {
-        throw core::InputError(places[i], fmt::format("unknown object '{}'", name));
+        throw core::InputError(
+            places[i], fmt::format("unknown object '{}'{}", name, core::did_you_mean(name, names_of(world_.objects))));
       }
       if (kinds[i] == ArgumentKind::Slot && world_.find_slot(name) == nullptr) {
-        throw core::InputError(places[i], fmt::format("unknown slot '{}'", name));
+        throw core::InputError(
+            places[i], fmt::format("unknown slot '{}'{}", name, core::did_you_mean(name, names_of(world_.slots))));
       }
     }
   }
 
-  void read_observation(const toml::table& t) {
-    TableReader table(file_, t, "[[observation]]", {"time", "channel", "value", "confidence"});
+  void read_observation(const TomlTable& table) {
     Observation observation;
     observation.location = table.where();
     observation.time = table.number("time");
@@ -502,7 +409,7 @@ class WorldReader {
     world_.observations.push_back(std::move(observation));
   }
 
-  const toml::table& root_;
+  const TomlTable top_;
   const std::string& file_;
   const DomainNames* domain_;
   World world_;
@@ -511,13 +418,8 @@ class WorldReader {
 }  // namespace
 
 World read_world(std::string_view text, const std::string& file, const DomainNames* domain) {
-  toml::table root;
-  try {
-    root = toml::parse(text, file);
-  } catch (const toml::parse_error& error) {
-    throw core::InputError(core::toml_location(file, error.source()), std::string(error.description()));
-  }
-  return WorldReader(root, file, domain).read();
+  const core::TomlDocument document(text, file);
+  return WorldReader(document, domain).read();
 }
 
 World read_world_file(const std::string& path, const DomainNames* domain) {

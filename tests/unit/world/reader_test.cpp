@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -170,7 +171,24 @@ TEST(WorldReader, ReportsAnUnknownKeyAtTheKey) {
 
 TEST(WorldReader, ReportsAnUnknownTable) {
   EXPECT_EQ(diagnostic_of(minimal + "[[obstacles]]\nx = 1\n"),
-            "bad.world.toml:22:3: error: unknown key 'obstacles' in the world file");
+            "bad.world.toml:22:3: error: unknown key 'obstacles' in the world file (did you mean 'obstacle'?)");
+}
+
+// Every key of a real world, misspelt, is named with the key meant: here the robot's radius.
+TEST(WorldReader, NamesTheKeyMeantForAMisspeltKeyOfARealWorld) {
+  std::ifstream in(test::source_path("domains/pick-carry-place/world.toml"));
+  std::ostringstream text;
+  text << in.rdbuf();
+  std::string world = text.str();
+  ASSERT_NE(world.find("\nradius = 0.25\n"), std::string::npos);
+  world.replace(world.find("\nradius = 0.25\n"), 7, "\nradus");
+  EXPECT_EQ(diagnostic_of(world),
+            "bad.world.toml:75:1: error: unknown key 'radus' in [robot] (did you mean 'radius'?)");
+}
+
+TEST(WorldReader, RefusesAnEmptyName) {
+  EXPECT_EQ(diagnostic_of(minimal + "\n[[human]]\nname = \"\"\nx = 8\ny = 1\n"),
+            "bad.world.toml:24:8: error: 'name' must not be empty");
 }
 
 TEST(WorldReader, ReportsAMissingFieldAtItsTable) {
@@ -207,7 +225,10 @@ TEST(WorldReader, ReportsALocationInsideAnUnnamedObstacle) {
 
 TEST(WorldReader, ReportsAnUnknownLocationName) {
   EXPECT_EQ(diagnostic_of(minimal + "\n[[object]]\nname = \"red-cube\"\ncolour = \"red\"\nlocation = \"tabel\"\n"),
-            "bad.world.toml:26:12: error: unknown location 'tabel'");
+            "bad.world.toml:26:12: error: unknown location 'tabel' (did you mean 'table'?)");
+  EXPECT_EQ(diagnostic_of(minimal + "\n[[object]]\nname = \"red-cube\"\ncolour = \"red\"\nlocation = \"kitchen\"\n"),
+            "bad.world.toml:26:12: error: unknown location 'kitchen'")
+      << "no location is near";
 }
 
 TEST(WorldReader, ReportsAnObjectPlacedTwice) {
@@ -290,12 +311,12 @@ TEST(WorldReader, ReadsEveryScriptActionWithItsArguments) {
 
 TEST(WorldReader, ReportsAnUnknownLocationInTheScriptAtTheArgument) {
   EXPECT_EQ(diagnostic_of(with_script("action = \"move\"\narguments = [\"tabel\"]\n")),
-            "bad.world.toml:42:14: error: unknown location 'tabel'");
+            "bad.world.toml:42:14: error: unknown location 'tabel' (did you mean 'table'?)");
 }
 
 TEST(WorldReader, ReportsAnUnknownObjectInTheScriptAtTheArgument) {
   EXPECT_EQ(diagnostic_of(with_script("action = \"place\"\narguments = [\"green-cube\", \"table\"]\n")),
-            "bad.world.toml:42:14: error: unknown object 'green-cube'");
+            "bad.world.toml:42:14: error: unknown object 'green-cube' (did you mean 'red-cube'?)");
   EXPECT_EQ(diagnostic_of(with_script("action = \"place\"\narguments = [\"red-cube\", \"shelf\"]\n")),
             "bad.world.toml:42:26: error: unknown location 'shelf'");
 }
@@ -349,7 +370,7 @@ TEST(WorldReader, ReadsTheWorkActionsWithTheirArguments) {
 
 TEST(WorldReader, ReportsAnUnknownSlotInTheScriptAtTheArgument) {
   EXPECT_EQ(diagnostic_of(with_slots("action = \"clean\"\narguments = [\"slot3\"]\n")),
-            "bad.world.toml:42:14: error: unknown slot 'slot3'");
+            "bad.world.toml:42:14: error: unknown slot 'slot3' (did you mean 'slot1'?)");
   EXPECT_EQ(diagnostic_of(with_slots("action = \"attach\"\narguments = [\"red-cube\", \"table\"]\n")),
             "bad.world.toml:42:26: error: unknown slot 'table'");
 }
@@ -370,7 +391,7 @@ TEST(WorldReader, ReportsASlotWithBothOrNeitherPlace) {
 
 TEST(WorldReader, ReportsASlotAtAnUnknownLocationOrInsideAnObstacle) {
   EXPECT_EQ(diagnostic_of(minimal + "\n[[slot]]\nname = \"slot1\"\nlocation = \"tabel\"\n"),
-            "bad.world.toml:25:12: error: unknown location 'tabel'");
+            "bad.world.toml:25:12: error: unknown location 'tabel' (did you mean 'table'?)");
   EXPECT_EQ(diagnostic_of(minimal + "\n[[slot]]\nname = \"slot1\"\nx = 2.5\ny = 2\n"),
             "bad.world.toml:25:5: error: slot 'slot1' at (2.5, 2) lies inside obstacle 'shelf'");
 }
@@ -633,6 +654,13 @@ TEST(WorldReader, ReportsABeliefAboutAnUnknownHumanOrObjectAtTheValue) {
             "bad.world.toml:34:9: error: unknown human 'bob'");
   EXPECT_EQ(diagnostic_of(with_beliefs("[[belief]]\nobject = \"blue-cube\"\nunknown = true\n")),
             "bad.world.toml:34:10: error: unknown object 'blue-cube'");
+}
+
+TEST(WorldReader, NamesTheHumanOrObjectMeantByAMisspeltBelief) {
+  EXPECT_EQ(diagnostic_of(with_beliefs("[[belief]]\nhuman = \"humna\"\nobject = \"red-cube\"\nunknown = true\n")),
+            "bad.world.toml:34:9: error: unknown human 'humna' (did you mean 'human'?)");
+  EXPECT_EQ(diagnostic_of(with_beliefs("[[belief]]\nobject = \"red-cub\"\nunknown = true\n")),
+            "bad.world.toml:34:10: error: unknown object 'red-cub' (did you mean 'red-cube'?)");
 }
 
 TEST(WorldReader, ReportsABeliefWithoutItsHumanWhenThereAreSeveral) {

@@ -111,7 +111,9 @@
 /// Every position given by the file (locations, fixed objects, slots, the robot, the humans) must lie in the map
 /// and outside every obstacle; a location named by an object or a slot must exist. A slot at a random location
 /// takes its position when place_randomly() has run. Bad input throws core::InputError located at
-/// the key or value at fault (`world.toml:12:5: error: ...`), at the table when a key is missing.
+/// the key or value at fault (`world.toml:12:5: error: ...`), at the table when a key is missing; an unknown key
+/// or name is followed by the nearest known one (`unknown location 'tabel' (did you mean 'table'?)`). Strings,
+/// and the strings of arrays, must not be empty.
 
 #include <functional>
 #include <optional>
