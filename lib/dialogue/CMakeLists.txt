@@ -3,4 +3,4 @@
 saphari_module(dialogue
   SOURCES src/task.cpp src/reader.cpp src/manager.cpp src/command.cpp
   DEPENDS saphari::core saphari::pomdp
-  PRIVATE_DEPENDS saphari::htn fmt::fmt tomlplusplus::tomlplusplus)
+  PRIVATE_DEPENDS saphari::htn fmt::fmt)

@@ -1,19 +1,17 @@
 // The dialogue file reader: toml++ parses, this file checks the schema of docs/dialogue-format.md, resolves the
 // names and compiles the graph into a pomdp::Model.
 #include <fmt/format.h>
-#include <toml++/toml.h>
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
-#include <initializer_list>
 #include <limits>
 #include <sstream>
 
 #include "saphari/core/edit_distance.hpp"
-#include "saphari/core/toml_diagnostics.hpp"
+#include "saphari/core/toml_table.hpp"
 #include "saphari/dialogue/dialogue.hpp"
 
 namespace saphari::dialogue {
@@ -26,148 +24,29 @@ constexpr double rounding = 1e-9;
 
 using core::edit_distance;
 
-// " (did you mean 'x'?)" for the nearest of `names` named by `name_of`, or "" when none is near.
+// core::did_you_mean among `names`, each named by `name_of`.
 template <typename Range, typename Name>
 std::string suggestion(const Range& names, std::string_view wanted, Name name_of) {
-  std::string best;
-  std::size_t best_distance = std::max<std::size_t>(2, wanted.size() / 3) + 1;
-  for (const auto& named : names) {
-    std::string_view name = name_of(named);
-    std::size_t distance = edit_distance(name, wanted);
-    if (distance < best_distance) {
-      best_distance = distance;
-      best = name;
-    }
-  }
-  return best.empty() ? std::string() : fmt::format(" (did you mean '{}'?)", best);
+  std::vector<std::string_view> candidates;
+  for (const auto& named : names) candidates.push_back(name_of(named));
+  return core::did_you_mean(wanted, candidates);
 }
 
-struct Item {
-  std::string text;
-  Location where;
-};
+using core::TomlTable;
+using Item = core::TomlString;
 
-// One table of the file: its keys are checked against the schema when it is opened, its values when read.
-class Table {
- public:
-  Table(const std::string& file, const toml::table& table, std::string context,
-        std::initializer_list<std::string_view> allowed)
-      : file_(file), table_(table), context_(std::move(context)) {
-    for (auto&& [key, node] : table) {
-      if (std::find(allowed.begin(), allowed.end(), key.str()) == allowed.end()) {
-        toml::source_region region = key.source().begin.line != 0 ? key.source() : node.source();
-        throw core::InputError(core::toml_location(file_, region),
-                               fmt::format("unknown key '{}' in {}", key.str(), context_));
-      }
-    }
-  }
+std::optional<double> optional_probability(const TomlTable& table, std::string_view key) {
+  std::optional<double> value = table.optional_number(key);
+  if (value && (*value < 0 || *value > 1))
+    table.fail(key, fmt::format("'{}' must be a probability in [0, 1], not {}", key, *value));
+  return value;
+}
 
-  Location where() const { return core::toml_location(file_, table_.source()); }
-  bool has(std::string_view key) const { return table_.contains(key); }
-  Location at(std::string_view key) const {
-    const toml::node* node = table_.get(key);
-    return node != nullptr ? core::toml_location(file_, node->source()) : where();
-  }
-  const std::string& context() const { return context_; }
-
-  std::optional<double> optional_number(std::string_view key) const {
-    const toml::node* node = table_.get(key);
-    if (node == nullptr) return std::nullopt;
-    if (const auto* integer = node->as_integer()) return static_cast<double>(integer->get());
-    if (const auto* floating = node->as_floating_point()) {
-      if (!std::isfinite(floating->get())) fail(key, fmt::format("'{}' must be a finite number", key));
-      return floating->get();
-    }
-    wrong_type(key, *node, "a number");
-  }
-  double number(std::string_view key) const {
-    std::optional<double> value = optional_number(key);
-    if (!value) missing(key);
-    return *value;
-  }
-  std::optional<double> optional_probability(std::string_view key) const {
-    std::optional<double> value = optional_number(key);
-    if (value && (*value < 0 || *value > 1))
-      fail(key, fmt::format("'{}' must be a probability in [0, 1], not {}", key, *value));
-    return value;
-  }
-  double probability(std::string_view key) const {
-    std::optional<double> value = optional_probability(key);
-    if (!value) missing(key);
-    return *value;
-  }
-  std::optional<std::string> optional_string(std::string_view key) const {
-    const toml::node* node = table_.get(key);
-    if (node == nullptr) return std::nullopt;
-    const auto* text = node->as_string();
-    if (text == nullptr) wrong_type(key, *node, "a string");
-    if (text->get().empty()) fail(key, fmt::format("'{}' must not be empty", key));
-    return text->get();
-  }
-  std::string string(std::string_view key) const {
-    std::optional<std::string> value = optional_string(key);
-    if (!value) missing(key);
-    return *value;
-  }
-  /// The strings of an array with their places; absent gives none, or an error when `required`.
-  std::vector<Item> strings(std::string_view key, bool required) const {
-    std::vector<Item> items;
-    const toml::node* node = table_.get(key);
-    if (node == nullptr) {
-      if (required) missing(key);
-      return items;
-    }
-    const toml::array* array = node->as_array();
-    if (array == nullptr) wrong_type(key, *node, "an array of strings");
-    for (const toml::node& element : *array) {
-      const auto* text = element.as_string();
-      if (text == nullptr)
-        throw core::InputError(core::toml_location(file_, element.source()),
-                               fmt::format("'{}' must hold strings, not {}", key, core::toml_kind(element)));
-      if (text->get().empty())
-        throw core::InputError(core::toml_location(file_, element.source()), fmt::format("'{}' must not hold ''", key));
-      items.push_back({text->get(), core::toml_location(file_, element.source())});
-    }
-    if (required && items.empty()) fail(key, fmt::format("'{}' must not be empty", key));
-    return items;
-  }
-  const toml::table* optional_table(std::string_view key) const {
-    const toml::node* node = table_.get(key);
-    if (node == nullptr) return nullptr;
-    if (const toml::table* table = node->as_table()) return table;
-    wrong_type(key, *node, "a table");
-  }
-  /// The tables of an array of tables (`[[key]]`), none when absent.
-  std::vector<const toml::table*> tables(std::string_view key) const {
-    std::vector<const toml::table*> result;
-    const toml::node* node = table_.get(key);
-    if (node == nullptr) return result;
-    const toml::array* array = node->as_array();
-    if (array == nullptr || !array->is_array_of_tables())
-      throw core::InputError(core::toml_location(file_, node->source()),
-                             fmt::format("'{}' must be an array of tables ([[{}]]), not {}", key, key,
-                                         array != nullptr ? "an array of values" : core::toml_kind(*node)));
-    for (const toml::node& element : *array) result.push_back(element.as_table());
-    return result;
-  }
-
-  [[noreturn]] void fail(std::string_view key, std::string message) const {
-    throw core::InputError(at(key), std::move(message));
-  }
-  [[noreturn]] void missing(std::string_view key) const {
-    throw core::InputError(where(), fmt::format("missing key '{}' in {}", key, context_));
-  }
-
- private:
-  [[noreturn]] void wrong_type(std::string_view key, const toml::node& node, std::string_view expected) const {
-    throw core::InputError(core::toml_location(file_, node.source()),
-                           fmt::format("'{}' must be {}, not {}", key, expected, core::toml_kind(node)));
-  }
-
-  const std::string& file_;
-  const toml::table& table_;
-  std::string context_;
-};
+double probability(const TomlTable& table, std::string_view key) {
+  std::optional<double> value = optional_probability(table, key);
+  if (!value) table.missing(key);
+  return *value;
+}
 
 [[noreturn]] void duplicate(const Location& where, std::string_view kind, std::string_view name,
                             const Location& first) {
@@ -190,7 +69,7 @@ std::string row_sum_message(std::string_view what, double sum) {
 struct IntentSpec {
   Intent intent;
   Location name_where;
-  const toml::table* expect = nullptr;
+  std::optional<TomlTable> expect;  // the file names its keys: channels
 };
 
 struct ChannelSpec {
@@ -234,42 +113,39 @@ struct Rewards {
 
 class Reader {
  public:
-  Reader(const toml::table& root, const std::string& file, const Options& options)
-      : root_(root), file_(file), options_(options) {}
+  Reader(const core::TomlDocument& document, const Options& options)
+      : top_(document.root({"the dialogue file", {"dialogue", "rewards", "reply", "intent", "channel", "flow"}})),
+        file_(document.file()),
+        options_(options) {}
 
   Model read() {
-    Table top(file_, root_, "the dialogue file", {"dialogue", "rewards", "reply", "intent", "channel", "flow"});
-    read_header(top);
-    read_rewards(top);
-    for (const toml::table* table : top.tables("intent")) read_intent(*table);
+    read_header();
+    read_rewards();
+    for (const TomlTable& table : top_.tables("intent", {"[[intent]]", {"name", "prior", "task", "expect"}}))
+      read_intent(table);
     if (intents_.empty()) throw core::InputError(Location{file_, 0, 0}, "missing [[intent]]: a dialogue needs intents");
     check_priors();
-    for (const toml::table* table : top.tables("channel")) read_channel(*table);
+    for (const TomlTable& table :
+         top_.tables("channel",
+                     {"[[channel]]", {"name", "values", "none", "accuracy", "miss", "confidence", "bin", "confusion"}}))
+      read_channel(table);
     if (channels_.empty())
       throw core::InputError(Location{file_, 0, 0}, "missing [[channel]]: a dialogue needs a channel to hear the user");
     for (std::size_t i = 0; i < intents_.size(); ++i) read_expectations(i);
     check_channels();
-    reply_table_ = top.optional_table("reply");
-    if (reply_table_ != nullptr) read_reply(*reply_table_);
-    for (const toml::table* table : top.tables("flow")) read_flow(*table);
+    const std::optional<TomlTable> reply = top_.optional_table("reply", {"[reply]", {"yes_if_right", "yes_if_wrong"}});
+    has_reply_ = reply.has_value();
+    if (reply) read_reply(*reply);
+    for (const TomlTable& table : top_.tables("flow", {"[[flow]]", {"name", "nodes", "final", "move"}}))
+      read_flow(table);
     if (moves_.empty()) throw core::InputError(Location{file_, 0, 0}, "missing [[flow]]: a dialogue needs moves");
     check_graph();
     return compile();
   }
 
  private:
-  const toml::table& required_table(std::string_view key) const {
-    const toml::node* node = root_.get(key);
-    if (node == nullptr) throw core::InputError(Location{file_, 0, 0}, fmt::format("missing table [{}]", key));
-    const toml::table* table = node->as_table();
-    if (table == nullptr)
-      throw core::InputError(core::toml_location(file_, node->source()),
-                             fmt::format("'{}' must be a table ([{}]), not {}", key, key, core::toml_kind(*node)));
-    return *table;
-  }
-
-  void read_header(const Table&) {
-    Table header(file_, required_table("dialogue"), "[dialogue]", {"version", "discount", "start"});
+  void read_header() {
+    const TomlTable header = top_.table("dialogue", {"[dialogue]", {"version", "discount", "start"}});
     double version = header.number("version");
     if (version != format_version)
       header.fail("version", fmt::format("unsupported dialogue format version {} (this reader knows version {})",
@@ -282,9 +158,9 @@ class Reader {
     start_where_ = header.at("start");
   }
 
-  void read_rewards(const Table&) {
-    Table table(file_, required_table("rewards"), "[rewards]",
-                {"right", "wrong", "ask", "confirm", "wait", "unavailable"});
+  void read_rewards() {
+    const TomlTable table =
+        top_.table("rewards", {"[rewards]", {"right", "wrong", "ask", "confirm", "wait", "unavailable"}});
     rewards_.right = table.number("right");
     rewards_.wrong = table.number("wrong");
     rewards_.ask = table.optional_number("ask").value_or(0);
@@ -293,8 +169,7 @@ class Reader {
     rewards_.unavailable = table.optional_number("unavailable").value_or(rewards_.wrong);
   }
 
-  void read_intent(const toml::table& t) {
-    Table table(file_, t, "[[intent]]", {"name", "prior", "task", "expect"});
+  void read_intent(const TomlTable& table) {
     IntentSpec spec;
     spec.intent.name = table.string("name");
     spec.intent.source = table.where();
@@ -302,12 +177,13 @@ class Reader {
     check_name(table.at("name"), "intent", spec.intent.name);
     if (const IntentSpec* other = find_intent(spec.intent.name))
       duplicate(table.at("name"), "intent", spec.intent.name, other->name_where);
-    spec.intent.prior = table.probability("prior");
+    spec.intent.prior = probability(table, "prior");
     if (std::optional<std::string> task = table.optional_string("task")) {
       spec.intent.task = parse_task(*task, table.at("task"));
       check_known(*spec.intent.task, table.at("task"));
     }
-    spec.expect = table.optional_table("expect");
+    spec.expect = table.optional_table(
+        "expect", {fmt::format("the expectations of intent '{}'", spec.intent.name), {}, core::OtherKeys::Allowed});
     intents_.push_back(std::move(spec));
   }
 
@@ -366,9 +242,7 @@ class Reader {
     for (IntentSpec& spec : intents_) spec.intent.prior /= sum;
   }
 
-  void read_channel(const toml::table& t) {
-    Table table(file_, t, "[[channel]]",
-                {"name", "values", "none", "accuracy", "miss", "confidence", "bin", "confusion"});
+  void read_channel(const TomlTable& table) {
     ChannelSpec spec;
     Channel& channel = spec.channel;
     channel.name = table.string("name");
@@ -378,7 +252,7 @@ class Reader {
       table.fail("name", fmt::format("the channel name '{}' is reserved for what confirm and execute moves hear",
                                      channel.name));
     check_factor(table.at("name"), channel.name);
-    for (Item& item : table.strings("values", true)) {
+    for (Item& item : table.strings("values")) {
       check_name(item.where, "value", item.text);
       auto it = std::find(channel.values.begin(), channel.values.end(), item.text);
       if (it != channel.values.end())
@@ -391,14 +265,16 @@ class Reader {
       table.fail("values", fmt::format("channel '{}' needs at least two values", channel.name));
     channel.none = table.optional_string("none").value_or("none");
     spec.none = value_index(spec, channel.none, table.at(table.has("none") ? "none" : "values"));
-    spec.accuracy = table.optional_probability("accuracy");
-    spec.miss = table.optional_probability("miss");
+    spec.accuracy = optional_probability(table, "accuracy");
+    spec.miss = optional_probability(table, "miss");
     if (spec.miss && !spec.accuracy) table.fail("miss", "'miss' needs 'accuracy'");
     if (spec.accuracy && spec.miss && *spec.accuracy + *spec.miss > 1 + pomdp::row_sum_tolerance)
       table.fail("miss", fmt::format("'accuracy' + 'miss' is {:.6g}, more than 1", *spec.accuracy + *spec.miss));
     read_bins(table, spec);
     spec.rows.resize(intents_.size());
-    if (const toml::table* confusion = table.optional_table("confusion")) read_confusion(*confusion, spec);
+    const std::optional<TomlTable> confusion = table.optional_table(
+        "confusion", {fmt::format("the confusion of channel '{}'", channel.name), {}, core::OtherKeys::Allowed});
+    if (confusion) read_confusion(*confusion, spec);
     channels_.push_back(std::move(spec));
   }
 
@@ -418,9 +294,10 @@ class Reader {
                            suggestion(values, value, [](const std::string& v) -> std::string_view { return v; })));
   }
 
-  void read_bins(const Table& table, ChannelSpec& spec) {
+  void read_bins(const TomlTable& table, ChannelSpec& spec) {
     Channel& channel = spec.channel;
-    std::vector<const toml::table*> bins = table.tables("bin");
+    const std::vector<TomlTable> bins = table.tables(
+        "bin", {fmt::format("a [[channel.bin]] of channel '{}'", channel.name), {"name", "min", "right", "wrong"}});
     if (bins.empty()) {
       if (table.has("confidence"))
         table.fail("confidence", "'confidence' labels bins, and the channel has no [[channel.bin]]");
@@ -432,9 +309,8 @@ class Reader {
     check_factor(label_where, channel.confidence);
     std::vector<Location> bin_where;
     for (std::size_t index = 0; index < bins.size(); ++index) {
-      Table bin(file_, *bins[index], fmt::format("a [[channel.bin]] of channel '{}'", channel.name),
-                {"name", "min", "right", "wrong"});
-      Channel::Bin entry{bin.string("name"), bin.optional_probability("min").value_or(0)};
+      const TomlTable& bin = bins[index];
+      Channel::Bin entry{bin.string("name"), optional_probability(bin, "min").value_or(0)};
       check_name(bin.at("name"), "bin", entry.name);
       for (std::size_t b = 0; b < channel.bins.size(); ++b)
         if (channel.bins[b].name == entry.name)
@@ -446,8 +322,8 @@ class Reader {
         bin.fail("min",
                  fmt::format("the last bin of channel '{}' must have min = 0, so that every confidence has a bin",
                              channel.name));
-      spec.right.push_back(bin.probability("right"));
-      spec.wrong.push_back(bin.probability("wrong"));
+      spec.right.push_back(probability(bin, "right"));
+      spec.wrong.push_back(probability(bin, "wrong"));
       bin_where.push_back(bin.where());
       channel.bins.push_back(std::move(entry));
     }
@@ -464,39 +340,29 @@ class Reader {
     }
   }
 
-  void read_confusion(const toml::table& confusion, ChannelSpec& spec) {
-    for (auto&& [key, node] : confusion) {
-      Location key_where = core::toml_location(file_, key.source().begin.line != 0 ? key.source() : node.source());
-      std::size_t intent = intent_index(key.str(), key_where);
+  void read_confusion(const TomlTable& confusion, ChannelSpec& spec) {
+    for (const Item& key : confusion.keys()) {
+      std::size_t intent = intent_index(key.text, key.where);
       if (spec.rows[intent])
         throw core::InputError(
-            key_where, fmt::format("duplicate confusion row '{}' in channel '{}'", key.str(), spec.channel.name));
-      const toml::table* row = node.as_table();
-      if (row == nullptr)
-        throw core::InputError(core::toml_location(file_, node.source()),
-                               fmt::format("the confusion row '{}' of channel '{}' must be a table of probabilities, "
-                                           "not {}",
-                                           key.str(), spec.channel.name, core::toml_kind(node)));
+            key.where, fmt::format("duplicate confusion row '{}' in channel '{}'", key.text, spec.channel.name));
+      if (confusion.kind(key.text) != core::TomlKind::Table)
+        confusion.fail(key.text, fmt::format("the confusion row '{}' of channel '{}' must be a table of probabilities, "
+                                             "not {}",
+                                             key.text, spec.channel.name, describe(confusion.kind(key.text))));
+      const TomlTable row =
+          confusion.table(key.text, {fmt::format("the confusion row '{}' of channel '{}'", key.text, spec.channel.name),
+                                     {},
+                                     core::OtherKeys::Allowed});
       std::vector<double> probabilities(spec.channel.values.size(), 0.0);
       double sum = 0;
-      for (auto&& [value, p] : *row) {
-        Location where = core::toml_location(file_, value.source().begin.line != 0 ? value.source() : p.source());
-        std::size_t v = value_index(spec, value.str(), where);
-        std::optional<double> number;
-        if (const auto* integer = p.as_integer()) number = static_cast<double>(integer->get());
-        if (const auto* floating = p.as_floating_point()) number = floating->get();
-        Location p_where = core::toml_location(file_, p.source());
-        if (!number)
-          throw core::InputError(p_where,
-                                 fmt::format("'{}' must be a number, not {}", value.str(), core::toml_kind(p)));
-        if (!(*number >= 0 && *number <= 1))
-          throw core::InputError(p_where,
-                                 fmt::format("'{}' must be a probability in [0, 1], not {}", value.str(), *number));
-        probabilities[v] = *number;
-        sum += *number;
+      for (const Item& value : row.keys()) {
+        std::size_t v = value_index(spec, value.text, value.where);
+        probabilities[v] = probability(row, value.text);
+        sum += probabilities[v];
       }
-      check_sum(core::toml_location(file_, node.source()),
-                fmt::format("the probabilities of confusion row '{}' of channel '{}'", key.str(), spec.channel.name),
+      check_sum(confusion.at(key.text),
+                fmt::format("the probabilities of confusion row '{}' of channel '{}'", key.text, spec.channel.name),
                 sum);
       for (double& p : probabilities) p /= sum;
       spec.rows[intent] = std::move(probabilities);
@@ -511,25 +377,18 @@ class Reader {
       auto it = std::find(values.begin(), values.end(), intent.intent.name);
       channel.expected.push_back(it != values.end() ? static_cast<std::size_t>(it - values.begin()) : channel.none);
     }
-    if (intent.expect == nullptr) return;
-    for (auto&& [key, node] : *intent.expect) {
-      Location key_where = core::toml_location(file_, key.source().begin.line != 0 ? key.source() : node.source());
-      // Named apart: clang 14 (the fuzz build) cannot capture a structured binding in a lambda (C++20, clang 16).
-      const std::string_view key_name = key.str();
+    if (!intent.expect) return;
+    for (const Item& key : intent.expect->keys()) {
       auto channel = std::find_if(channels_.begin(), channels_.end(),
-                                  [&](const ChannelSpec& c) { return c.channel.name == key_name; });
+                                  [&](const ChannelSpec& c) { return c.channel.name == key.text; });
       if (channel == channels_.end()) {
         throw core::InputError(
-            key_where, fmt::format("unknown channel '{}'{}", key.str(),
-                                   suggestion(channels_, key.str(), [](const ChannelSpec& c) -> std::string_view {
+            key.where, fmt::format("unknown channel '{}'{}", key.text,
+                                   suggestion(channels_, key.text, [](const ChannelSpec& c) -> std::string_view {
                                      return c.channel.name;
                                    })));
       }
-      const auto* text = node.as_string();
-      if (text == nullptr)
-        throw core::InputError(core::toml_location(file_, node.source()),
-                               fmt::format("'{}' must be a string, not {}", key.str(), core::toml_kind(node)));
-      channel->expected[i] = value_index(*channel, text->get(), core::toml_location(file_, node.source()));
+      channel->expected[i] = value_index(*channel, intent.expect->string(key.text), intent.expect->at(key.text));
     }
   }
 
@@ -544,10 +403,9 @@ class Reader {
     }
   }
 
-  void read_reply(const toml::table& t) {
-    Table table(file_, t, "[reply]", {"yes_if_right", "yes_if_wrong"});
-    yes_if_right_ = table.probability("yes_if_right");
-    yes_if_wrong_ = table.probability("yes_if_wrong");
+  void read_reply(const TomlTable& table) {
+    yes_if_right_ = probability(table, "yes_if_right");
+    yes_if_wrong_ = probability(table, "yes_if_wrong");
   }
 
   std::size_t node_of(const std::vector<std::size_t>& flow_nodes, const std::string& flow, const Item& item) const {
@@ -569,15 +427,14 @@ class Reader {
         message + suggestion(flow_nodes, item.text, [&](std::size_t n) -> std::string_view { return nodes_[n].name; }));
   }
 
-  void read_flow(const toml::table& t) {
-    Table table(file_, t, "[[flow]]", {"name", "nodes", "final", "move"});
+  void read_flow(const TomlTable& table) {
     std::string name = table.string("name");
     check_name(table.at("name"), "flow", name);
     for (const Item& flow : flows_)
       if (flow.text == name) duplicate(table.at("name"), "flow", name, flow.where);
     flows_.push_back({name, table.at("name")});
     std::vector<std::size_t> flow_nodes;
-    for (Item& item : table.strings("nodes", true)) {
+    for (Item& item : table.strings("nodes")) {
       check_name(item.where, "node", item.text);
       for (std::size_t n : flow_nodes)
         if (nodes_[n].name == item.text)
@@ -590,16 +447,17 @@ class Reader {
       }
       flow_nodes.push_back(static_cast<std::size_t>(it - nodes_.begin()));
     }
-    for (const Item& item : table.strings("final", false)) nodes_[node_of(flow_nodes, name, item)].final = true;
-    std::vector<const toml::table*> moves = table.tables("move");
+    for (const Item& item : table.optional_strings("final")) nodes_[node_of(flow_nodes, name, item)].final = true;
+    const std::vector<TomlTable> moves =
+        table.tables("move", {fmt::format("a [[flow.move]] of flow '{}'", name),
+                              {"kind", "name", "intents", "edges", "reward", "right", "wrong"}});
     if (moves.empty()) table.missing("move");
-    for (const toml::table* move : moves) read_move(*move, name, flow_nodes);
+    for (const TomlTable& move : moves) read_move(move, name, flow_nodes);
   }
 
-  void read_move(const toml::table& t, const std::string& flow, const std::vector<std::size_t>& flow_nodes) {
-    std::string context = fmt::format("a [[flow.move]] of flow '{}'", flow);
-    std::string kind_text =
-        Table(file_, t, context, {"kind", "name", "intents", "edges", "reward", "right", "wrong"}).string("kind");
+  // `t` is checked against the keys of every kind of move; once its kind is known, against those of its kind.
+  void read_move(const TomlTable& t, const std::string& flow, const std::vector<std::size_t>& flow_nodes) {
+    std::string kind_text = t.string("kind");
     MoveSpec move;
     if (kind_text == "ask") {
       move.kind = MoveKind::Ask;
@@ -610,25 +468,26 @@ class Reader {
     } else if (kind_text == "wait") {
       move.kind = MoveKind::Wait;
     } else {
-      Table(file_, t, context, {"kind", "name", "intents", "edges", "reward", "right", "wrong"})
-          .fail("kind", fmt::format("unknown move kind '{}' (a move is ask, confirm, execute or wait)", kind_text));
+      t.fail("kind", fmt::format("unknown move kind '{}' (a move is ask, confirm, execute or wait)", kind_text));
     }
-    context =
+    std::string context =
         fmt::format("{} move of flow '{}'",
                     (move.kind == MoveKind::Ask || move.kind == MoveKind::Execute) ? fmt::format("an {}", kind_text)
                                                                                    : fmt::format("a {}", kind_text),
                     flow);
     const bool per_intent = move.kind == MoveKind::Confirm || move.kind == MoveKind::Execute;
-    const Table table = per_intent ? (move.kind == MoveKind::Execute
-                                          ? Table(file_, t, context, {"kind", "intents", "edges", "right", "wrong"})
-                                          : Table(file_, t, context, {"kind", "intents", "edges", "reward"}))
-                                   : Table(file_, t, context, {"kind", "name", "edges", "reward"});
+    const TomlTable table =
+        t.reopened({std::move(context),
+                    per_intent ? (move.kind == MoveKind::Execute
+                                      ? std::vector<std::string_view>{"kind", "intents", "edges", "right", "wrong"}
+                                      : std::vector<std::string_view>{"kind", "intents", "edges", "reward"})
+                               : std::vector<std::string_view>{"kind", "name", "edges", "reward"}});
     move.where = table.where();
     if (!per_intent) {
       move.name = table.optional_string("name").value_or(kind_text);
       check_name(table.at("name"), "move", move.name);
     } else if (table.has("intents")) {
-      for (const Item& item : table.strings("intents", true)) {
+      for (const Item& item : table.strings("intents")) {
         std::size_t i = intent_index(item.text, item.where);
         if (move.kind == MoveKind::Execute && !intents_[i].intent.task)
           throw core::InputError(item.where, fmt::format("intent '{}' has no task to execute", item.text));
@@ -645,7 +504,7 @@ class Reader {
     move.reward = table.optional_number("reward");
     move.right = table.optional_number("right");
     move.wrong = table.optional_number("wrong");
-    for (const Item& item : table.strings("edges", true)) {
+    for (const Item& item : table.strings("edges")) {
       std::size_t arrow = item.text.find("->");
       auto trim = [](std::string_view text) {
         while (!text.empty() && std::isspace(static_cast<unsigned char>(text.front())) != 0) text.remove_prefix(1);
@@ -691,7 +550,7 @@ class Reader {
       if (!reached[n])
         throw core::InputError(nodes_[n].where, fmt::format("node '{}' cannot be reached from the start node '{}'",
                                                             nodes_[n].name, start_));
-    if (reply_table_ == nullptr)
+    if (!has_reply_)
       for (const MoveSpec& move : moves_)
         if (move.kind == MoveKind::Confirm)
           throw core::InputError(move.where,
@@ -928,7 +787,7 @@ class Reader {
     return model;
   }
 
-  const toml::table& root_;
+  const TomlTable top_;
   const std::string& file_;
   const Options& options_;
   double discount_ = 0;
@@ -938,7 +797,7 @@ class Reader {
   Rewards rewards_;
   double yes_if_right_ = 1, yes_if_wrong_ = 0;
   std::vector<core::Diagnostic> warnings_;
-  const toml::table* reply_table_ = nullptr;
+  bool has_reply_ = false;
   std::vector<IntentSpec> intents_;
   std::vector<ChannelSpec> channels_;
   std::vector<Item> factors_;
@@ -1001,13 +860,8 @@ std::optional<std::size_t> Model::state(std::string_view node, std::string_view 
 }
 
 Model read_dialogue(std::string_view text, const std::string& file, const Options& options) {
-  toml::table root;
-  try {
-    root = toml::parse(text, file);
-  } catch (const toml::parse_error& error) {
-    throw core::InputError(core::toml_location(file, error.source()), std::string(error.description()));
-  }
-  return Reader(root, file, options).read();
+  const core::TomlDocument document(text, file);
+  return Reader(document, options).read();
 }
 
 Model read_dialogue_file(const std::string& path, const Options& options) {

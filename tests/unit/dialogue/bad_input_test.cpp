@@ -74,6 +74,18 @@ TEST(DialogueBadInput, ReportsUnknownKeysAndWrongTypes) {
             "bad.toml:53:8: error: unknown move kind 'check' (a move is ask, confirm, execute or wait)");
 }
 
+// Every key of a real dialogue, misspelt, is named with the key meant: here the discount of the Airbus dialogue.
+TEST(DialogueBadInput, NamesTheKeyMeantForAMisspeltKeyOfTheAirbusDialogue) {
+  std::ifstream in(test::source_path("domains/airbus/dialogue.toml"));
+  std::ostringstream text;
+  text << in.rdbuf();
+  std::string dialogue = text.str();
+  ASSERT_NE(dialogue.find("\ndiscount = 0.95\n"), std::string::npos);
+  dialogue.replace(dialogue.find("\ndiscount = 0.95\n"), 9, "\ndiscont");
+  EXPECT_EQ(diagnostic_of(dialogue),
+            "bad.toml:12:1: error: unknown key 'discont' in [dialogue] (did you mean 'discount'?)");
+}
+
 TEST(DialogueBadInput, RefusesAnotherFormatVersion) {
   EXPECT_EQ(diagnostic_of(with("version = 1", "version = 2")),
             "bad.toml:2:11: error: unsupported dialogue format version 2 (this reader knows version 1)");
