@@ -1,11 +1,14 @@
 #include "saphari/wm/parameters.hpp"
 
 #include <fmt/format.h>
-#include <toml++/toml.h>
 
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include "saphari/core/diagnostic.hpp"
+#include "saphari/core/edit_distance.hpp"
+#include "saphari/core/toml_table.hpp"
 
 namespace saphari::wm {
 
@@ -56,10 +59,16 @@ const ParameterInfo* find(std::string_view name) {
   return nullptr;
 }
 
-std::string known_names() {
-  std::string names;
-  for (const ParameterInfo& info : parameter_table()) names += (names.empty() ? "" : ", ") + std::string(info.name);
+std::vector<std::string_view> names() {
+  std::vector<std::string_view> names;
+  for (const ParameterInfo& info : parameter_table()) names.push_back(info.name);
   return names;
+}
+
+std::string known_names() {
+  std::string known;
+  for (std::string_view name : names()) known += (known.empty() ? "" : ", ") + std::string(name);
+  return known;
 }
 
 }  // namespace
@@ -67,6 +76,9 @@ std::string known_names() {
 void set_parameter(Parameters& parameters, std::string_view name, double value) {
   const ParameterInfo* info = find(name);
   if (info == nullptr) {
+    // The nearest name is the one meant; the whole list only helps when no name is near.
+    const std::string hint = core::did_you_mean(name, names());
+    if (!hint.empty()) throw std::invalid_argument(fmt::format("unknown parameter '{}'{}", name, hint));
     throw std::invalid_argument(fmt::format("unknown parameter '{}' (known: {})", name, known_names()));
   }
   if (!(value >= info->minimum)) {
@@ -84,35 +96,33 @@ void check_parameters(const Parameters& p) {
   if (!(p.period_min <= p.period_max)) throw std::invalid_argument("period_min must not exceed period_max");
 }
 
-void read_parameters_file(const std::string& path, Parameters& parameters) {
-  toml::table root;
-  try {
-    root = toml::parse_file(path);
-  } catch (const toml::parse_error& error) {
-    const toml::source_region& where = error.source();
-    throw core::InputError({path, where.begin.line, where.begin.column}, std::string(error.description()));
-  }
-  const toml::node* executive = root.get("executive");
-  if (executive == nullptr) return;
-  auto location = [&](const toml::node& node) {
-    return core::SourceLocation{path, node.source().begin.line, node.source().begin.column};
-  };
-  const toml::table* table = executive->as_table();
-  if (table == nullptr) throw core::InputError(location(*executive), "'executive' must be a table");
-  for (const auto& [key, value] : *table) {
-    std::optional<double> number = value.value<double>();
-    if (!number) throw core::InputError(location(value), fmt::format("'{}' must be a number", key.str()));
+void read_parameters(std::string_view text, const std::string& file, Parameters& parameters) {
+  const core::TomlDocument document(text, file);
+  // The file's other tables belong to other tools; one named a misspelling away from [executive] is meant for it.
+  const core::TomlTable top = document.root({"the config file", {"executive"}, core::OtherKeys::RefusedWhenNear});
+  const std::optional<core::TomlTable> executive = top.optional_table("executive", {"[executive]", names()});
+  if (!executive) return;
+  for (const core::TomlString& key : executive->keys()) {
+    const double value = executive->number(key.text);
     try {
-      set_parameter(parameters, key.str(), *number);
+      set_parameter(parameters, key.text, value);
     } catch (const std::invalid_argument& error) {
-      throw core::InputError(location(value), error.what());
+      executive->fail(key.text, error.what());
     }
   }
   try {
     check_parameters(parameters);
   } catch (const std::invalid_argument& error) {
-    throw core::InputError(location(*executive), error.what());
+    throw core::InputError(executive->where(), error.what());
   }
+}
+
+void read_parameters_file(const std::string& path, Parameters& parameters) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw core::InputError(core::SourceLocation{path, 0, 0}, "cannot open the config file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  read_parameters(text.str(), path, parameters);
 }
 
 }  // namespace saphari::wm

@@ -94,10 +94,10 @@ TEST_F(WmRunCli, WithoutAWorldIsBadUsage31) {
   EXPECT_FALSE(fs::exists(scratch("run.trace")));
 }
 
-TEST_F(WmRunCli, AnUnknownParameterOfSetIsBadUsage31AndNamed) {
-  ToolRun result = wm_run(scenario() + " --set k_q=3 -o " + scratch("run.trace"));
+TEST_F(WmRunCli, AnUnknownParameterOfSetIsBadUsage31NamingTheNearest) {
+  ToolRun result = wm_run(scenario() + " --set plan_ordr=0.5 -o " + scratch("run.trace"));
   EXPECT_EQ(result.status, 31) << result.err;
-  EXPECT_NE(result.err.find("'k_q'"), std::string::npos) << result.err;
+  EXPECT_EQ(result.err, "wm-run: unknown parameter 'plan_ordr' (did you mean 'plan_order'?)\n");
   EXPECT_FALSE(fs::exists(scratch("run.trace")));
 }
 

@@ -1,3 +1,3 @@
 saphari_unit_test(wm
-  SOURCES releaser_test.cpp oracle_test.cpp executive_test.cpp domain_actions_test.cpp
+  SOURCES releaser_test.cpp oracle_test.cpp executive_test.cpp domain_actions_test.cpp parameters_test.cpp
   DEPENDS saphari::wm saphari::world saphari::trace saphari::hatp)

@@ -645,21 +645,6 @@ TEST(LoadScenario, RefusesAnUnknownTask) {
   EXPECT_THROW(load_scenario(files), core::InputError);
 }
 
-TEST(Parameters, ConfigErrorsAreLocatedAndUnknownNamesRefused) {
-  Parameters p;
-  EXPECT_THROW(set_parameter(p, "k_q", 1), std::invalid_argument);
-  EXPECT_THROW(set_parameter(p, "tick", 0), std::invalid_argument);
-  set_parameter(p, "k_p", 6);
-  EXPECT_EQ(p.k_p, 6);
-  try {
-    read_parameters_file(test::source_path("tests/data/wm/bad-config.toml"), p);
-    FAIL() << "no error";
-  } catch (const core::InputError& e) {
-    EXPECT_EQ(core::format(e.diagnostic()),
-              test::source_path("tests/data/wm/bad-config.toml") + ":3:7: error: 'k_p' must be a number");
-  }
-}
-
 TEST(Behaviours, EveryPrimitiveOfTheSeedHasABehaviour) {
   for (auto [name, arity] : std::vector<std::pair<const char*, std::size_t>>{{"goto", 1},
                                                                              {"gotoxy", 2},

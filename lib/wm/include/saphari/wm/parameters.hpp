@@ -67,14 +67,19 @@ struct ParameterInfo {
 /// Every parameter, in the order of the struct: the names the flags, the config and the trace use.
 const std::vector<ParameterInfo>& parameter_table();
 
-/// Sets one parameter by name. Throws std::invalid_argument naming the parameter when the name is unknown or
-/// the value below its minimum (the caller turns it into a usage or input error).
+/// Sets one parameter by name. Throws std::invalid_argument naming the parameter when the name is unknown (with
+/// the nearest name, `unknown parameter 'plan_ordr' (did you mean 'plan_order'?)`, or the list of names when none is
+/// near) or the value below its minimum (the caller turns it into a usage or input error).
 void set_parameter(Parameters& parameters, std::string_view name, double value);
 
-/// Reads the `[executive]` table of a TOML file (other tables are left to their owners). Throws
-/// core::InputError at the key for an unknown key, a value that is no number or one out of range, and at
-/// toml++'s location for malformed TOML.
+/// Reads the `[executive]` table of a TOML file (other tables are left to their owners, but one whose name is
+/// near `executive` is taken for a misspelling of it). Throws core::InputError, as core::TomlTable words it: at the
+/// key for an unknown key (`unknown key 'plan_ordr' in [executive] (did you mean 'plan_order'?)`), at the value for one
+/// that is no number or out of range, at the table for parameters that contradict each other, and at toml++'s location
+/// for malformed TOML.
 void read_parameters_file(const std::string& path, Parameters& parameters);
+/// The same for the text of a file read from `file` (the name the locations carry).
+void read_parameters(std::string_view text, const std::string& file, Parameters& parameters);
 
 /// Checks relations between parameters (stimulus_min < stimulus_max, period_min <= period_max, ...). Throws
 /// std::invalid_argument.
