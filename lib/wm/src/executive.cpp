@@ -151,6 +151,7 @@ struct Running {
   double ends_at = -1;         // timed actions
   int phase = 0;               // search: the location visited
   bool approaching = false;    // pick, place, give, receive: driving within reach first
+  double since = 0;            // when it was dispatched
 };
 
 class Executive {
@@ -1304,6 +1305,12 @@ class Executive {
                                false_literals(nodes_[up].releaser));
           }
         }
+        if (running_ && node.instance_index == running_->instance) {
+          const Resolved& run = instances_[running_->instance].args;
+          const bool with_other = run.kind == BehaviourKind::Give || run.kind == BehaviourKind::Receive;
+          return fmt::format("{}: dispatched at {:.2f} s, still running{}", name, running_->since,
+                             with_other ? fmt::format(" (a hand-over waits for {} to take part)", run.human) : "");
+        }
         return name + ": released, it never held the robot for " + fmt::format("{:g}", p_.hold_cycles) + " cycles";
       }
     }
@@ -1573,7 +1580,7 @@ class Executive {
     last_progress_ = now_;
     ++result_.dispatches;
     emit(trace::Dispatch{now_, inst.text, nodes_[node].id, plan_step_of(node)});
-    running_ = Running{i, nodes_[node].id, node, 0, -1, 0};
+    running_ = Running{i, nodes_[node].id, node, 0, -1, 0, false, now_};
     start(*running_);
     winner_ = none;
     held_ = 0;

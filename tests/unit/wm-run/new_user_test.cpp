@@ -73,4 +73,20 @@ TEST_F(NewUser, BringsTheirOwnTaskFromHddlToAnAchievedRunWithAHumanStepOfTheirOw
             std::string::npos);
 }
 
+// The user forgot to uncomment the human's script: the human never takes the cup, and wm-run says so without -v.
+TEST_F(NewUser, WhoRunsTheDraftWorldUneditedIsToldWhatTheRunWaitedFor) {
+  const std::string files = "tests/data/kitchen/domain.hddl tests/data/kitchen/p1.hddl";
+  ASSERT_EQ(hatp_plan(files + " -o " + scratch("p1.plan")).status, 0);
+  ASSERT_EQ(hatp_plan(files + " --emit-ltm -o " + scratch("ltm.pl")).status, 0);
+  ASSERT_EQ(hatp_plan(files + " --emit-world -o " + scratch("p1.world.toml")).status, 0);
+  const ToolRun run_ = wm_run("--ltm " + scratch("ltm.pl") + " --domain tests/data/kitchen/domain.hddl --problem " +
+                              "tests/data/kitchen/p1.hddl --plan " + scratch("p1.plan") + " --world " +
+                              scratch("p1.world.toml") + " -o " + scratch("run.trace"));
+  EXPECT_EQ(run_.status, 10);
+  EXPECT_NE(run_.err.find("it waited for plan step p1:3 handover(robot1,cup1,human1): dispatched at "),
+            std::string::npos)
+      << run_.err;
+  EXPECT_NE(run_.err.find("still running (a hand-over waits for human1 to take part)"), std::string::npos) << run_.err;
+}
+
 }  // namespace
