@@ -159,8 +159,9 @@ struct HumanEvent {
   /// `attach`, with the entry's arguments), or what came of it: `arrived` [L], `took` [O], `placed` [O, L], `gave`
   /// [O] (to the robot), `received` [O] (from the robot), `left`, `worked` (the work's arguments: [S] or [B, S]),
   /// `blocked` (the action's arguments), `performed` [ACTION, its arguments...] (a domain action of the script
-  /// done, its effects made true: actions.hpp); a domain action starts as its name with its arguments. With perspective taking, what the human came to believe (the class
-  /// comment): `believes` [O, W], `diverges` [O], `agrees` [O].
+  /// done, its effects made true: actions.hpp); a domain action starts as its name with its arguments. With
+  /// perspective taking, what the human came to believe (the class comment): `believes` [O, W], `diverges` [O],
+  /// `agrees` [O].
   std::string what;
   std::vector<std::string> arguments;
 };
