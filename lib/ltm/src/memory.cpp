@@ -25,6 +25,9 @@
 // big integers', which GMP allocates (libswipl has no frame pointers, so the stack shows only libgmp; nothing
 // else here uses GMP).
 extern "C" const char* __lsan_default_suppressions() { return "leak:libswipl.so\nleak:libgmp.so\n"; }
+// Nor are the counts of what these suppressed worth a user's stderr: a tool's messages stay the same bytes in the
+// sanitized build (the tests compare them whole).
+extern "C" const char* __lsan_default_options() { return "print_suppressions=0"; }
 #endif
 
 namespace saphari::ltm {
