@@ -21,6 +21,7 @@
 #include "saphari/core/file_header.hpp"
 #include "saphari/hatp/command.hpp"
 #include "saphari/htn/hddl.hpp"
+#include "scratch_test.hpp"
 #include "test_paths.hpp"
 
 namespace saphari::hatp {
@@ -190,19 +191,8 @@ std::string ltm_of(const htn::Domain& domain, const LtmOptions& options = {}) {
 
 std::string after_header(const std::string& ltm) { return ltm.substr(ltm.find("% Methods")); }
 
-class LtmFiles : public ::testing::Test {
+class LtmFiles : public test::ScratchTest {
  protected:
-  void SetUp() override {
-    scratch_ =
-        fs::temp_directory_path() / ("saphari-ltm-" + std::to_string(::getpid()) + "-" +
-                                     std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(scratch_);
-    fs::create_directories(scratch_);
-  }
-  void TearDown() override { fs::remove_all(scratch_); }
-
-  std::string scratch(const std::string& name) const { return (scratch_ / name).string(); }
-
   static CommandOptions emit(const std::string& domain, const std::string& problem, const std::string& output) {
     CommandOptions options;
     options.domain_path = test::source_path(domain);
@@ -211,8 +201,6 @@ class LtmFiles : public ::testing::Test {
     options.emit_ltm = true;
     return options;
   }
-
-  fs::path scratch_;
 };
 
 TEST(LtmExport, WritesEveryMethodItsActionsGoalsAndTheStateForReplanning) {

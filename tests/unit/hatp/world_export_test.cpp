@@ -22,6 +22,7 @@
 #include "saphari/hatp/planner.hpp"
 #include "saphari/htn/hddl.hpp"
 #include "saphari/plan/reader.hpp"
+#include "scratch_test.hpp"
 #include "test_paths.hpp"
 
 namespace saphari::hatp {
@@ -275,19 +276,8 @@ TEST(WorldExport, WithoutAPlanWritesTheWorldAndSaysWhyThereIsNoScript) {
   EXPECT_TRUE(lacks(world, "[[script]]\n# time"));
 }
 
-class WorldFiles : public ::testing::Test {
+class WorldFiles : public test::ScratchTest {
  protected:
-  void SetUp() override {
-    scratch_ =
-        fs::temp_directory_path() / ("saphari-world-" + std::to_string(::getpid()) + "-" +
-                                     std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(scratch_);
-    fs::create_directories(scratch_);
-  }
-  void TearDown() override { fs::remove_all(scratch_); }
-
-  std::string scratch(const std::string& name) const { return (scratch_ / name).string(); }
-
   static CommandOptions emit(const std::string& domain, const std::string& problem, const std::string& output) {
     CommandOptions options;
     options.domain_path = test::source_path(domain);
@@ -296,8 +286,6 @@ class WorldFiles : public ::testing::Test {
     options.emit_world = true;
     return options;
   }
-
-  fs::path scratch_;
 };
 
 TEST_F(WorldFiles, WritesTheGoldenWorldOfTheKitchen) {

@@ -14,6 +14,7 @@
 #include "saphari/htn/hddl.hpp"
 #include "saphari/wm/executive.hpp"
 #include "saphari/world/simulation.hpp"
+#include "scratch_test.hpp"
 #include "test_paths.hpp"
 
 namespace saphari::wm {
@@ -103,27 +104,18 @@ TEST(DomainActions, ThePreconditionIsCheckedAndTheEffectsBecomeFactsOfTheWorld) 
 }
 
 // The new user's whole way, from HDDL to an achieved run, with the LTM as hatp-plan writes it.
-class OwnDomain : public ::testing::Test {
+class OwnDomain : public test::ScratchTest {
  protected:
-  void SetUp() override {
-    scratch_ = fs::temp_directory_path() / ("saphari-kitchen-" + std::to_string(::getpid()) + "-" +
-                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(scratch_);
-  }
-  void TearDown() override { fs::remove_all(scratch_); }
-
   std::string hatp(bool emit_ltm, const std::string& name) {
     hatp::CommandOptions options;
     options.domain_path = test::source_path(kitchen + "domain.hddl");
     options.problem_path = test::source_path(kitchen + "p1.hddl");
-    options.output_path = (scratch_ / name).string();
+    options.output_path = scratch(name);
     options.emit_ltm = emit_ltm;
     std::ostringstream err;
     EXPECT_EQ(hatp::run_command(options, err), core::ExitCode::Success) << err.str();
     return options.output_path;
   }
-
-  fs::path scratch_;
 };
 
 using test::Recorder;
