@@ -139,7 +139,8 @@ void write_behaviour_list(std::ostream& out) {
     if (!spec.parameters.empty()) {
       signature += '(';
       for (std::size_t i = 0; i < spec.parameters.size(); ++i) {
-        signature += (i ? "," : "") + std::string(to_string(spec.parameters[i]));
+        if (i > 0) signature += ',';
+        signature += to_string(spec.parameters[i]);
       }
       signature += ')';
     }

@@ -56,8 +56,13 @@ std::string shorten_words(const std::string& message) {
 std::string format(const Diagnostic& diagnostic) {
   std::string text = format_location(diagnostic.location) + severity_word(diagnostic.severity) + ": " +
                      shorten_words(diagnostic.message);
+  // Appended piece by piece: GCC 12 at -O3 warns of a false overlap (-Wrestrict, GCC bug 105329) in
+  // "\n" + std::string&&.
   for (const DiagnosticNote& note : diagnostic.notes) {
-    text += "\n" + format_location(note.location) + "note: " + shorten_words(note.message);
+    text += '\n';
+    text += format_location(note.location);
+    text += "note: ";
+    text += shorten_words(note.message);
   }
   return text;
 }

@@ -455,8 +455,13 @@ class LtmWriter {
 
   std::string hddl(std::string_view name, const std::vector<Term>& arguments,
                    const std::vector<htn::Variable>& variables) const {
-    std::string text = "(" + std::string(name);
-    for (const Term& t : arguments) text += " " + hddl(t, variables);
+    // Appended piece by piece: GCC 12 at -O3 warns of a false overlap in " " + std::string&& (bug 105329).
+    std::string text = "(";
+    text += name;
+    for (const Term& t : arguments) {
+      text += ' ';
+      text += hddl(t, variables);
+    }
     return text + ")";
   }
 
@@ -468,8 +473,12 @@ class LtmWriter {
 
   std::string hddl(const Formula& f, const std::vector<htn::Variable>& variables) const {
     auto children = [&](std::string_view head) {
-      std::string text = "(" + std::string(head);
-      for (const Formula& child : f.children) text += " " + hddl(child, variables);
+      std::string text = "(";
+      text += head;
+      for (const Formula& child : f.children) {
+        text += ' ';
+        text += hddl(child, variables);
+      }
       return text + ")";
     };
     switch (f.kind) {

@@ -131,15 +131,22 @@ std::string Evaluator::show(const htn::Term& term, const Variables& variables, c
 
 std::string Evaluator::show(const Formula& formula, const Variables& variables, const Binding& binding) const {
   auto children = [&](std::string_view head) {
+    // Appended piece by piece: GCC 12 at -O3 warns of a false overlap in " " + std::string&& (bug 105329).
     std::string text = fmt::format("({}", head);
-    for (const Formula& child : formula.children) text += " " + show(child, variables, binding);
+    for (const Formula& child : formula.children) {
+      text += ' ';
+      text += show(child, variables, binding);
+    }
     return text + ")";
   };
   switch (formula.kind) {
     case Formula::Kind::True: return "()";
     case Formula::Kind::Atom: {
       std::string text = "(" + domain_.predicates[formula.atom.predicate].name;
-      for (const htn::Term& term : formula.atom.arguments) text += " " + show(term, variables, binding);
+      for (const htn::Term& term : formula.atom.arguments) {
+        text += ' ';
+        text += show(term, variables, binding);
+      }
       return text + ")";
     }
     case Formula::Kind::Equal:

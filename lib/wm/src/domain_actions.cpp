@@ -266,15 +266,23 @@ std::string DomainActions::text(const htn::Formula& f, const std::vector<htn::Ob
   };
   using Kind = htn::Formula::Kind;
   auto children = [&](std::string_view head) {
-    std::string s = "(" + std::string(head);
-    for (const htn::Formula& c : f.children) s += " " + text(c, binding, variables);
+    // Appended piece by piece: GCC 12 at -O3 warns of a false overlap in " " + std::string&& (bug 105329).
+    std::string s = "(";
+    s += head;
+    for (const htn::Formula& c : f.children) {
+      s += ' ';
+      s += text(c, binding, variables);
+    }
     return s + ")";
   };
   switch (f.kind) {
     case Kind::True: return "()";
     case Kind::Atom: {
       std::string s = "(" + domain_->predicates[f.atom.predicate].name;
-      for (const htn::Term& t : f.atom.arguments) s += " " + name(t);
+      for (const htn::Term& t : f.atom.arguments) {
+        s += ' ';
+        s += name(t);
+      }
       return s + ")";
     }
     case Kind::Equal: return fmt::format("(= {} {})", name(f.left), name(f.right));

@@ -21,6 +21,15 @@ namespace {
 
 ltm::Term action_term(const plan::Action& a) { return wm::action_term(a.name, a.arguments); }
 
+// A note at a whole file, set field by field: GCC 12 at -O3 warns of a maybe-uninitialized member in the braced
+// temporary (a false positive).
+core::DiagnosticNote note_at(const std::string& file, std::string message) {
+  core::DiagnosticNote note;
+  note.location.file = file;
+  note.message = std::move(message);
+  return note;
+}
+
 // The world names a plan action's arguments must have, by the behaviour's roles.
 void check_arguments(const BehaviourSpec& spec, const plan::Action& a, const world::World& world,
                      const std::string& file) {
@@ -58,13 +67,16 @@ void check_plan_is_for(const plan::Plan& plan, const std::string& file, const ht
   core::SourceLocation at{file, 2, 1};
   if (domain != nullptr && !plan.domain.empty() && plan.domain != domain->name) {
     core::Diagnostic d{at, fmt::format("the plan is for domain '{}', not '{}'", plan.domain, domain->name), {}};
-    d.notes.push_back({{domain->file, 0, 0}, fmt::format("domain '{}' is defined here", domain->name)});
+    d.notes.push_back(note_at(domain->file, fmt::format("domain '{}' is defined here", domain->name)));
     throw core::InputError(std::move(d));
   }
   if (problem != nullptr && !plan.problem.empty() && plan.problem != problem->name) {
-    core::Diagnostic d{
-        {file, 3, 1}, fmt::format("the plan is for problem '{}', not '{}'", plan.problem, problem->name), {}};
-    d.notes.push_back({{problem->file, 0, 0}, fmt::format("problem '{}' is defined here", problem->name)});
+    core::Diagnostic d;  // field by field: GCC 12 at -O3 sees a braced location as maybe uninitialized
+    d.location.file = file;
+    d.location.line = 3;
+    d.location.column = 1;
+    d.message = fmt::format("the plan is for problem '{}', not '{}'", plan.problem, problem->name);
+    d.notes.push_back(note_at(problem->file, fmt::format("problem '{}' is defined here", problem->name)));
     throw core::InputError(std::move(d));
   }
 }
@@ -75,7 +87,7 @@ void check_world_against(const world::World& world, const htn::Problem& problem)
     if (problem.find_object(name)) return;
     core::SourceLocation at = where.file.empty() ? core::SourceLocation{world.file, 0, 0} : where;
     core::Diagnostic d{at, fmt::format("{} '{}' is not an object of problem '{}'", what, name, problem.name), {}};
-    d.notes.push_back({{problem.file, 0, 0}, fmt::format("problem '{}' is defined here", problem.name)});
+    d.notes.push_back(note_at(problem.file, fmt::format("problem '{}' is defined here", problem.name)));
     throw core::InputError(std::move(d));
   };
   for (const world::Location& l : world.locations) check(l.name, "location", l.source);
@@ -118,7 +130,7 @@ void load_dialogue(Scenario& scenario, const ScenarioFiles& files) {
                                    "behaviour is",
                                    intent.name, task.to_text()),
                        {}};
-    for (const std::string& file : files.ltm) d.notes.push_back({{file, 0, 0}, "the LTM read"});
+    for (const std::string& file : files.ltm) d.notes.push_back(note_at(file, "the LTM read"));
     throw core::InputError(std::move(d));
   }
   auto policy = std::make_shared<pomdp::Policy>(pomdp::read_policy_file(files.policy));
@@ -132,7 +144,7 @@ void load_dialogue(Scenario& scenario, const ScenarioFiles& files) {
       const world::Observation& o = observations[end];
       const std::string unknown = unknown_percept(*model, o);
       if (!unknown.empty()) {
-        core::Diagnostic d{o.location, unknown, {{{files.dialogue, 0, 0}, "the dialogue read"}}};
+        core::Diagnostic d{o.location, unknown, {note_at(files.dialogue, "the dialogue read")}};
         throw core::InputError(std::move(d));
       }
       percepts.push_back({o.channel, o.value, o.confidence});
