@@ -24,28 +24,16 @@
 #include "saphari/plan/reader.hpp"
 #include "scratch_test.hpp"
 #include "test_paths.hpp"
+#include "text_assertions.hpp"
 
 namespace saphari::hatp {
 namespace {
 
 namespace fs = std::filesystem;
 
-::testing::AssertionResult contains(const std::string& text, const std::string& part) {
-  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "expected to find\n" << part << "\nin\n" << text;
-}
-
-::testing::AssertionResult lacks(const std::string& text, const std::string& part) {
-  if (text.find(part) == std::string::npos) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "did not expect to find\n" << part << "\nin\n" << text;
-}
-
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using test::contains;
+using test::lacks;
+std::string read_file(const fs::path& path) { return test::file_text(path); }
 
 struct Instance {
   htn::Domain domain;
