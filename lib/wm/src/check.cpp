@@ -11,11 +11,9 @@
 namespace saphari::wm {
 namespace {
 
-// The words of assess() that are no names of things (world.hpp lists them), those behaviours write
-// (`L.searched`, `gotoxy(X,Y).arrived`), and `hand`, the subject of `hand.O`.
-const std::vector<std::string> written_words{"at",       "moving",   "present", "near",      "dist",
-                                             "hand",     "cleaned",  "pasted",  "installed", "knows",
-                                             "diverges", "searched", "arrived"};
+// Besides the words of assess() (world::assessment_words()), those behaviours write: `L.searched`,
+// `gotoxy(X,Y).arrived`.
+const std::vector<std::string> behaviour_words{"searched", "arrived"};
 
 world::Simulation simulation_of(const Scenario& scenario, std::uint64_t seed) {
   world::World world = scenario.world;
@@ -31,7 +29,8 @@ struct Written {
 
 Written written_by(const Scenario& scenario) {
   Written w;
-  w.properties.insert(written_words.begin(), written_words.end());
+  for (const std::string& word : world::assessment_words()) w.properties.insert(word);
+  w.properties.insert(behaviour_words.begin(), behaviour_words.end());
   w.subjects.insert("hand");
   for (const world::Fact& f : simulation_of(scenario, 0).assess()) {
     w.properties.insert(f.property);

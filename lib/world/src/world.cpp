@@ -125,6 +125,8 @@ std::string to_string(const Condition& condition) {
   return text;
 }
 
+std::vector<std::string> assessment_words() { return {fact_words.begin(), fact_words.end()}; }
+
 std::optional<std::string> unknown_name(const World& world, const Condition& condition, const DomainNames* domain) {
   auto known = [&](const std::string& name) {
     return std::find(fact_words.begin(), fact_words.end(), name) != fact_words.end() || name == world.robot.name ||

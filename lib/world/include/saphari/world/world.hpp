@@ -271,6 +271,10 @@ struct DomainNames {
       check_action;
 };
 
+/// The words of Simulation::assess() that are no names of things: `at`, `moving`, `present`, `near`, `dist`,
+/// `hand`, `cleaned`, `pasted`, `installed`, `knows`, `diverges`.
+std::vector<std::string> assessment_words();
+
 /// The first name of `condition` (subject, property, then arguments, an argument's fact read the same way) that is
 /// neither an object, location, slot or human of `world`, nor its robot, nor a word of assess() (`at`, `moving`,
 /// `present`, `near`, `dist`, `hand`, `cleaned`, `pasted`, `installed`, `knows`, `diverges`), nor a word of
