@@ -500,7 +500,11 @@ struct Simulation::State {
                             distance(s.robot, p) <= settings.sensing_range;
       const bool seen = (object.holder != Holder::Human || s.humans[object.human].present) && in_range;
       truth(name, "present", {}, object.holder != Holder::Human && in_range);
-      for (const Location& location : world.locations) truth(name, "at", {location.name}, seen && at(p, location));
+      // (at O L) is that O lies at L: a held object is with its holder, at no location (as L.O).
+      const bool lies = object.holder == Holder::Nobody;
+      for (const Location& location : world.locations) {
+        truth(name, "at", {location.name}, seen && lies && at(p, location));
+      }
       truth(name, "near", {}, seen && distance(s.robot, p) <= settings.near_distance);
       if (seen) facts.push_back({"", "dist", {robot_name, name}, distance(s.robot, p)});
       truth("hand", name, {}, object.holder == Holder::Robot);

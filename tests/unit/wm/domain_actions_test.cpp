@@ -98,6 +98,7 @@ TEST(DomainActions, ThePreconditionIsCheckedAndTheEffectsBecomeFactsOfTheWorld) 
   // A built-in take made the geometry true; the domain's other effects follow by apply_effects.
   ASSERT_EQ(sim.status(sim.pick("teabag")), world::ActionStatus::Done);
   EXPECT_EQ(fact("teabag", "robot1", {}), 1);
+  EXPECT_EQ(fact("teabag", "at", {"drawer"}), 0) << "(at O L) is O lying at L: a held object lies nowhere";
   EXPECT_EQ(fact("", "free", {"robot1"}), 1) << "a pick alone knows nothing of the domain's free";
   sim.apply_effects("take", {"robot1", "teabag", "drawer"});
   EXPECT_EQ(fact("", "free", {"robot1"}), 0);

@@ -378,7 +378,7 @@ TEST(Simulation, AssessesTheFactsOfATinyWorldInTheirFixedOrder) {
                               {"r", "at", {"spot"}, 1},
                               {"r", "moving", {}, 0},
                               {"red-cube", "present", {}, 1},
-                              {"red-cube", "at", {"spot"}, 1},
+                              {"red-cube", "at", {"spot"}, 0},  // held: with the robot, lying nowhere
                               {"red-cube", "near", {}, 1},
                               {"", "dist", {"r", "red-cube"}, 0},
                               {"hand", "red-cube", {}, 1},

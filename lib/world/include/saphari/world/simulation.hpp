@@ -248,7 +248,8 @@ class Simulation {
   /// order; then the facts the world keeps for a domain, actions.hpp, in the order they first appeared; R is the
   /// robot's name):
   /// - `R.at(L)` for each location L, `R.moving` (a move is running);
-  /// - for each object O: `O.present` (not held by a human), `O.at(L)` for each L, `O.near`, `dist(R,O)`,
+  /// - for each object O: `O.present` (not held by a human), `O.at(L)` for each L (O lies there, held by nobody:
+  ///   HDDL's (at O L)), `O.near`, `dist(R,O)`,
   ///   `hand.O` and `O.R` (the robot R holds it), `O.H` for each human H (H holds it);
   /// - for each human H: `H.present`, `dist(R,H)`, `H.near`, `H.at(L)` for each L;
   /// - for each location L: `L.O` for each object O (O lies at L, held by nobody);
